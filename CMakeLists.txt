@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(scout VERSION 0.1.0 LANGUAGES CXX)
+
+option(SCOUT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SCOUT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(SCOUT_BUILD_CLI "Build the scout command-line tool" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(SCOUT_CCACHE ccache)
+if(SCOUT_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SCOUT_CCACHE})
+endif()
+
+add_library(scout_warnings INTERFACE)
+target_compile_options(scout_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+
+include(GNUInstallDirs)
+
+# --- scout::core: grid, world, search. No heavy dependencies. ---------------------
+add_library(scout_core
+  src/core/random.cpp
+  src/grid/components.cpp
+  src/grid/random_rectangles.cpp
+  src/grid/rooms_generator.cpp
+  src/grid/maze_generator.cpp
+  src/world/sensor.cpp
+  src/world/belief.cpp
+  src/world/coverage.cpp
+  src/search/path.cpp
+  src/search/passability.cpp
+  src/search/astar.cpp
+  src/search/multi_goal.cpp
+  src/search/scenario.cpp
+)
+add_library(scout::core ALIAS scout_core)
+target_include_directories(scout_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(scout_core PUBLIC cxx_std_20)
+target_link_libraries(scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+
+# --- scout::io: map file formats (libpng, yaml-cpp). -------------------------------
+find_package(PNG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+add_library(scout_io
+  src/io/map_file.cpp
+  src/io/movingai_map.cpp
+  src/io/ros_map.cpp
+  src/io/grey_image.cpp
+)
+add_library(scout::io ALIAS scout_io)
+target_link_libraries(scout_io PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG yaml-cpp)
+
+# --- the scout command-line tool. ---------------------------------------------------
+if(SCOUT_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(scout
+    apps/scout/main.cpp
+    apps/scout/map_command.cpp
+    apps/scout/path_command.cpp
+  )
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_warnings CLI11::CLI11
+                                      nlohmann_json::nlohmann_json)
+endif()
+
+if(SCOUT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(SCOUT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+install(TARGETS scout_core scout_io EXPORT scoutTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/scout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT scoutTargets NAMESPACE scout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)

@@ -1,0 +1,12 @@
+#pragma once
+/// Each subcommand of the scout tool registers itself on the CLI11 app. A
+/// command's callback returns the process exit code through `exit_code`.
+
+#include <CLI/CLI.hpp>
+
+namespace scout::cli {
+
+void addMapCommand(CLI::App& app, int& exit_code);
+void addPathCommand(CLI::App& app, int& exit_code);
+
+}  // namespace scout::cli

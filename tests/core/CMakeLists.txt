@@ -1,0 +1,1 @@
+scout_add_test_module(scout_core_tests random_test.cpp)

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_grid_tests grid_test.cpp components_test.cpp generators_test.cpp)

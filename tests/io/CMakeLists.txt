@@ -1,0 +1,1 @@
+scout_add_test_module(scout_io_tests map_file_test.cpp)

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_search_tests astar_test.cpp multi_goal_test.cpp scenario_test.cpp)

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_world_tests sensor_test.cpp belief_test.cpp coverage_test.cpp)
