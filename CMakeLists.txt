@@ -28,6 +28,7 @@ include(GNUInstallDirs)
 add_library(scout_core
   src/core/random.cpp
   src/grid/components.cpp
+  src/grid/start_cell.cpp
   src/grid/random_rectangles.cpp
   src/grid/rooms_generator.cpp
   src/grid/maze_generator.cpp

@@ -1,0 +1,63 @@
+#pragma once
+/// The agent's belief: the mask of explored cells and the map it has seen.
+
+#include <cstddef>
+
+#include "scout/grid/grid.hpp"
+#include "scout/world/sensor.hpp"
+
+namespace scout {
+
+class Belief {
+ public:
+  Belief() = default;
+  Belief(int width, int height);
+
+  [[nodiscard]] int width() const noexcept { return mask_.width(); }
+  [[nodiscard]] int height() const noexcept { return mask_.height(); }
+  /// 1 where explored (the paper's mask).
+  [[nodiscard]] const Mask& mask() const noexcept { return mask_; }
+  /// Known states: Unknown exactly where the mask is 0.
+  [[nodiscard]] const Grid<CellState>& map() const noexcept { return map_; }
+  [[nodiscard]] std::size_t exploredCount() const noexcept { return explored_count_; }
+  [[nodiscard]] bool explored(Cell c) const noexcept { return mask_(c) != 0; }
+  [[nodiscard]] bool knownOccupied(Cell c) const noexcept {
+    return map_(c) == CellState::Occupied;
+  }
+
+  /// Scans the truth from `agent`: every visible cell becomes explored and its
+  /// true state is copied. Calls on_new(cell) for each newly explored cell and
+  /// returns how many there were.
+  template <typename OnNew>
+  std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint,
+                   const OnNew& on_new) {
+    std::size_t fresh = 0;
+    const auto blocked = [&truth](Cell c) { return truth(c) == CellState::Occupied; };
+    footprint.forEachVisible(width(), height(), agent, blocked, [&](Cell c) {
+      const std::size_t i = mask_.index(c);
+      if (mask_[i]) return;
+      mask_[i] = 1;
+      map_[i] = truth[i];
+      ++fresh;
+      on_new(c);
+    });
+    explored_count_ += fresh;
+    return fresh;
+  }
+  std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint) {
+    return scan(truth, agent, footprint, [](Cell) {});
+  }
+
+ private:
+  Mask mask_;
+  Grid<CellState> map_;
+  std::size_t explored_count_ = 0;
+};
+
+/// The scan the agent expects at `at`, applied to a copy of the mask (temp_mask):
+/// with occlusion, rays are stopped by cells the belief knows to be occupied
+/// (unknown counts as free). Returns the number of cells newly set in `mask`.
+std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at,
+                        const Footprint& footprint);
+
+}  // namespace scout
