@@ -20,7 +20,10 @@ endif()
 
 add_library(scout_warnings INTERFACE)
 target_compile_options(scout_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation
+  # (GCC bug 105329), so that one warning is off for GCC.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 include(GNUInstallDirs)
 
@@ -32,6 +35,7 @@ add_library(scout_core
   src/grid/random_rectangles.cpp
   src/grid/rooms_generator.cpp
   src/grid/maze_generator.cpp
+  src/grid/map_generator.cpp
   src/world/sensor.cpp
   src/world/belief.cpp
   src/world/coverage.cpp
@@ -40,6 +44,13 @@ add_library(scout_core
   src/search/astar.cpp
   src/search/multi_goal.cpp
   src/search/scenario.cpp
+  src/frontier/frontier.cpp
+  src/frontier/sampling.cpp
+  src/heuristic/evaluator.cpp
+  src/planner/frontier_planner.cpp
+  src/planner/nearest_frontier.cpp
+  src/planner/planner_registry.cpp
+  src/episode/episode.cpp
 )
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
@@ -60,6 +71,17 @@ add_library(scout_io
 add_library(scout::io ALIAS scout_io)
 target_link_libraries(scout_io PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG yaml-cpp)
 
+# --- scout::viz: pictures and animations (libpng, giflib). --------------------------
+find_package(GIF REQUIRED)
+add_library(scout_viz
+  src/viz/image.cpp
+  src/viz/font.cpp
+  src/viz/gif_writer.cpp
+  src/viz/episode_frame.cpp
+)
+add_library(scout::viz ALIAS scout_viz)
+target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG GIF::GIF)
+
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -69,7 +91,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/map_command.cpp
     apps/scout/path_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 
@@ -85,7 +107,7 @@ if(SCOUT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-install(TARGETS scout_core scout_io EXPORT scoutTargets
+install(TARGETS scout_core scout_io scout_viz EXPORT scoutTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/scout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT scoutTargets NAMESPACE scout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)

@@ -1,4 +1,5 @@
 add_executable(scout_bench bench_search.cpp)
-target_link_libraries(scout_bench PRIVATE scout_core scout_io benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(scout_bench PRIVATE scout_core scout_io scout_warnings benchmark::benchmark
+                                          benchmark::benchmark_main)
 get_filename_component(SCOUT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 target_compile_definitions(scout_bench PRIVATE SCOUT_DATA_DIR="${SCOUT_DATA_DIR}")

@@ -6,6 +6,9 @@
 #include <string>
 #include <string_view>
 
+#include "scout/core/error.hpp"
+#include "scout/grid/grid.hpp"
+
 namespace scout::io::detail {
 
 /// The whole content of a file. Throws ParseError naming the file when it is
@@ -19,5 +22,16 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
 
 /// The file's extension in lower case, with its dot (".png"), for format dispatch.
 [[nodiscard]] std::string lowerExtension(const std::filesystem::path& path);
+
+/// Throws ParameterError for an empty grid: no map format can hold one, and a
+/// written file must read back.
+template <typename T>
+void requireWritable(const Grid<T>& grid) {
+  if (grid.empty()) {
+    throw ParameterError("grid size",
+                         std::to_string(grid.width()) + " x " + std::to_string(grid.height()),
+                         "at least 1 x 1 cells");
+  }
+}
 
 }  // namespace scout::io::detail

@@ -1,0 +1,171 @@
+#include "scout/io/map_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <random>
+#include <string>
+#include <system_error>
+
+#include "file_access.hpp"
+#include "scout/core/error.hpp"
+
+namespace scout::io {
+
+namespace fs = std::filesystem;
+
+namespace detail {
+
+namespace {
+
+// 1 GiB holds the largest map any reader accepts (2^28 cells, even as 16-bit
+// PGM) with room to spare; anything bigger is refused before it is read.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
+
+// A name no other writer picks, so concurrent writes to one folder never share
+// a temporary file.
+fs::path temporaryPathFor(const fs::path& path) {
+  static thread_local std::mt19937_64 engine{std::random_device{}()};
+  return path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(engine()));
+}
+
+[[noreturn]] void throwWriteError(const fs::path& path, const fs::path& temporary,
+                                  const std::string& why) {
+  std::error_code ignored;
+  fs::remove(temporary, ignored);
+  throw Error("cannot write " + path.string() + ": " + why);
+}
+
+}  // namespace
+
+std::string readFileBytes(const fs::path& path) {
+  const std::string file = path.string();
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) throw ParseError(file, "file not found");
+  if (error) throw ParseError(file, "cannot access the file: " + error.message());
+  if (!fs::is_regular_file(status)) throw ParseError(file, "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error) throw ParseError(file, "cannot read the file size: " + error.message());
+  if (size > kMaxFileBytes) {
+    throw ParseError(file, "file of " + std::to_string(size) + " bytes is larger than the " +
+                               std::to_string(kMaxFileBytes) + "-byte limit for map files");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(file, "cannot open the file for reading");
+  // Read what is there rather than trusting the size: the file may change meanwhile.
+  std::string bytes;
+  std::array<char, 1 << 16> chunk{};
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    bytes.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > kMaxFileBytes) throw ParseError(file, "file grew past the size limit");
+  }
+  if (in.bad()) throw ParseError(file, "read error");
+  return bytes;
+}
+
+void writeFileAtomically(const fs::path& path, std::string_view bytes) {
+  const fs::path temporary = temporaryPathFor(path);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throwWriteError(path, temporary, "cannot create " + temporary.string());
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throwWriteError(path, temporary, "write to " + temporary.string() + " failed");
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) throwWriteError(path, temporary, "rename failed: " + error.message());
+}
+
+std::string lowerExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+}  // namespace detail
+
+namespace {
+
+enum class Format { MovingAi, Ros, Image };
+
+constexpr const char* kKnownExtensions = ".map, .yaml, .yml, .pgm or .png";
+
+std::optional<Format> formatOf(const fs::path& path) {
+  const std::string extension = detail::lowerExtension(path);
+  if (extension == ".map") return Format::MovingAi;
+  if (extension == ".yaml" || extension == ".yml") return Format::Ros;
+  if (extension == ".pgm" || extension == ".png") return Format::Image;
+  return std::nullopt;
+}
+
+Format readFormatOf(const fs::path& path) {
+  if (const auto format = formatOf(path)) return *format;
+  throw ParseError(path.string(), "unknown map file extension '" + path.extension().string() +
+                                      "': expected " + kKnownExtensions);
+}
+
+Format writeFormatOf(const fs::path& path) {
+  if (const auto format = formatOf(path)) return *format;
+  throw ParameterError("extension of " + path.string(), "'" + path.extension().string() + "'",
+                       kKnownExtensions);
+}
+
+}  // namespace
+
+Grid<std::uint8_t> toGreyLevels(const Grid<CellState>& cells) {
+  Grid<std::uint8_t> pixels(cells.width(), cells.height());
+  std::transform(cells.begin(), cells.end(), pixels.begin(), [](CellState state) {
+    switch (state) {
+      case CellState::Free:
+        return kFreeGrey;
+      case CellState::Occupied:
+        return kOccupiedGrey;
+      case CellState::Unknown:
+        break;
+    }
+    return kUnknownGrey;
+  });
+  return pixels;
+}
+
+OccupancyGrid toTruth(const Grid<CellState>& cells) {
+  OccupancyGrid truth = cells;
+  std::replace(truth.begin(), truth.end(), CellState::Unknown, CellState::Occupied);
+  return truth;
+}
+
+MapFile readMap(const fs::path& path) {
+  switch (readFormatOf(path)) {
+    case Format::MovingAi:
+      return MapFile{readMovingAiMap(path), {}};
+    case Format::Ros:
+      return readRosMap(path);
+    case Format::Image:
+      break;
+  }
+  return MapFile{readImageMap(path), {}};
+}
+
+OccupancyGrid readTruthMap(const fs::path& path) { return toTruth(readMap(path).cells); }
+
+void writeMap(const fs::path& path, const Grid<CellState>& cells, const RosMetadata& ros) {
+  switch (writeFormatOf(path)) {
+    case Format::MovingAi:
+      writeMovingAiMap(path, cells);
+      return;
+    case Format::Ros:
+      writeRosMap(path, cells, ros);
+      return;
+    case Format::Image:
+      break;
+  }
+  writeGreyImage(path, toGreyLevels(cells));
+}
+
+}  // namespace scout::io

@@ -19,6 +19,18 @@ namespace scout::io::detail {
 /// 256 MiB, so a lying size field cannot make a reader exhaust memory.
 inline constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 28;
 
+/// Why a width x height image or map is too large to read, or nullopt when it
+/// fits in kMaxCells. Safe for any 64-bit sizes (no overflow).
+[[nodiscard]] inline std::optional<std::string> tooManyCells(std::uint64_t width,
+                                                             std::uint64_t height) {
+  if (width <= kMaxCells && height <= kMaxCells && width * height <= kMaxCells) {
+    return std::nullopt;
+  }
+  std::string why = "width " + std::to_string(width) + " x height " + std::to_string(height);
+  if (width <= kMaxCells && height <= kMaxCells) why += " = " + std::to_string(width * height);
+  return why + " cells exceeds the limit of " + std::to_string(kMaxCells) + " cells";
+}
+
 /// ASCII whitespace as the text formats (and netpbm) define it.
 [[nodiscard]] inline bool isSpace(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -83,7 +95,7 @@ class LineReader {
 
 /// `text` in single quotes for an error message, cut to a readable length and
 /// with control bytes escaped, so binary garbage cannot mangle the message.
-[[nodiscard]] inline std::string quoted(std::string_view text) {
+[[nodiscard]] inline std::string inQuotes(std::string_view text) {
   constexpr std::size_t kMaxShown = 40;
   std::string out = "'";
   for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {

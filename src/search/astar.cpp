@@ -1,0 +1,271 @@
+#include "scout/search/astar.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "scout/core/error.hpp"
+#include "scout/grid/motion.hpp"
+#include "walk_back.hpp"
+
+namespace scout::search {
+namespace {
+
+void validate(const SearchOptions& options) {
+  if (options.connectivity != Connectivity::Four && options.connectivity != Connectivity::Eight) {
+    throw ParameterError("connectivity", std::to_string(static_cast<int>(options.connectivity)),
+                         "4 or 8");
+  }
+}
+
+bool passableCell(const PassabilityGrid& passable, Cell c) {
+  return passable.contains(c) && passable(c) != 0;
+}
+
+// Binary min-heap on f. Hand-written rather than std::push_heap so that a pop
+// moves the last entry down a hole instead of swapping at every level.
+template <typename Entry>
+void heapPush(std::vector<Entry>& heap, Entry entry) {
+  std::size_t i = heap.size();
+  heap.push_back(entry);
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!(entry.f < heap[parent].f)) break;
+    heap[i] = heap[parent];
+    i = parent;
+  }
+  heap[i] = entry;
+}
+
+template <typename Entry>
+Entry heapPop(std::vector<Entry>& heap) {
+  const Entry top = heap.front();
+  const Entry last = heap.back();
+  heap.pop_back();
+  const std::size_t n = heap.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    std::size_t child = 2 * i + 1;
+    if (child >= n) break;
+    if (child + 1 < n && heap[child + 1].f < heap[child].f) ++child;
+    if (!(heap[child].f < last.f)) break;
+    heap[i] = heap[child];
+    i = child;
+  }
+  heap[i] = last;
+  return top;
+}
+
+}  // namespace
+
+AStar::AStar(SearchOptions options) : options_(options) { validate(options_); }
+
+PathResult AStar::find(const PassabilityGrid& passable, Cell start, Cell goal) {
+  PathResult result;
+  find(passable, start, goal, result);
+  return result;
+}
+
+void AStar::beginSearch(std::size_t cells) {
+  if (stamp_.size() != cells) {
+    stamp_.assign(cells, 0);
+    open_stamp_ = 0;
+  }
+  if (options_.connectivity == Connectivity::Four) {
+    if (g_four_.size() != cells) g_four_.resize(cells);
+  } else if (g_eight_.size() != cells) {
+    g_eight_.resize(cells);
+  }
+  if (open_stamp_ >= std::numeric_limits<std::uint32_t>::max() - 3) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    open_stamp_ = 0;
+  }
+  open_stamp_ += 2;
+}
+
+void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathResult& result) {
+  result.path.clear();
+  result.length = 0.0;
+  expansions_ = 0;
+  if (passable.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    throw ParameterError("grid cells", std::to_string(passable.size()), "fewer than 2^32 - 1");
+  }
+  if (!passableCell(passable, start)) {
+    result.status = SearchStatus::StartBlocked;
+    return;
+  }
+  if (!passableCell(passable, goal)) {
+    result.status = SearchStatus::GoalBlocked;
+    return;
+  }
+  result.status = SearchStatus::Found;
+  if (start == goal) return;
+
+  beginSearch(passable.size());
+  const std::uint32_t closed = open_stamp_ + 1;
+  const std::uint32_t* stamp = stamp_.data();
+  const std::size_t goal_index = passable.index(goal);
+  if (options_.connectivity == Connectivity::Four) {
+    if (!searchFour(passable, start, goal)) {
+      result.status = SearchStatus::NoPath;
+      return;
+    }
+    const std::uint32_t* g = g_four_.data();
+    result.length = static_cast<double>(g[goal_index]);
+    detail::walkBack(passable, Connectivity::Four, start, goal, result.path,
+                     [stamp, g, closed](std::size_t n, std::size_t current, int) {
+                       return stamp[n] == closed && g[n] + 1 == g[current];
+                     });
+  } else {
+    if (!searchEight(passable, start, goal)) {
+      result.status = SearchStatus::NoPath;
+      return;
+    }
+    const double* g = g_eight_.data();
+    result.length = g[goal_index];
+    detail::walkBack(passable, Connectivity::Eight, start, goal, result.path,
+                     [stamp, g, closed](std::size_t n, std::size_t current, int k) {
+                       return stamp[n] == closed &&
+                              std::abs(g[n] +
+                                       stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
+                                       g[current]) <= detail::kLengthEpsilon;
+                     });
+  }
+}
+
+bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
+  const auto width = static_cast<std::uint32_t>(passable.width());
+  const auto height = static_cast<std::uint32_t>(passable.height());
+  const std::uint8_t* p = passable.data();
+  std::uint32_t* stamp = stamp_.data();
+  std::uint32_t* g = g_four_.data();
+  const std::uint32_t open = open_stamp_;
+  const std::uint32_t closed = open_stamp_ + 1;
+  const auto start_index = static_cast<std::uint32_t>(passable.index(start));
+  const auto goal_index = static_cast<std::uint32_t>(passable.index(goal));
+  const auto gx = static_cast<std::uint32_t>(goal.x);
+  const auto gy = static_cast<std::uint32_t>(goal.y);
+
+  bucket_now_.clear();
+  bucket_next_.clear();
+  g[start_index] = 0;
+  stamp[start_index] = open;
+  bucket_now_.push_back(start_index);
+  std::size_t expanded = 0;
+  bool reached = false;
+
+  // `toward`: the step reduces the Manhattan distance to the goal, so the child
+  // keeps the parent's f; otherwise its f is two more.
+  const auto relax = [&](std::uint32_t n, std::uint32_t gn, bool toward) {
+    const std::uint32_t s = stamp[n];
+    if (s == closed || (s == open && g[n] <= gn)) return;
+    g[n] = gn;
+    stamp[n] = open;
+    (toward ? bucket_now_ : bucket_next_).push_back(n);
+  };
+
+  for (;;) {
+    if (bucket_now_.empty()) {
+      // Every cell with f <= g(goal) is settled once the goal's bucket is empty.
+      if (reached || bucket_next_.empty()) break;
+      std::swap(bucket_now_, bucket_next_);
+      continue;
+    }
+    const std::uint32_t i = bucket_now_.back();
+    bucket_now_.pop_back();
+    if (stamp[i] == closed) continue;  // superseded by a shorter entry
+    stamp[i] = closed;
+    ++expanded;
+    if (i == goal_index) {
+      reached = true;
+      continue;
+    }
+    const std::uint32_t y = i / width;
+    const std::uint32_t x = i - y * width;
+    const std::uint32_t gn = g[i] + 1;
+    if (y > 0 && p[i - width]) relax(i - width, gn, y > gy);
+    if (x > 0 && p[i - 1]) relax(i - 1, gn, x > gx);
+    if (x + 1 < width && p[i + 1]) relax(i + 1, gn, x < gx);
+    if (y + 1 < height && p[i + width]) relax(i + width, gn, y < gy);
+  }
+  expansions_ = expanded;
+  return reached;
+}
+
+bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) {
+  const auto width = static_cast<std::uint32_t>(passable.width());
+  const auto height = static_cast<std::uint32_t>(passable.height());
+  const std::uint8_t* p = passable.data();
+  std::uint32_t* stamp = stamp_.data();
+  double* g = g_eight_.data();
+  const std::uint32_t open = open_stamp_;
+  const std::uint32_t closed = open_stamp_ + 1;
+  const auto start_index = static_cast<std::uint32_t>(passable.index(start));
+  const auto goal_index = static_cast<std::uint32_t>(passable.index(goal));
+  const int gx = goal.x;
+  const int gy = goal.y;
+  const auto octile = [gx, gy](int x, int y) {
+    const int dx = std::abs(x - gx);
+    const int dy = std::abs(y - gy);
+    const int lo = dx < dy ? dx : dy;
+    const int hi = dx < dy ? dy : dx;
+    return static_cast<double>(hi - lo) + kSqrt2 * static_cast<double>(lo);
+  };
+
+  open_.clear();
+  g[start_index] = 0.0;
+  stamp[start_index] = open;
+  heapPush(open_, OpenEntry{octile(start.x, start.y), start_index});
+  std::size_t expanded = 0;
+  double goal_g = std::numeric_limits<double>::infinity();
+
+  double gi = 0.0;
+  const auto relax = [&](std::uint32_t n, int nx, int ny, double cost) {
+    const std::uint32_t s = stamp[n];
+    if (s == closed) return;
+    const double gn = gi + cost;
+    // Ties within rounding keep the first entry: no duplicate heap work.
+    if (s == open && !(gn + detail::kLengthEpsilon < g[n])) return;
+    g[n] = gn;
+    stamp[n] = open;
+    heapPush(open_, OpenEntry{gn + octile(nx, ny), n});
+  };
+
+  while (!open_.empty()) {
+    // Go on past the goal through every f equal to its length, so that every
+    // cell on every shortest path is settled before the walk back.
+    if (open_.front().f > goal_g + detail::kLengthEpsilon) break;
+    const std::uint32_t i = heapPop(open_).index;
+    if (stamp[i] == closed) continue;  // superseded by a shorter entry
+    stamp[i] = closed;
+    ++expanded;
+    gi = g[i];
+    if (i == goal_index) {
+      goal_g = gi;
+      continue;
+    }
+    const std::uint32_t uy = i / width;
+    const std::uint32_t ux = i - uy * width;
+    const int x = static_cast<int>(ux);
+    const int y = static_cast<int>(uy);
+    const bool up = uy > 0 && p[i - width];
+    const bool left = ux > 0 && p[i - 1];
+    const bool right = ux + 1 < width && p[i + 1];
+    const bool down = uy + 1 < height && p[i + width];
+    if (up) relax(i - width, x, y - 1, 1.0);
+    if (left) relax(i - 1, x - 1, y, 1.0);
+    if (right) relax(i + 1, x + 1, y, 1.0);
+    if (down) relax(i + width, x, y + 1, 1.0);
+    if (up && left && p[i - width - 1]) relax(i - width - 1, x - 1, y - 1, kSqrt2);
+    if (up && right && p[i - width + 1]) relax(i - width + 1, x + 1, y - 1, kSqrt2);
+    if (down && left && p[i + width - 1]) relax(i + width - 1, x - 1, y + 1, kSqrt2);
+    if (down && right && p[i + width + 1]) relax(i + width + 1, x + 1, y + 1, kSqrt2);
+  }
+  expansions_ = expanded;
+  return goal_g < std::numeric_limits<double>::infinity();
+}
+
+}  // namespace scout::search

@@ -27,9 +27,7 @@ inline constexpr double kLengthEpsilon = 1e-9;
 template <typename IsPredecessor>
 void walkBack(const PassabilityGrid& passable, Connectivity connectivity, Cell start, Cell goal,
               std::vector<Cell>& out, IsPredecessor&& is_predecessor) {
-  const auto passable_at = [&passable](Cell c) {
-    return passable.contains(c) && passable(c) != 0;
-  };
+  const auto passable_at = [&passable](Cell c) { return passable.contains(c) && passable(c) != 0; };
   const int count = neighbourCount(connectivity);
   const std::size_t first = out.size();
   Cell current = goal;

@@ -1,0 +1,240 @@
+#include "scout/search/astar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "scout/core/error.hpp"
+#include "search_test_util.hpp"
+
+namespace scout::search {
+namespace {
+
+using test::fromAscii;
+using test::isValidPath;
+
+constexpr SearchOptions kFour{Connectivity::Four};
+constexpr SearchOptions kEight{Connectivity::Eight};
+
+TEST(AStarTest, GoesAroundAWallFourConnected) {
+  const auto map = fromAscii({
+      "S.#..",
+      "..#..",
+      "..#.G",
+      ".....",
+  });
+  AStar astar(kFour);
+  const PathResult result = astar.find(map.passable, map.start, map.goal);
+  ASSERT_EQ(result.status, SearchStatus::Found);
+  EXPECT_EQ(result.length, 8.0);
+  // Back from the goal "up" is tried first, then "left": the walk back climbs
+  // column 1 to the start, so the forward path goes down column 1 first.
+  const std::vector<Cell> expected{{1, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 3}, {3, 3}, {3, 2}, {4, 2}};
+  EXPECT_EQ(result.path, expected);
+  EXPECT_GT(astar.expansions(), 0u);
+}
+
+TEST(AStarTest, GoesAroundAWallEightConnected) {
+  const auto map = fromAscii({
+      "S..#...",
+      "...#...",
+      "...#..G",
+      ".......",
+  });
+  AStar astar(kEight);
+  const PathResult result = astar.find(map.passable, map.start, map.goal);
+  ASSERT_TRUE(result.found());
+  // (2, 2) -> (3, 3) and (3, 3) -> (4, 2) would cut the wall's corner.
+  EXPECT_NEAR(result.length, 4.0 + 3.0 * kSqrt2, 1e-12);
+  const std::vector<Cell> expected{{1, 1}, {2, 2}, {2, 3}, {3, 3}, {4, 3}, {5, 2}, {6, 2}};
+  EXPECT_EQ(result.path, expected);
+}
+
+TEST(AStarTest, TieBreakingFourConnectedOpenGrid) {
+  const auto map = fromAscii({
+      "S..",
+      "...",
+      "..G",
+  });
+  AStar astar(kFour);
+  const PathResult result = astar.find(map.passable, map.start, map.goal);
+  ASSERT_TRUE(result.found());
+  EXPECT_EQ(result.length, 4.0);
+  // Back from (2, 2): up to (2, 1), up to (2, 0), left to (1, 0), left to start.
+  const std::vector<Cell> expected{{1, 0}, {2, 0}, {2, 1}, {2, 2}};
+  EXPECT_EQ(result.path, expected);
+}
+
+TEST(AStarTest, TieBreakingEightConnectedOpenGrid) {
+  const auto map = fromAscii({
+      "S...",
+      "...G",
+  });
+  AStar astar(kEight);
+  const PathResult result = astar.find(map.passable, map.start, map.goal);
+  ASSERT_TRUE(result.found());
+  EXPECT_NEAR(result.length, 2.0 + kSqrt2, 1e-12);
+  // Back from (3, 1): up (3, 0) is 3 away, one too many; left (2, 1) fits. From
+  // (1, 1) only the up-left diagonal to the start fits.
+  const std::vector<Cell> expected{{1, 1}, {2, 1}, {3, 1}};
+  EXPECT_EQ(result.path, expected);
+}
+
+TEST(AStarTest, NoPathWhenWalledOff) {
+  const auto map = fromAscii({
+      "S.#..",
+      "..#.G",
+      "###..",
+  });
+  for (const SearchOptions options : {kFour, kEight}) {
+    AStar astar(options);
+    const PathResult result = astar.find(map.passable, map.start, map.goal);
+    EXPECT_EQ(result.status, SearchStatus::NoPath);
+    EXPECT_TRUE(result.path.empty());
+    EXPECT_FALSE(result.found());
+  }
+}
+
+TEST(AStarTest, DiagonalGapIsNotAPassage) {
+  // Eight-connected, the only ways out would squeeze diagonally between two
+  // walls: (1, 1) -> (2, 2) and (0, 2) -> (1, 3).
+  const auto map = fromAscii({
+      "S.#..",
+      "..#..",
+      ".#...",
+      "#...G",
+  });
+  AStar astar(kEight);
+  EXPECT_EQ(astar.find(map.passable, map.start, map.goal).status, SearchStatus::NoPath);
+  const auto squeezed = fromAscii({
+      "S#",
+      "#G",
+  });
+  EXPECT_EQ(astar.find(squeezed.passable, squeezed.start, squeezed.goal).status,
+            SearchStatus::NoPath);
+}
+
+TEST(AStarTest, RefusesToCutACorner) {
+  const auto map = fromAscii({
+      "S#",
+      ".G",
+  });
+  AStar astar(kEight);
+  const PathResult result = astar.find(map.passable, map.start, map.goal);
+  ASSERT_TRUE(result.found());
+  EXPECT_EQ(result.length, 2.0);
+  const std::vector<Cell> expected{{0, 1}, {1, 1}};
+  EXPECT_EQ(result.path, expected);
+
+  const auto open = fromAscii({
+      "S.",
+      ".G",
+  });
+  const PathResult diagonal = astar.find(open.passable, open.start, open.goal);
+  ASSERT_TRUE(diagonal.found());
+  EXPECT_NEAR(diagonal.length, kSqrt2, 1e-15);
+  EXPECT_EQ(diagonal.path, std::vector<Cell>{open.goal});
+}
+
+TEST(AStarTest, StartEqualsGoal) {
+  const auto map = fromAscii({
+      "...",
+      ".S.",
+      "...",
+  });
+  for (const SearchOptions options : {kFour, kEight}) {
+    AStar astar(options);
+    const PathResult result = astar.find(map.passable, map.start, map.start);
+    EXPECT_EQ(result.status, SearchStatus::Found);
+    EXPECT_TRUE(result.path.empty());
+    EXPECT_EQ(result.length, 0.0);
+  }
+}
+
+TEST(AStarTest, BlockedOrOutsideStartAndGoal) {
+  const auto map = fromAscii({
+      "S.#",
+      "...",
+  });
+  AStar astar(kFour);
+  EXPECT_EQ(astar.find(map.passable, Cell{2, 0}, Cell{0, 0}).status, SearchStatus::StartBlocked);
+  EXPECT_EQ(astar.find(map.passable, Cell{-1, 0}, Cell{0, 0}).status, SearchStatus::StartBlocked);
+  EXPECT_EQ(astar.find(map.passable, Cell{0, 2}, Cell{0, 0}).status, SearchStatus::StartBlocked);
+  EXPECT_EQ(astar.find(map.passable, Cell{0, 0}, Cell{2, 0}).status, SearchStatus::GoalBlocked);
+  EXPECT_EQ(astar.find(map.passable, Cell{0, 0}, Cell{3, 1}).status, SearchStatus::GoalBlocked);
+  // Both blocked: the start is reported.
+  EXPECT_EQ(astar.find(map.passable, Cell{2, 0}, Cell{2, 0}).status, SearchStatus::StartBlocked);
+  EXPECT_EQ(astar.expansions(), 0u);
+}
+
+TEST(AStarTest, StatusNames) {
+  EXPECT_STREQ(toString(SearchStatus::Found), "found");
+  EXPECT_STREQ(toString(SearchStatus::NoPath), "no path");
+  EXPECT_STREQ(toString(SearchStatus::StartBlocked), "start blocked");
+  EXPECT_STREQ(toString(SearchStatus::GoalBlocked), "goal blocked");
+}
+
+TEST(AStarTest, RejectsABadConnectivity) {
+  EXPECT_THROW(AStar(SearchOptions{static_cast<Connectivity>(6)}), ParameterError);
+}
+
+TEST(AStarTest, ReusesBuffersAcrossGridSizes) {
+  AStar astar(kEight);
+  const auto small = fromAscii({"S.G"});
+  const auto large = fromAscii({
+      "S.....",
+      "......",
+      ".....G",
+  });
+  for (int round = 0; round < 3; ++round) {
+    EXPECT_EQ(astar.find(small.passable, small.start, small.goal).length, 2.0);
+    EXPECT_NEAR(astar.find(large.passable, large.start, large.goal).length, 3.0 + 2.0 * kSqrt2,
+                1e-12);
+  }
+}
+
+// Seeded property test: A* lengths and paths equal the plain reference (full
+// Dijkstra plus the documented walk back) on random grids.
+TEST(AStarTest, MatchesReferenceOnRandomGrids) {
+  std::mt19937_64 rng(20240611);
+  for (const SearchOptions options : {kFour, kEight}) {
+    AStar astar(options);
+    PathResult result;
+    for (int map = 0; map < 60; ++map) {
+      const int width = 1 + test::uniformIndex(rng, 40);
+      const int height = 1 + test::uniformIndex(rng, 40);
+      const double blocked = 0.45 * test::uniform01(rng);
+      const PassabilityGrid grid = test::randomGrid(rng, width, height, blocked);
+      for (int trial = 0; trial < 5; ++trial) {
+        const Cell start = test::randomCell(rng, grid);
+        const test::ReferenceSearch reference(grid, options.connectivity, start);
+        for (int g = 0; g < 8; ++g) {
+          const Cell goal = test::randomCell(rng, grid);
+          astar.find(grid, start, goal, result);
+          SCOPED_TRACE(::testing::Message()
+                       << "map " << map << " start " << start << " goal " << goal
+                       << " connectivity " << static_cast<int>(options.connectivity));
+          if (!test::passableAt(grid, start)) {
+            EXPECT_EQ(result.status, SearchStatus::StartBlocked);
+          } else if (!test::passableAt(grid, goal)) {
+            EXPECT_EQ(result.status, SearchStatus::GoalBlocked);
+          } else if (std::isinf(reference.distance(goal))) {
+            EXPECT_EQ(result.status, SearchStatus::NoPath);
+          } else {
+            ASSERT_EQ(result.status, SearchStatus::Found);
+            EXPECT_NEAR(result.length, reference.distance(goal), 1e-9);
+            EXPECT_EQ(result.path, reference.path(goal));
+            EXPECT_TRUE(
+                isValidPath(grid, options.connectivity, start, goal, result.path, result.length));
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace scout::search

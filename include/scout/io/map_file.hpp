@@ -6,6 +6,7 @@
 /// against the bytes present.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,9 +20,9 @@ enum class RosMode { Trinary, Scale, Raw };
 
 /// The ROS map_server metadata of a map (defaults for maps from other formats).
 struct RosMetadata {
-  std::string image;                 ///< image file, relative to the YAML
-  double resolution = 0.05;          ///< [m / cell]
-  std::array<double, 3> origin{};    ///< x [m], y [m], yaw [rad] of the lower-left pixel
+  std::string image;               ///< image file, relative to the YAML
+  double resolution = 0.05;        ///< [m / cell]
+  std::array<double, 3> origin{};  ///< x [m], y [m], yaw [rad] of the lower-left pixel
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
@@ -34,32 +35,64 @@ struct MapFile {
   RosMetadata ros;
 };
 
+/// Grey levels of written images (map_saver's): they read back as the same
+/// states through readRosMap with the default thresholds.
+inline constexpr std::uint8_t kOccupiedGrey = 0;
+inline constexpr std::uint8_t kUnknownGrey = 205;
+inline constexpr std::uint8_t kFreeGrey = 254;
+
+/// Image of a map in the grey levels above (Occupied 0, Unknown 205, Free 254).
+Grid<std::uint8_t> toGreyLevels(const Grid<CellState>& cells);
+
 /// Truth map from a map file: Unknown reads as Occupied (a truth map has only
 /// Free and Occupied).
 OccupancyGrid toTruth(const Grid<CellState>& cells);
 
-/// Reads any supported map, choosing the format from the extension:
-/// .map (Moving AI), .yaml/.yml (ROS), .pgm, .png (plain image).
+/// Reads any supported map, choosing the format from the extension (any case):
+/// .map (Moving AI), .yaml/.yml (ROS), .pgm, .png (plain image). Maps that are
+/// not ROS maps get the default `ros` metadata. Throws ParseError for an unknown
+/// extension, a missing file and any malformed content.
 MapFile readMap(const std::filesystem::path& path);
 /// Convenience: readMap then toTruth.
 OccupancyGrid readTruthMap(const std::filesystem::path& path);
 
-/// Writes a map, choosing the format from the extension (.map, .yaml with a PGM
-/// image beside it named after the YAML, .pgm, .png). Output is byte-identical for
-/// the same grid. Writes to a temporary file and renames, so a failed write never
-/// leaves a partial file in place.
+/// Writes a map, choosing the format from the extension (.map, .yaml/.yml with a
+/// PGM image beside it named after the YAML, .pgm, .png). Output is byte-identical
+/// for the same grid. Writes to a temporary file and renames, so a failed write
+/// never leaves a partial file in place. Only .yaml keeps Unknown cells: .map
+/// writes them blocked (`@`) and a plain image read back by readImageMap sees the
+/// Unknown grey (205) as Free. Throws ParameterError for an unknown extension or
+/// an empty grid, scout::Error when the file cannot be written.
 void writeMap(const std::filesystem::path& path, const Grid<CellState>& cells,
               const RosMetadata& ros = {});
 
-// Individual formats.
+// Individual formats. Sizes are capped at 2^28 cells.
+
+/// Moving AI `.map`: `type octile`, `height H`, `width W`, `map`, then H rows of
+/// W characters (LF or CRLF). `.` `G` `S` read as Free, `@` `O` `T` `W` as
+/// Occupied; anything else is a ParseError naming the line and column.
 Grid<CellState> readMovingAiMap(const std::filesystem::path& path);
+/// Writes `.` for Free and `@` for everything else.
 void writeMovingAiMap(const std::filesystem::path& path, const Grid<CellState>& cells);
+/// ROS map_server map: the YAML keys image, resolution, origin, negate,
+/// occupied_thresh and free_thresh are required, mode is optional. Pixel p =
+/// (255 - v) / 255 (v / 255 when negated): p > occupied_thresh Occupied,
+/// p < free_thresh Free, else Unknown (map_server's strict comparisons). Mode
+/// scale reads the same (its in-between costs have no CellState, so they read
+/// Unknown); mode raw reads the value r (0..100, percent occupied) as p = r / 100,
+/// and r > 100 as Unknown.
 MapFile readRosMap(const std::filesystem::path& yaml_path);
+/// Writes the YAML and, beside it, a P5 PGM named after the YAML stem. The YAML
+/// gets `ros`'s resolution and origin; image, mode (trinary), negate (0) and the
+/// thresholds (0.65, 0.196) are fixed so that the image reads back exactly.
 void writeRosMap(const std::filesystem::path& yaml_path, const Grid<CellState>& cells,
                  const RosMetadata& ros = {});
-/// Grey-level image (8-bit); PGM (P2 or P5, maxval 1..65535) or PNG (any colour
-/// type, reduced to 8-bit grey; colour channels averaged, alpha ignored).
+/// Grey-level image (8-bit); PGM (P2 or P5, maxval 1..65535, scaled to 0..255) or
+/// PNG (any colour type, reduced to 8-bit grey; colour channels averaged, alpha
+/// ignored). The format comes from the extension (.pgm, .png), else from the
+/// file's first bytes.
 Grid<std::uint8_t> readGreyImage(const std::filesystem::path& path);
+/// Writes a P5 PGM (maxval 255) for .pgm, an 8-bit grey PNG for .png.
 void writeGreyImage(const std::filesystem::path& path, const Grid<std::uint8_t>& pixels);
 /// Plain image map: grey < 128 occupied, else free.
 Grid<CellState> readImageMap(const std::filesystem::path& path);

@@ -5,8 +5,12 @@
 /// search settles exact distances g from the start for every cell on any shortest
 /// path (it keeps expanding until the smallest f in the open list exceeds the goal's
 /// length), then walks back from the goal, each time to the first neighbour in
-/// kNeighbourOffsets order that is settled, can step to the current cell, and has
-/// g equal to g(current) minus the step cost (within 1e-9 for octile costs).
+/// kNeighbourOffsets order (the first four for Connectivity::Four) that is settled,
+/// can step to the current cell, and has g equal to g(current) minus the step cost
+/// (exactly for 4-connected integer distances, within 1e-9 for octile costs).
+///
+/// Heuristic: Manhattan for Connectivity::Four (unit steps), octile for
+/// Connectivity::Eight (diagonal steps cost sqrt(2), no corner cutting).
 
 #include <cstddef>
 #include <cstdint>
@@ -18,30 +22,44 @@ namespace scout::search {
 
 class AStar {
  public:
+  /// Throws ParameterError when options.connectivity is neither Four nor Eight.
   explicit AStar(SearchOptions options = {});
 
   /// Shortest path from start to goal. Buffers are kept between calls, so reuse
-  /// one AStar object for many searches on same-sized grids.
+  /// one AStar object for many searches on same-sized grids. Throws
+  /// ParameterError for a grid of 2^32 cells or more.
   PathResult find(const PassabilityGrid& passable, Cell start, Cell goal);
+  /// As find() above, but writes into `result`, reusing its path's capacity.
+  void find(const PassabilityGrid& passable, Cell start, Cell goal, PathResult& result);
 
   /// Nodes expanded by the last call to find().
   [[nodiscard]] std::size_t expansions() const noexcept { return expansions_; }
   [[nodiscard]] const SearchOptions& options() const noexcept { return options_; }
 
  private:
+  /// Sizes the buffers for `cells` cells and starts a new generation of stamps.
+  void beginSearch(std::size_t cells);
+  /// Searches; returns whether the goal was reached, with g set along the way.
+  bool searchFour(const PassabilityGrid& passable, Cell start, Cell goal);
+  bool searchEight(const PassabilityGrid& passable, Cell start, Cell goal);
+
   SearchOptions options_;
   std::size_t expansions_ = 0;
-  // Reused buffers (implementation detail; see astar.cpp).
-  std::vector<double> g_;
+  // stamp_[i] == open_stamp_: g of cell i is valid this search; == open_stamp_ + 1:
+  // cell i is settled. Stamps let a search start without clearing the buffers.
   std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint8_t> closed_;
-  std::uint32_t generation_ = 0;
+  std::uint32_t open_stamp_ = 0;
+  std::vector<std::uint32_t> g_four_;  // 4-connected distances [steps]
+  std::vector<double> g_eight_;        // 8-connected distances [cells]
+  // 4-connected: f only takes the values F and F + 2 at any time (Manhattan
+  // changes by exactly 1 per step), so two stacks replace the priority queue.
+  std::vector<std::uint32_t> bucket_now_;
+  std::vector<std::uint32_t> bucket_next_;
   struct OpenEntry {
     double f;
-    double g;
     std::uint32_t index;
   };
-  std::vector<OpenEntry> open_;
+  std::vector<OpenEntry> open_;  // 8-connected binary min-heap on f
 };
 
 }  // namespace scout::search

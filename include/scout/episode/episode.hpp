@@ -1,0 +1,83 @@
+#pragma once
+/// Running one exploration episode: decide, follow the path step by step with a
+/// scan after every step, replan when the next cell turns out to be occupied,
+/// stop when every cell of C is explored.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scout/planner/planner.hpp"
+#include "scout/world/coverage.hpp"
+#include "scout/world/sensor.hpp"
+
+namespace scout {
+
+enum class ExecutionMode : std::uint8_t {
+  FollowPath,       ///< paper default: follow the whole chosen path
+  RecedingHorizon,  ///< replan after every step
+};
+const char* toString(ExecutionMode mode) noexcept;
+/// Parses "follow" or "receding"; throws ParameterError otherwise.
+ExecutionMode parseExecutionMode(const std::string& name);
+
+struct EpisodeParams {
+  SensorModel sensor;
+  Connectivity connectivity = Connectivity::Four;
+  ExecutionMode mode = ExecutionMode::FollowPath;
+  /// Step cap; 0 means 20 * width * height [steps], else 1 .. 2^40.
+  std::int64_t max_steps = 0;
+  std::uint64_t seed = 1;  ///< seeds the episode's RNG (frontier sampling)
+  void validate() const;
+};
+
+/// Everything measured in one episode.
+struct EpisodeRecord {
+  bool success = false;
+  std::string failure;        ///< why it failed ("" on success)
+  std::int64_t steps = 0;     ///< [steps]
+  std::int64_t decisions = 0;
+  std::int64_t replans = 0;   ///< paths abandoned because the next cell was occupied
+  std::int64_t fallbacks = 0; ///< decisions that used the plain frontier
+  std::int64_t exhaustive = 0;///< decisions where no sampled point was reachable
+  std::int64_t expansions = 0;///< search nodes expanded, all decisions
+  double wall_time_s = 0;     ///< [s]
+  double decision_time_s = 0; ///< total time inside decide() [s]
+  std::size_t coverable = 0;  ///< |C| [cells]
+  std::size_t reachable = 0;  ///< |R| [cells]
+  /// Explored cells of C after each step; covered[0] is after the first scan.
+  std::vector<std::uint32_t> covered;
+  /// Agent positions, trajectory[0] = start; steps == trajectory.size() - 1.
+  std::vector<Cell> trajectory;
+  /// First step reaching 90 / 95 / 99 / 100 % of C, -1 if never reached.
+  std::array<std::int64_t, 4> steps_to{-1, -1, -1, -1};
+
+  [[nodiscard]] double coverage() const noexcept {
+    return coverable == 0 || covered.empty()
+               ? 1.0
+               : static_cast<double>(covered.back()) / static_cast<double>(coverable);
+  }
+  [[nodiscard]] double meanDecisionTimeUs() const noexcept {
+    return decisions == 0 ? 0 : decision_time_s * 1e6 / static_cast<double>(decisions);
+  }
+};
+
+inline constexpr std::array<double, 4> kCoverageMilestones{0.90, 0.95, 0.99, 1.0};
+
+/// Watches an episode (pictures, progress); every hook is optional.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void onDecision(const Decision& /*decision*/, const Belief& /*belief*/, Cell /*agent*/,
+                          std::int64_t /*step*/) {}
+  virtual void onStep(const Belief& /*belief*/, Cell /*agent*/, std::int64_t /*step*/,
+                      std::size_t /*covered*/, std::size_t /*coverable*/) {}
+};
+
+/// Runs one episode from `start`. Throws ParameterError for bad parameters or a
+/// start cell that is not free; a run that cannot finish returns a failed record.
+EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planner,
+                         const EpisodeParams& params, EpisodeObserver* observer = nullptr);
+
+}  // namespace scout

@@ -1,0 +1,26 @@
+#pragma once
+/// Choosing the N frontier points a decision evaluates.
+
+#include <vector>
+
+#include "scout/core/random.hpp"
+#include "scout/grid/cell.hpp"
+
+namespace scout {
+
+struct SamplingParams {
+  int n = 15;  ///< candidates per decision N, 1 .. 4096
+  int k = 12;  ///< of which the nearest k, 0 .. N
+  /// Throws ParameterError naming N or k and the allowed range.
+  void validate() const;
+};
+
+/// Orders `frontier` by Euclidean distance to the agent (ties by row-major
+/// position). If it has at most N cells, returns all of them in that order;
+/// otherwise the k nearest, then N - k drawn uniformly without replacement from
+/// the rest with `rng`, in the order drawn (a partial Fisher-Yates shuffle of
+/// the rest in distance order). `frontier` is reordered in place.
+std::vector<Cell> sampleFrontier(std::vector<Cell>& frontier, Cell agent,
+                                 const SamplingParams& params, Rng& rng);
+
+}  // namespace scout

@@ -1,0 +1,75 @@
+#pragma once
+/// Evaluating a decision's candidates: paths on the belief (unknown as free),
+/// temp_mask, H1..H4 and the score H = alpha*H1 - beta*H2 + gamma*H3 + delta*H4.
+///
+/// Two implementations that must agree exactly: CandidateEvaluator (one
+/// multi-goal search per decision, temp_mask as a stamped overlay, no copies) and
+/// evaluateReference (per-candidate A*, a full temp_mask copy per candidate), the
+/// plain, obviously correct version that tests compare the fast one with.
+
+#include <span>
+#include <vector>
+
+#include "scout/heuristic/candidate.hpp"
+#include "scout/heuristic/future_return.hpp"
+#include "scout/heuristic/pocket_filter.hpp"
+#include "scout/search/multi_goal.hpp"
+#include "scout/world/belief.hpp"
+#include "scout/world/sensor.hpp"
+
+namespace scout {
+
+/// Weights of H. None may be negative: a negative weight turns a gain into a cost.
+struct HeuristicWeights {
+  double alpha = 1;   ///< H1, newly explored cells, 0 .. 1e6
+  double beta = 15;   ///< H2, path length, 0 .. 1e6
+  double gamma = 0;   ///< H3, learned future return, 0 .. 1e6
+  double delta = 0;   ///< H4, pocket filters, 0 .. 1e6
+  void validate() const;
+};
+
+struct EvaluatorParams {
+  HeuristicWeights weights;
+  PocketFilterParams filters;
+  PocketFilterMask filter_mask = PocketFilterMask::Current;
+  Connectivity connectivity = Connectivity::Four;
+  void validate() const;
+};
+
+/// Index of the best reachable candidate (argmax of score, ties to the earlier
+/// candidate), or -1 when there is none.
+int bestCandidate(std::span<const Candidate> candidates);
+
+class CandidateEvaluator {
+ public:
+  /// `h3` may be null when gamma is 0; it must outlive the evaluator.
+  CandidateEvaluator(const EvaluatorParams& params, const Footprint& footprint,
+                     FutureReturnModel* h3 = nullptr);
+
+  /// Evaluates `points` from `agent`: `out` receives the reachable ones, in the
+  /// order given, with their paths and terms. Returns bestCandidate(out).
+  int evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,
+               std::vector<Candidate>& out);
+
+  /// Search expansions of the last evaluate().
+  [[nodiscard]] std::size_t expansions() const noexcept { return search_.expansions(); }
+  [[nodiscard]] const EvaluatorParams& params() const noexcept { return params_; }
+
+ private:
+  EvaluatorParams params_;
+  Footprint footprint_;
+  FutureReturnModel* h3_;
+  search::MultiGoalSearch search_;
+  search::PassabilityGrid passable_;
+  Grid<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+  std::vector<double> h3_buffer_;
+};
+
+/// The reference evaluation (see the file comment); same contract as
+/// CandidateEvaluator::evaluate.
+int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
+                      FutureReturnModel* h3, const Belief& belief, Cell agent,
+                      std::span<const Cell> points, std::vector<Candidate>& out);
+
+}  // namespace scout

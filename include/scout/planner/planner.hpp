@@ -1,0 +1,47 @@
+#pragma once
+/// The planner interface: given what the agent knows, choose where to go next.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scout/core/random.hpp"
+#include "scout/heuristic/candidate.hpp"
+#include "scout/world/belief.hpp"
+#include "scout/world/sensor.hpp"
+
+namespace scout {
+
+/// What a planner sees at a decision.
+struct PlanningContext {
+  const Belief& belief;
+  Cell agent;
+  Rng& rng;  ///< the episode's RNG: the only source of randomness
+};
+
+/// The outcome of a decision (an expected outcome, not an error: `chosen` is -1
+/// when no frontier can be reached).
+struct Decision {
+  std::vector<Cell> frontier;         ///< all frontier cells found
+  std::vector<Cell> sampled;          ///< the frontier points evaluated first
+  std::vector<Candidate> candidates;  ///< the reachable evaluated points
+  int chosen = -1;                    ///< index into candidates, -1 when none
+  bool fallback = false;              ///< the Sobel frontier was empty: plain frontier used
+  bool exhaustive = false;            ///< no sampled point was reachable: all were tried
+  std::size_t expansions = 0;         ///< search nodes expanded
+
+  [[nodiscard]] const Candidate* best() const noexcept {
+    return chosen < 0 ? nullptr : &candidates[static_cast<std::size_t>(chosen)];
+  }
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// Registered name ("paper", "cost-utility", "nearest", "max-gain").
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Chooses the next path. Implementations may keep buffers between calls.
+  virtual Decision decide(const PlanningContext& context) = 0;
+};
+
+}  // namespace scout

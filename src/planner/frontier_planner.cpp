@@ -1,0 +1,54 @@
+#include "scout/planner/frontier_planner.hpp"
+
+#include "scout/frontier/frontier.hpp"
+
+namespace scout {
+
+void FrontierPlannerParams::validate() const {
+  evaluator.validate();
+  sampling.validate();
+}
+
+FrontierPlanner::FrontierPlanner(std::string name, const FrontierPlannerParams& params,
+                                 const SensorModel& sensor, FutureReturnModel* h3)
+    : name_(std::move(name)),
+      params_(params),
+      footprint_(sensor),
+      h3_(h3),
+      evaluator_(params.evaluator, footprint_, h3) {
+  params_.validate();
+}
+
+int FrontierPlanner::evaluate(const PlanningContext& context, std::span<const Cell> points,
+                              std::vector<Candidate>& out) {
+  if (params_.reference) {
+    return evaluateReference(params_.evaluator, footprint_, h3_, context.belief, context.agent,
+                             points, out);
+  }
+  return evaluator_.evaluate(context.belief, context.agent, points, out);
+}
+
+Decision FrontierPlanner::decide(const PlanningContext& context) {
+  Decision decision;
+  const Belief& belief = context.belief;
+  frontier_.clear();
+  sobelFrontier(belief.mask(), belief.map(), context.agent, frontier_);
+  if (frontier_.empty()) {
+    plainFrontier(belief.mask(), belief.map(), context.agent, frontier_);
+    decision.fallback = !frontier_.empty();
+  }
+  if (frontier_.empty()) return decision;
+  decision.sampled = sampleFrontier(frontier_, context.agent, params_.sampling, context.rng);
+  decision.chosen = evaluate(context, decision.sampled, decision.candidates);
+  decision.expansions = params_.reference ? 0 : evaluator_.expansions();
+  if (decision.chosen < 0 && decision.sampled.size() < frontier_.size()) {
+    // No sampled point is reachable: try every frontier cell before giving up.
+    decision.exhaustive = true;
+    decision.chosen = evaluate(context, frontier_, decision.candidates);
+    decision.expansions += params_.reference ? 0 : evaluator_.expansions();
+  }
+  decision.frontier = frontier_;
+  return decision;
+}
+
+}  // namespace scout

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_frontier_tests frontier_test.cpp)

@@ -1,0 +1,120 @@
+#include "scout/frontier/frontier.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scout/core/random.hpp"
+#include "scout/frontier/sampling.hpp"
+#include "scout/core/error.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/world/belief.hpp"
+
+namespace scout {
+namespace {
+
+TEST(SobelFrontier, FindsTheExploredSideOfTheEdge) {
+  // Explore the left 3 columns of a 6 x 3 map.
+  const OccupancyGrid truth(6, 3, CellState::Free);
+  Belief belief(6, 3);
+  belief.scan(truth, Cell{1, 1}, Footprint(SensorModel{SensorShape::Square, 1, false}));
+  std::vector<Cell> f;
+  sobelFrontier(belief.mask(), belief.map(), Cell{1, 1}, f);
+  // Column 2 borders the unexplored column 3; columns 0 and 1 do not (padding
+  // outside counts as explored), and the agent's own cell is excluded.
+  ASSERT_EQ(f.size(), 3u);
+  for (Cell c : f) EXPECT_EQ(c.x, 2);
+}
+
+TEST(SobelFrontier, ExcludesOccupiedAndUnexploredCells) {
+  const OccupancyGrid truth = [] {
+    OccupancyGrid t(5, 3, CellState::Free);
+    t(Cell{2, 0}) = CellState::Occupied;
+    return t;
+  }();
+  Belief belief(5, 3);
+  belief.scan(truth, Cell{1, 1}, Footprint(SensorModel{SensorShape::Square, 1, false}));
+  std::vector<Cell> f;
+  sobelFrontier(belief.mask(), belief.map(), Cell{0, 0}, f);
+  for (Cell c : f) {
+    EXPECT_TRUE(belief.explored(c));
+    EXPECT_EQ(belief.map()(c), CellState::Free);
+  }
+  EXPECT_EQ(f.size(), 2u);  // (2,1), (2,2); (2,0) is occupied
+}
+
+TEST(PlainFrontier, ExploredFreeCellsNextToUnexplored) {
+  const OccupancyGrid truth(5, 5, CellState::Free);
+  Belief belief(5, 5);
+  belief.scan(truth, Cell{2, 2}, Footprint(SensorModel{SensorShape::Square, 1, false}));
+  std::vector<Cell> f;
+  plainFrontier(belief.mask(), belief.map(), Cell{2, 2}, f);
+  EXPECT_EQ(f.size(), 8u);  // the ring around the agent
+}
+
+TEST(SobelFrontier, PropertyOnRandomBeliefs) {
+  // Every Sobel frontier cell is explored, free, not the agent, and next to an
+  // unexplored cell within its 3 x 3 window (a non-zero gradient needs one).
+  RandomRectanglesParams p;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const OccupancyGrid truth = generateRandomRectangles(p, seed);
+    Belief belief(truth.width(), truth.height());
+    Rng rng(seed);
+    const Footprint fp(SensorModel{});
+    for (int i = 0; i < 15; ++i) {
+      const Cell c{static_cast<int>(rng.uniformInt(0, 49)), static_cast<int>(rng.uniformInt(0, 49))};
+      belief.scan(truth, c, fp);
+    }
+    std::vector<Cell> f;
+    const Cell agent{10, 10};
+    sobelFrontier(belief.mask(), belief.map(), agent, f);
+    for (Cell c : f) {
+      ASSERT_TRUE(belief.explored(c));
+      ASSERT_EQ(belief.map()(c), CellState::Free);
+      ASSERT_FALSE(c == agent);
+      bool open = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Cell n{c.x + dx, c.y + dy};
+          open |= truth.contains(n) && !belief.explored(n);
+        }
+      ASSERT_TRUE(open);
+    }
+  }
+}
+
+TEST(Sampling, TakesAllInDistanceOrderWhenFew) {
+  std::vector<Cell> f{{5, 5}, {1, 0}, {0, 1}, {3, 3}};
+  Rng rng(1);
+  const auto s = sampleFrontier(f, Cell{0, 0}, SamplingParams{15, 12}, rng);
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s[0], (Cell{1, 0}));  // tie with (0,1): row-major order first
+  EXPECT_EQ(s[1], (Cell{0, 1}));
+  EXPECT_EQ(s[2], (Cell{3, 3}));
+  EXPECT_EQ(s[3], (Cell{5, 5}));
+}
+
+TEST(Sampling, NearestKThenRandomDistinctRest) {
+  std::vector<Cell> f;
+  for (int x = 1; x <= 40; ++x) f.push_back({x, 0});
+  Rng rng(9);
+  const auto s = sampleFrontier(f, Cell{0, 0}, SamplingParams{15, 12}, rng);
+  ASSERT_EQ(s.size(), 15u);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(s[static_cast<std::size_t>(i)], (Cell{i + 1, 0}));
+  for (std::size_t i = 12; i < 15; ++i) {
+    EXPECT_GT(s[i].x, 12);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(s[i] == s[j]);
+  }
+  std::vector<Cell> g;
+  for (int x = 40; x >= 1; --x) g.push_back({x, 0});
+  Rng same(9);
+  EXPECT_EQ(sampleFrontier(g, Cell{0, 0}, SamplingParams{15, 12}, same), s)
+      << "the draw must not depend on the order the frontier was listed in";
+}
+
+TEST(Sampling, ValidatesNAndK) {
+  EXPECT_THROW((SamplingParams{5, 6}.validate()), ParameterError);
+  EXPECT_THROW((SamplingParams{0, 0}.validate()), ParameterError);
+  EXPECT_NO_THROW((SamplingParams{15, 0}.validate()));
+}
+
+}  // namespace
+}  // namespace scout

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_heuristic_tests evaluator_test.cpp)

@@ -1,0 +1,210 @@
+#include "scout/heuristic/evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scout/core/error.hpp"
+#include "scout/episode/episode.hpp"
+#include "scout/frontier/frontier.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/rooms_generator.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/planner/planner_registry.hpp"
+#include "scout/search/astar.hpp"
+#include "scout/search/passability.hpp"
+#include "support/ascii_grid.hpp"
+#include "support/window_model.hpp"
+
+namespace scout {
+namespace {
+
+TEST(Evaluator, HandComputedTermsOnAnEmptyMap) {
+  // 9 x 1 corridor, agent at x = 0 with r = 1: explored x = 0..1.
+  const OccupancyGrid truth(9, 1, CellState::Free);
+  Belief belief(9, 1);
+  const SensorModel sensor{SensorShape::Square, 1, false};
+  const Footprint fp(sensor);
+  belief.scan(truth, Cell{0, 0}, fp);
+  EvaluatorParams params;
+  params.weights = {1, 2, 0, 0};
+  CandidateEvaluator fast(params, fp);
+  std::vector<Candidate> out;
+  const std::vector<Cell> points{{1, 0}, {4, 0}};
+  const int best = fast.evaluate(belief, Cell{0, 0}, points, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].h2, 1);
+  EXPECT_EQ(out[0].h1, 1);  // from x = 1 the scan reaches x = 2
+  EXPECT_EQ(out[1].h2, 4);
+  EXPECT_EQ(out[1].h1, 4);  // x = 2..5
+  EXPECT_EQ(out[0].score, 1 - 2);
+  EXPECT_EQ(out[1].score, 4 - 8);
+  EXPECT_EQ(best, 0);
+  EXPECT_EQ(out[1].newly_explored, (std::vector<std::uint32_t>{2, 3, 4, 5}));
+}
+
+TEST(Evaluator, UnreachablePointsAreDropped) {
+  const auto truth = testing::asciiGrid({
+      "...#.",
+      "...#.",
+      "...#.",
+  });
+  Belief belief(truth.width(), truth.height());
+  const Footprint fp(SensorModel{SensorShape::Square, 3, false});
+  belief.scan(truth, Cell{0, 1}, fp);  // sees the whole wall
+  CandidateEvaluator fast(EvaluatorParams{}, fp);
+  std::vector<Candidate> out;
+  const std::vector<Cell> points{{4, 1}, {2, 1}};
+  EXPECT_EQ(fast.evaluate(belief, Cell{0, 1}, points, out), 0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].point, (Cell{2, 1}));
+}
+
+TEST(Evaluator, PocketFilterFiresOnlyNearAPocket) {
+  Mask mask(11, 11, 1);
+  mask(Cell{5, 5}) = 0;  // a single unexplored cell
+  const PocketFilterParams filters;
+  const auto explored = [&mask](Cell c) { return mask(c) != 0; };
+  // At (6, 5) the 5 x 5 window holds the pocket: 23 of 24 -> F1 quiet; the
+  // 7 x 7 window: 47 of 48 -> F2 fires.
+  EXPECT_EQ(pocketFilter(filters, 11, 11, Cell{6, 5}, explored), 1);
+  Mask open(11, 11, 0);
+  EXPECT_EQ(pocketFilter(filters, 11, 11, Cell{5, 5}, [&open](Cell c) { return open(c) != 0; }), 0);
+  // Out-of-grid counts as explored: a corner cell of a fully explored map fires.
+  EXPECT_EQ(pocketFilter(filters, 11, 11, Cell{0, 0}, explored), 1);
+}
+
+TEST(Evaluator, RejectsNegativeWeightsAndGammaWithoutModel) {
+  EvaluatorParams params;
+  params.weights.beta = -1;
+  EXPECT_THROW(params.validate(), ParameterError);
+  params.weights = {1, 1, 1, 0};
+  const Footprint fp(SensorModel{});
+  EXPECT_THROW(CandidateEvaluator(params, fp, nullptr), ParameterError);
+}
+
+// Runs episodes with the fast planner and, at every decision, evaluates the
+// same sampled points with the reference: same candidates, terms and choice.
+class CompareWithReference final : public EpisodeObserver {
+ public:
+  CompareWithReference(const EvaluatorParams& params, const SensorModel& sensor,
+                       FutureReturnModel* h3)
+      : params_(params), footprint_(sensor), h3_(h3) {}
+  void onDecision(const Decision& decision, const Belief& belief, Cell agent,
+                  std::int64_t) override {
+    if (decision.exhaustive) return;  // compared by the whole-episode test
+    std::vector<Candidate> ref;
+    const int chosen =
+        evaluateReference(params_, footprint_, h3_, belief, agent, decision.sampled, ref);
+    ++decisions;
+    ASSERT_EQ(chosen, decision.chosen);
+    ASSERT_EQ(ref.size(), decision.candidates.size());
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const Candidate& a = decision.candidates[i];
+      const Candidate& b = ref[i];
+      ASSERT_EQ(a.point, b.point);
+      ASSERT_EQ(a.path, b.path) << "candidate " << i;
+      ASSERT_DOUBLE_EQ(a.h2, b.h2);
+      ASSERT_EQ(a.h1, b.h1);
+      ASSERT_EQ(a.h3, b.h3);
+      ASSERT_EQ(a.h4, b.h4);
+      ASSERT_EQ(a.newly_explored, b.newly_explored);
+      ASSERT_DOUBLE_EQ(a.score, b.score);
+    }
+  }
+  int decisions = 0;
+
+ private:
+  EvaluatorParams params_;
+  Footprint footprint_;
+  FutureReturnModel* h3_;
+};
+
+struct Variant {
+  const char* label;
+  Connectivity connectivity;
+  SensorModel sensor;
+  PocketFilterMask filter_mask;
+  bool structured;
+};
+
+class FastEqualsReference : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(FastEqualsReference, OnSeededEpisodes) {
+  const Variant v = GetParam();
+  testing::WindowModel model;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    OccupancyGrid truth;
+    if (v.structured) {
+      RoomsParams rooms;
+      rooms.width = rooms.height = 32;
+      truth = generateRooms(rooms, seed);
+    } else {
+      RandomRectanglesParams p;
+      p.width = p.height = 30;
+      truth = generateRandomRectangles(p, seed);
+    }
+    const Cell start = *drawStartCell(truth, seed);
+    PlannerConfig config = defaultPlannerConfig("paper");
+    config.frontier.evaluator.connectivity = v.connectivity;
+    config.frontier.evaluator.filter_mask = v.filter_mask;
+    config.frontier.evaluator.weights = {1, 12, 0.5, 20};
+    auto planner = makePlanner(config, v.sensor, &model);
+    EpisodeParams ep;
+    ep.sensor = v.sensor;
+    ep.connectivity = v.connectivity;
+    ep.seed = seed;
+    CompareWithReference compare(config.frontier.evaluator, v.sensor, &model);
+    const EpisodeRecord fast = runEpisode(truth, start, *planner, ep, &compare);
+    if (::testing::Test::HasFatalFailure()) return;
+    EXPECT_TRUE(fast.success) << fast.failure;
+    EXPECT_GT(compare.decisions, 0);
+    // The whole episode with the reference planner takes the same steps.
+    config.frontier.reference = true;
+    auto reference = makePlanner(config, v.sensor, &model);
+    const EpisodeRecord slow = runEpisode(truth, start, *reference, ep);
+    EXPECT_EQ(fast.trajectory, slow.trajectory) << v.label << " seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Variants, FastEqualsReference,
+    ::testing::Values(
+        Variant{"paper", Connectivity::Four, {SensorShape::Square, 3, false}, PocketFilterMask::Current, false},
+        Variant{"rooms", Connectivity::Four, {SensorShape::Square, 3, false}, PocketFilterMask::Current, true},
+        Variant{"eight", Connectivity::Eight, {SensorShape::Square, 2, false}, PocketFilterMask::Temp, false},
+        Variant{"circle-occluded", Connectivity::Four, {SensorShape::Circle, 3, true}, PocketFilterMask::Temp, true},
+        Variant{"r1", Connectivity::Four, {SensorShape::Square, 1, false}, PocketFilterMask::Temp, false}),
+    [](const ::testing::TestParamInfo<Variant>& param_info) {
+      std::string s = param_info.param.label;
+      for (char& c : s) if (c == '-') c = '_';
+      return s;
+    });
+
+TEST(Evaluator, PathLengthsEqualPerCandidateAStar) {
+  RandomRectanglesParams p;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const OccupancyGrid truth = generateRandomRectangles(p, seed);
+    const Cell start = *drawStartCell(truth, seed);
+    Belief belief(truth.width(), truth.height());
+    const Footprint fp(SensorModel{});
+    belief.scan(truth, start, fp);
+    std::vector<Cell> frontier;
+    sobelFrontier(belief.mask(), belief.map(), start, frontier);
+    for (Connectivity conn : {Connectivity::Four, Connectivity::Eight}) {
+      EvaluatorParams params;
+      params.connectivity = conn;
+      CandidateEvaluator fast(params, fp);
+      std::vector<Candidate> out;
+      fast.evaluate(belief, start, frontier, out);
+      search::AStar astar(search::SearchOptions{conn});
+      const auto passable = search::makePassability(belief.map());
+      for (const Candidate& c : out) {
+        const auto r = astar.find(passable, start, c.point);
+        ASSERT_TRUE(r.found());
+        EXPECT_NEAR(r.length, c.h2, 1e-9);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace scout
