@@ -51,6 +51,7 @@ add_library(scout_core
   src/planner/nearest_frontier.cpp
   src/planner/planner_registry.cpp
   src/episode/episode.cpp
+  src/episode/replay.cpp
 )
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
@@ -88,7 +89,10 @@ if(SCOUT_BUILD_CLI)
   find_package(nlohmann_json REQUIRED)
   add_executable(scout
     apps/scout/main.cpp
+    apps/scout/map_options.cpp
     apps/scout/map_command.cpp
+    apps/scout/run_command.cpp
+    apps/scout/episode_output.cpp
     apps/scout/path_command.cpp
   )
   target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_warnings CLI11::CLI11

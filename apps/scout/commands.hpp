@@ -8,5 +8,6 @@ namespace scout::cli {
 
 void addMapCommand(CLI::App& app, int& exit_code);
 void addPathCommand(CLI::App& app, int& exit_code);
+void addRunCommand(CLI::App& app, int& exit_code);
 
 }  // namespace scout::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   scout::cli::addMapCommand(app, exit_code);
   scout::cli::addPathCommand(app, exit_code);
+  scout::cli::addRunCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "map_options.hpp"
 #include "scout/core/error.hpp"
 #include "scout/grid/components.hpp"
 #include "scout/grid/map_generator.hpp"
@@ -16,89 +17,21 @@
 namespace scout::cli {
 namespace {
 
-struct GenerateOptions {
-  std::string generator = "rectangles";
-  int size = 50;
-  int width = 0;
-  int height = 0;
-  std::uint64_t seed = 1;
-  std::string out;
-  // rectangles
-  double density = -1;
-  double density_min = -1;
-  double density_max = -1;
-  int max_obstacle_size = RandomRectanglesParams{}.max_obstacle_size;
-  // rooms
-  RoomsParams rooms;
-  // maze
-  MazeParams maze;
-};
-
-MapGeneratorParams toParams(const GenerateOptions& o) {
-  const int width = o.width > 0 ? o.width : o.size;
-  const int height = o.height > 0 ? o.height : o.size;
-  MapGeneratorParams params = defaultMapGeneratorParams(o.generator);
-  if (auto* p = std::get_if<RandomRectanglesParams>(&params)) {
-    p->width = width;
-    p->height = height;
-    p->max_obstacle_size = o.max_obstacle_size;
-    if (o.density >= 0) p->density_min = p->density_max = o.density;
-    if (o.density_min >= 0) p->density_min = o.density_min;
-    if (o.density_max >= 0) p->density_max = o.density_max;
-  } else if (auto* r = std::get_if<RoomsParams>(&params)) {
-    *r = o.rooms;
-    r->width = width;
-    r->height = height;
-  } else if (auto* m = std::get_if<MazeParams>(&params)) {
-    *m = o.maze;
-    m->width = width;
-    m->height = height;
-  }
-  return params;
-}
-
-std::optional<Cell> parseCell(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  std::istringstream in(text);
-  Cell c;
-  char comma = 0;
-  if (!(in >> c.x >> comma >> c.y) || comma != ',' || !in.eof()) {
-    throw ParameterError("--start", text, "two integers X,Y");
-  }
-  return c;
-}
-
 void addGenerate(CLI::App& map, int& exit_code) {
+  struct GenerateOptions {
+    MapOptions map;
+    std::uint64_t seed = 1;
+    std::string out;
+  };
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* cmd = map.add_subcommand("generate", "Generate a map and write it to a file");
-  cmd->add_option("--generator", options->generator, "rectangles (the paper's), rooms or maze")
-      ->capture_default_str();
-  cmd->add_option("--size", options->size, "Side L of an L x L map [cells]")->capture_default_str();
-  cmd->add_option("--width", options->width, "Width [cells] (overrides --size)");
-  cmd->add_option("--height", options->height, "Height [cells] (overrides --size)");
+  addMapOptions(*cmd, options->map);
   cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
   cmd->add_option("--out", options->out, "Output file: .png, .pgm, .map or .yaml")->required();
-  cmd->add_option("--density", options->density, "rectangles: fixed occupied fraction rho");
-  cmd->add_option("--density-min", options->density_min, "rectangles: lowest density");
-  cmd->add_option("--density-max", options->density_max, "rectangles: highest density");
-  cmd->add_option("--max-obstacle", options->max_obstacle_size,
-                  "rectangles: largest obstacle side s_max [cells]")
-      ->capture_default_str();
-  cmd->add_option("--min-room", options->rooms.min_room_size, "rooms: smallest room side")
-      ->capture_default_str();
-  cmd->add_option("--max-room", options->rooms.max_room_size, "rooms: largest room side")
-      ->capture_default_str();
-  cmd->add_option("--door", options->rooms.door_width, "rooms: door width")->capture_default_str();
-  cmd->add_option("--corridor", options->maze.corridor_width, "maze: corridor width")
-      ->capture_default_str();
-  cmd->add_option("--wall", options->maze.wall_thickness, "maze: wall thickness")
-      ->capture_default_str();
-  cmd->add_option("--loops", options->maze.loop_fraction, "maze: fraction of walls opened")
-      ->capture_default_str();
   cmd->callback([options, &exit_code] {
-    const OccupancyGrid grid = generateMap(toParams(*options), options->seed);
+    const OccupancyGrid grid = generateMap(toGeneratorParams(options->map), options->seed);
     io::writeMap(options->out, grid);
-    std::cout << "wrote " << options->out << " (" << options->generator << ", " << grid.width()
+    std::cout << "wrote " << options->out << " (" << options->map.generator << ", " << grid.width()
               << " x " << grid.height() << ", seed " << options->seed << ")\n";
     exit_code = 0;
   });
@@ -139,7 +72,7 @@ void addInfo(CLI::App& map, int& exit_code) {
       std::cout << "largest component: "
                 << components.sizes[static_cast<std::size_t>(components.largest())] << '\n';
     }
-    std::optional<Cell> start = parseCell(options->start);
+    std::optional<Cell> start = parseCellOption("--start", options->start);
     if (!start) start = drawStartCell(truth, options->seed);
     if (!start) {
       std::cout << "start: none (no free cell)\n";

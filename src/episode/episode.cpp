@@ -120,6 +120,7 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
   }
   record.success = covered >= target.coverable_count;
   record.wall_time_s = secondsSince(t0);
+  if (observer) observer->onEnd(belief, agent, record);
   return record;
 }
 

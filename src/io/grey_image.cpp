@@ -294,7 +294,10 @@ void requestGreyOrRgb8(png_structp png, png_infop info) {
     png_set_expand_gray_1_2_4_to_8(png);
   }
   if (png_get_bit_depth(png, info) == 16) png_set_scale_16(png);
-  if ((colour & PNG_COLOR_MASK_ALPHA) != 0) png_set_strip_alpha(png);
+  // Palette expansion turns tRNS into alpha, so that case is stripped too.
+  if ((colour & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(png, info, PNG_INFO_tRNS) != 0) {
+    png_set_strip_alpha(png);
+  }
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
 }

@@ -41,8 +41,9 @@ class MovingAiParser {
  private:
   std::string_view nextLine(const std::string& expected) {
     const auto line = lines_.next();
-    if (!line)
+    if (!line) {
       fail(lines_.lineNumber() + 1, "expected " + expected + ", found the end of the file");
+    }
     return *line;
   }
 
@@ -56,7 +57,7 @@ class MovingAiParser {
     const std::string_view line = nextLine(expected);
     const auto words = detail::splitWords(line);
     const auto value = words.size() == 2 ? detail::parseUnsigned(words[1]) : std::nullopt;
-    if (words.empty() || words[0] != keyword || !value || *value == 0) {
+    if (!value || words[0] != keyword || *value == 0) {
       fail("expected " + expected + ", got " + inQuotes(line));
     }
     return *value;

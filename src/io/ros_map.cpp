@@ -33,7 +33,9 @@ YAML::Node loadYaml(const std::string& file, const std::string& text) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& error) {
-    throw ParseError(file, lineOf(error.mark), "invalid YAML: " + error.msg);
+    const std::string what = "invalid YAML: " + error.msg;
+    if (error.mark.is_null()) throw ParseError(file, what);
+    throw ParseError(file, lineOf(error.mark), what);
   }
 }
 

@@ -24,41 +24,6 @@ bool passableCell(const PassabilityGrid& passable, Cell c) {
   return passable.contains(c) && passable(c) != 0;
 }
 
-// Binary min-heap on f. Hand-written rather than std::push_heap so that a pop
-// moves the last entry down a hole instead of swapping at every level.
-template <typename Entry>
-void heapPush(std::vector<Entry>& heap, Entry entry) {
-  std::size_t i = heap.size();
-  heap.push_back(entry);
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 2;
-    if (!(entry.f < heap[parent].f)) break;
-    heap[i] = heap[parent];
-    i = parent;
-  }
-  heap[i] = entry;
-}
-
-template <typename Entry>
-Entry heapPop(std::vector<Entry>& heap) {
-  const Entry top = heap.front();
-  const Entry last = heap.back();
-  heap.pop_back();
-  const std::size_t n = heap.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  for (;;) {
-    std::size_t child = 2 * i + 1;
-    if (child >= n) break;
-    if (child + 1 < n && heap[child + 1].f < heap[child].f) ++child;
-    if (!(heap[child].f < last.f)) break;
-    heap[i] = heap[child];
-    i = child;
-  }
-  heap[i] = last;
-  return top;
-}
-
 }  // namespace
 
 AStar::AStar(SearchOptions options) : options_(options) { validate(options_); }
@@ -215,10 +180,25 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
     return static_cast<double>(hi - lo) + kSqrt2 * static_cast<double>(lo);
   };
 
-  open_.clear();
+  // The open list. With the octile heuristic, a step changes f by 0, 2 - sqrt(2),
+  // 2 sqrt(2) - 2, sqrt(2), 2 or 2 sqrt(2). Children with the parent's f go on a
+  // stack (same_f_) and are expanded next: nothing open has a smaller f. The
+  // others land at least 2 - sqrt(2) above the parent, more than a bucket's width
+  // (1 / kBucketScale), so in a later bucket than the one being consumed, and at
+  // most 2 sqrt(2) above the smallest open f, so the kBucketCount buckets of the
+  // ring never alias. A bucket is sorted by f once, when its turn comes, and
+  // receives nothing after that.
+  for (auto& bucket : buckets_) bucket.clear();
+  same_f_.clear();
+  const auto bucketOf = [](double f) { return static_cast<std::uint64_t>(f * kBucketScale); };
+
   g[start_index] = 0.0;
   stamp[start_index] = open;
-  heapPush(open_, OpenEntry{octile(start.x, start.y), start_index});
+  double f_now = octile(start.x, start.y);
+  same_f_.push_back(start_index);
+  std::uint64_t current_bucket = bucketOf(f_now);
+  std::size_t position = 0;  // next entry of the current bucket
+  std::size_t pending = 0;   // entries in buckets other than the current one
   std::size_t expanded = 0;
   double goal_g = std::numeric_limits<double>::infinity();
 
@@ -227,18 +207,45 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
     const std::uint32_t s = stamp[n];
     if (s == closed) return;
     const double gn = gi + cost;
-    // Ties within rounding keep the first entry: no duplicate heap work.
+    // Ties within rounding keep the first entry: no duplicate queue work.
     if (s == open && !(gn + detail::kLengthEpsilon < g[n])) return;
     g[n] = gn;
     stamp[n] = open;
-    heapPush(open_, OpenEntry{gn + octile(nx, ny), n});
+    const double fn = gn + octile(nx, ny);
+    if (fn <= f_now + detail::kLengthEpsilon) {
+      same_f_.push_back(n);
+    } else {
+      buckets_[bucketOf(fn) % kBucketCount].push_back(OpenEntry{fn, n});
+      ++pending;
+    }
   };
 
-  while (!open_.empty()) {
-    // Go on past the goal through every f equal to its length, so that every
-    // cell on every shortest path is settled before the walk back.
-    if (open_.front().f > goal_g + detail::kLengthEpsilon) break;
-    const std::uint32_t i = heapPop(open_).index;
+  for (;;) {
+    std::uint32_t i = 0;
+    if (!same_f_.empty()) {
+      i = same_f_.back();
+      same_f_.pop_back();
+    } else {
+      auto* bucket = &buckets_[current_bucket % kBucketCount];
+      if (position == bucket->size()) {
+        bucket->clear();
+        if (pending == 0) break;
+        do {
+          ++current_bucket;
+          bucket = &buckets_[current_bucket % kBucketCount];
+        } while (bucket->empty());
+        pending -= bucket->size();
+        position = 0;
+        std::sort(bucket->begin(), bucket->end(),
+                  [](const OpenEntry& a, const OpenEntry& b) { return a.f < b.f; });
+      }
+      const OpenEntry entry = (*bucket)[position++];
+      // Go on past the goal through every f equal to its length, so that every
+      // cell on every shortest path is settled before the walk back.
+      if (entry.f > goal_g + detail::kLengthEpsilon) break;
+      i = entry.index;
+      f_now = entry.f;
+    }
     if (stamp[i] == closed) continue;  // superseded by a shorter entry
     stamp[i] = closed;
     ++expanded;

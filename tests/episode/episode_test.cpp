@@ -1,4 +1,5 @@
 #include "scout/episode/episode.hpp"
+#include "scout/episode/replay.hpp"
 
 #include <gtest/gtest.h>
 
@@ -175,6 +176,30 @@ TEST(Episode, RejectsBadStartAndParameters) {
   PlannerConfig config = defaultPlannerConfig("paper");
   config.frontier.sampling = {5, 8};
   EXPECT_THROW(makePlanner(config, SensorModel{}), ParameterError);
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+TEST(EpisodeReplay, RebuildsTheCoverageCurve) {
+  RandomRectanglesParams p;
+  const OccupancyGrid truth = generateRandomRectangles(p, 8);
+  const Cell start = *drawStartCell(truth, 8);
+  auto planner = makePlanner(defaultPlannerConfig("paper"), SensorModel{});
+  const EpisodeRecord r = runEpisode(truth, start, *planner, EpisodeParams{});
+  const CoverageTarget target = coverageTarget(truth, start, Connectivity::Four);
+  EpisodeReplay replay(truth, r.trajectory, SensorModel{});
+  for (std::int64_t s = 0; s <= r.steps; s += 7) {
+    replay.advanceTo(s);
+    ASSERT_EQ(coveredCount(replay.belief().mask(), target), r.covered[static_cast<std::size_t>(s)]);
+    ASSERT_EQ(replay.agent(), r.trajectory[static_cast<std::size_t>(s)]);
+  }
+  replay.advanceTo(r.steps + 100);
+  EXPECT_EQ(replay.step(), r.steps);
+  EXPECT_EQ(coveredCount(replay.belief().mask(), target), r.coverable);
 }
 
 }  // namespace

@@ -91,6 +91,17 @@ TEST(GreyImage, TruncatedPgmSaysHowManyBytesWereExpected) {
                        "of the file"));
 }
 
+TEST(GreyImage, EveryTruncationOfAPgmIsAParseError) {
+  TempDir dir;
+  for (const std::string& good : {"P5\n# c\n3 2\n300\n"s + std::string(12, '\x01'),
+                                  "P2\n# c\n3 2\n255\n10 20 30 40 50 60"s}) {
+    for (std::size_t length = 0; length + 2 < good.size(); ++length) {
+      SCOPED_TRACE(good.substr(0, length));
+      EXPECT_TRUE(contains(readError(dir, "cut.pgm", good.substr(0, length)), "cut.pgm: byte "));
+    }
+  }
+}
+
 TEST(GreyImage, PgmWrongMagicIsAnError) {
   TempDir dir;
   EXPECT_TRUE(contains(readError(dir, "bad.pgm", "P6\n1 1\n255\nabc"),
@@ -158,6 +169,15 @@ TEST(GreyImage, ReadsEveryPngColourType) {
   EXPECT_EQ(readFrom(dir, "pal.png", makePng(2, 1, 1, 3, {"\x40"s}, "\x0a\x0a\x0a\xc9\xc9\xc9"s)),
             expected);
   EXPECT_EQ(readFrom(dir, "g1.png", makePng(3, 1, 1, 0, {"\xa0"s})), pixelsOf(3, 1, {255, 0, 255}));
+}
+
+TEST(GreyImage, PaletteTransparencyIsIgnored) {
+  TempDir dir;
+  const std::string png =
+      test::pngStart(2, 1, 8, 3) + test::pngChunk("PLTE", "\x0a\x0a\x0a\xc9\xc9\xc9"s) +
+      test::pngChunk("tRNS", "\x00\x80"s) +
+      test::pngChunk("IDAT", test::zlibStored("\x00\x00\x01"s)) + test::pngChunk("IEND", "");
+  EXPECT_EQ(readFrom(dir, "t.png", png), pixelsOf(2, 1, {10, 201}));
 }
 
 TEST(GreyImage, ReadsInterlacedPng) {

@@ -73,6 +73,8 @@ class EpisodeObserver {
                           std::int64_t /*step*/) {}
   virtual void onStep(const Belief& /*belief*/, Cell /*agent*/, std::int64_t /*step*/,
                       std::size_t /*covered*/, std::size_t /*coverable*/) {}
+  /// Called once, after the last step, with the finished record.
+  virtual void onEnd(const Belief& /*belief*/, Cell /*agent*/, const EpisodeRecord& /*record*/) {}
 };
 
 /// Runs one episode from `start`. Throws ParameterError for bad parameters or a

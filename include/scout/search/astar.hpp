@@ -12,6 +12,7 @@
 /// Heuristic: Manhattan for Connectivity::Four (unit steps), octile for
 /// Connectivity::Eight (diagonal steps cost sqrt(2), no corner cutting).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -55,11 +56,16 @@ class AStar {
   // changes by exactly 1 per step), so two stacks replace the priority queue.
   std::vector<std::uint32_t> bucket_now_;
   std::vector<std::uint32_t> bucket_next_;
+  // 8-connected: a ring of buckets on f and a stack of cells whose f equals the f
+  // being expanded, in place of a heap (see searchEight in astar.cpp).
   struct OpenEntry {
     double f;
     std::uint32_t index;
   };
-  std::vector<OpenEntry> open_;  // 8-connected binary min-heap on f
+  static constexpr std::size_t kBucketCount = 8;
+  static constexpr double kBucketScale = 2.0;  // buckets per unit of f
+  std::array<std::vector<OpenEntry>, kBucketCount> buckets_;
+  std::vector<std::uint32_t> same_f_;
 };
 
 }  // namespace scout::search

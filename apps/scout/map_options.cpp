@@ -1,0 +1,67 @@
+#include "map_options.hpp"
+
+#include <sstream>
+
+#include "scout/core/error.hpp"
+
+namespace scout::cli {
+
+void addMapOptions(CLI::App& cmd, MapOptions& o) {
+  cmd.add_option("--generator", o.generator, "Map generator: rectangles (the paper's), rooms, maze")
+      ->capture_default_str();
+  cmd.add_option("--size", o.size, "Side L of a generated L x L map [cells]")->capture_default_str();
+  cmd.add_option("--width", o.width, "Width of a generated map [cells] (overrides --size)");
+  cmd.add_option("--height", o.height, "Height of a generated map [cells] (overrides --size)");
+  cmd.add_option("--density", o.density, "rectangles: fixed occupied fraction rho");
+  cmd.add_option("--density-min", o.density_min, "rectangles: lowest density of the drawn range");
+  cmd.add_option("--density-max", o.density_max, "rectangles: highest density of the drawn range");
+  cmd.add_option("--max-obstacle", o.max_obstacle_size, "rectangles: largest side s_max [cells]")
+      ->capture_default_str();
+  cmd.add_option("--min-room", o.rooms.min_room_size, "rooms: smallest room side [cells]")
+      ->capture_default_str();
+  cmd.add_option("--max-room", o.rooms.max_room_size, "rooms: largest room side [cells]")
+      ->capture_default_str();
+  cmd.add_option("--door", o.rooms.door_width, "rooms: door width [cells]")->capture_default_str();
+  cmd.add_option("--corridor", o.maze.corridor_width, "maze: corridor width [cells]")
+      ->capture_default_str();
+  cmd.add_option("--wall", o.maze.wall_thickness, "maze: wall thickness [cells]")
+      ->capture_default_str();
+  cmd.add_option("--loops", o.maze.loop_fraction, "maze: fraction of remaining walls opened")
+      ->capture_default_str();
+}
+
+MapGeneratorParams toGeneratorParams(const MapOptions& o) {
+  const int width = o.width > 0 ? o.width : o.size;
+  const int height = o.height > 0 ? o.height : o.size;
+  MapGeneratorParams params = defaultMapGeneratorParams(o.generator);
+  if (auto* p = std::get_if<RandomRectanglesParams>(&params)) {
+    p->width = width;
+    p->height = height;
+    p->max_obstacle_size = o.max_obstacle_size;
+    if (o.density >= 0) p->density_min = p->density_max = o.density;
+    if (o.density_min >= 0) p->density_min = o.density_min;
+    if (o.density_max >= 0) p->density_max = o.density_max;
+  } else if (auto* r = std::get_if<RoomsParams>(&params)) {
+    *r = o.rooms;
+    r->width = width;
+    r->height = height;
+  } else if (auto* m = std::get_if<MazeParams>(&params)) {
+    *m = o.maze;
+    m->width = width;
+    m->height = height;
+  }
+  return params;
+}
+
+std::optional<Cell> parseCellOption(const std::string& option, const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::istringstream in(text);
+  Cell c;
+  char comma = 0;
+  if (!(in >> c.x >> comma >> c.y) || comma != ',' || !(in >> std::ws).eof()) {
+    throw ParameterError(option, text, "two integers X,Y");
+  }
+  return c;
+}
+
+}  // namespace scout::cli

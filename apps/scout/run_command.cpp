@@ -1,0 +1,349 @@
+// `scout run`: one episode (or two planners side by side with --compare) on a
+// map file or a generated map, with a live progress line and files to look at.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "episode_output.hpp"
+#include "map_options.hpp"
+#include "scout/core/error.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/io/map_file.hpp"
+#include "scout/planner/planner_registry.hpp"
+#include "scout/viz/episode_frame.hpp"
+
+namespace scout::cli {
+namespace {
+
+constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+struct RunOptions {
+  MapOptions map;
+  std::string map_file;
+  std::uint64_t seed = 1;
+  std::uint64_t episode_seed = 0;
+  bool episode_seed_given = false;
+  std::string start;
+  std::string planner = "paper";
+  std::vector<std::string> compare;
+  double alpha = kUnset, beta = kUnset, gamma = kUnset, delta = kUnset;
+  int n = 15;
+  int k = 12;
+  std::string filter_mask = "current";
+  bool reference = false;
+  int radius = 3;
+  std::string sensor = "square";
+  bool occlusion = false;
+  int connectivity = 4;
+  std::string replan = "follow";
+  std::int64_t max_steps = 0;
+  std::string out;
+  std::string snapshots = "0,c25,c50,c75,end";
+  bool no_overlay = false;
+  int scale = 0;
+  bool no_gif = false;
+  int gif_every = 0;
+  bool quiet = false;
+};
+
+// Records what the pictures need and prints a live progress line on a terminal.
+class RunObserver final : public EpisodeObserver {
+ public:
+  RunObserver(std::string label, bool live) : label_(std::move(label)), live_(live) {}
+
+  void onDecision(const Decision& decision, const Belief&, Cell, std::int64_t step) override {
+    DecisionTrace& trace = decisions.emplace_back();
+    trace.step = step;
+    trace.sampled = decision.sampled;
+    if (const Candidate* best = decision.best()) trace.path = best->path;
+  }
+  void onStep(const Belief& belief, Cell, std::int64_t step, std::size_t covered,
+              std::size_t coverable) override {
+    explored.push_back(belief.exploredCount());
+    if (!live_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print_ < std::chrono::milliseconds(100) && covered < coverable) return;
+    last_print_ = now;
+    std::fprintf(stderr, "\r%s: step %lld, coverage %.1f %% of %zu cells, %zu decisions   ",
+                 label_.c_str(), static_cast<long long>(step),
+                 coverable == 0 ? 100.0 : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
+                 coverable, decisions.size());
+  }
+  void onEnd(const Belief&, Cell, const EpisodeRecord&) override {
+    if (live_) std::fputc('\n', stderr);
+  }
+
+  std::vector<DecisionTrace> decisions;
+  std::vector<std::size_t> explored;
+
+ private:
+  std::string label_;
+  bool live_;
+  std::chrono::steady_clock::time_point last_print_{};
+};
+
+PlannerConfig plannerConfig(const RunOptions& o, const std::string& name) {
+  PlannerConfig config = defaultPlannerConfig(name);
+  HeuristicWeights& w = config.frontier.evaluator.weights;
+  if (!std::isnan(o.alpha)) w.alpha = o.alpha;
+  if (!std::isnan(o.beta)) w.beta = o.beta;
+  if (!std::isnan(o.gamma)) w.gamma = o.gamma;
+  if (!std::isnan(o.delta)) w.delta = o.delta;
+  config.frontier.sampling = {o.n, o.k};
+  if (o.filter_mask == "current") {
+    config.frontier.evaluator.filter_mask = PocketFilterMask::Current;
+  } else if (o.filter_mask == "temp") {
+    config.frontier.evaluator.filter_mask = PocketFilterMask::Temp;
+  } else {
+    throw ParameterError("--filter-mask", o.filter_mask, "one of: current, temp");
+  }
+  config.frontier.evaluator.connectivity =
+      o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
+  config.frontier.reference = o.reference;
+  config.validate();
+  return config;
+}
+
+nlohmann::ordered_json plannerJson(const PlannerConfig& c) {
+  nlohmann::ordered_json j;
+  j["name"] = c.name;
+  if (c.name != "nearest") {
+    const HeuristicWeights& w = c.frontier.evaluator.weights;
+    j["alpha"] = w.alpha;
+    j["beta"] = w.beta;
+    j["gamma"] = w.gamma;
+    j["delta"] = w.delta;
+    j["N"] = c.frontier.sampling.n;
+    j["k"] = c.frontier.sampling.k;
+    j["filter_mask"] =
+        c.frontier.evaluator.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
+    j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
+    j["reference_evaluation"] = c.frontier.reference;
+  }
+  return j;
+}
+
+nlohmann::ordered_json generatorJson(const MapGeneratorParams& params) {
+  nlohmann::ordered_json j;
+  j["generator"] = mapGeneratorName(params);
+  if (const auto* p = std::get_if<RandomRectanglesParams>(&params)) {
+    j["density_min"] = p->density_min;
+    j["density_max"] = p->density_max;
+    j["max_obstacle_size"] = p->max_obstacle_size;
+  } else if (const auto* r = std::get_if<RoomsParams>(&params)) {
+    j["min_room_size"] = r->min_room_size;
+    j["max_room_size"] = r->max_room_size;
+    j["door_width"] = r->door_width;
+  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
+    j["corridor_width"] = m->corridor_width;
+    j["wall_thickness"] = m->wall_thickness;
+    j["loop_fraction"] = m->loop_fraction;
+  }
+  return j;
+}
+
+void printSummary(const std::string& name, const EpisodeRecord& r) {
+  std::cout << name << ": " << (r.success ? "coverage complete" : "FAILED: " + r.failure) << '\n'
+            << "  steps " << r.steps << ", decisions " << r.decisions << ", replans " << r.replans
+            << ", fallbacks " << r.fallbacks << '\n'
+            << "  coverage " << 100.0 * r.coverage() << " % of C = " << r.coverable
+            << " cells; steps to 90/95/99/100 %: " << r.steps_to[0] << " / " << r.steps_to[1]
+            << " / " << r.steps_to[2] << " / " << r.steps_to[3] << '\n'
+            << "  wall time " << r.wall_time_s * 1e3 << " ms, " << r.meanDecisionTimeUs()
+            << " us per decision\n";
+}
+
+struct PlannedRun {
+  PlannerConfig config;
+  EpisodeRecord record;
+  std::unique_ptr<RunObserver> observer;
+};
+
+// Rows at the same steps for every planner (a quarter, half and three quarters
+// of the shorter episode, then each one's end), one column per planner.
+viz::Image compareFigure(const OccupancyGrid& truth, const std::vector<PlannedRun>& runs,
+                         const SensorModel& sensor, int scale) {
+  std::int64_t shortest = runs.front().record.steps;
+  for (const PlannedRun& r : runs) shortest = std::min(shortest, r.record.steps);
+  const std::vector<std::int64_t> rows{shortest / 4, shortest / 2, 3 * shortest / 4, -1};
+  const viz::Rgb background{40, 40, 40};
+  const viz::Rgb ink{255, 255, 255};
+  std::vector<viz::Image> columns;
+  for (const PlannedRun& run : runs) {
+    const EpisodeOutput out{truth, run.record, run.observer->decisions, run.observer->explored,
+                            sensor};
+    std::vector<viz::Image> cells;
+    for (const std::int64_t row : rows) {
+      const std::int64_t step = row < 0 ? run.record.steps : row;
+      const double pct = run.record.coverable == 0
+                             ? 100.0
+                             : 100.0 * run.record.covered[static_cast<std::size_t>(step)] /
+                                   static_cast<double>(run.record.coverable);
+      std::ostringstream title;
+      title.precision(3);
+      title << run.config.name << (row < 0 ? " END" : "") << " STEP " << step << " " << pct
+            << "%";
+      cells.push_back(viz::withTitle(renderSnapshot(out, step, false, scale), title.str(),
+                                     background, ink, 1));
+    }
+    // Stack the rows: hconcat of one column at a time, transposed by building a
+    // tall image directly.
+    int height = 0;
+    int width = 0;
+    for (const viz::Image& c : cells) {
+      height += c.height() + 6;
+      width = std::max(width, c.width());
+    }
+    viz::Image column(width, height, background);
+    int y = 0;
+    for (const viz::Image& c : cells) {
+      for (int yy = 0; yy < c.height(); ++yy)
+        for (int x = 0; x < c.width(); ++x) column(Cell{x, y + yy}) = c(Cell{x, yy});
+      y += c.height() + 6;
+    }
+    columns.push_back(std::move(column));
+  }
+  return viz::hconcat(columns, 8, background);
+}
+
+void run(const RunOptions& o, int& exit_code) {
+  // The world.
+  OccupancyGrid truth;
+  nlohmann::ordered_json map_json;
+  if (!o.map_file.empty()) {
+    truth = io::readTruthMap(o.map_file);
+    map_json["file"] = o.map_file;
+  } else {
+    const MapGeneratorParams params = toGeneratorParams(o.map);
+    truth = generateMap(params, o.seed);
+    map_json = generatorJson(params);
+  }
+  map_json["seed"] = o.seed;
+  map_json["width"] = truth.width();
+  map_json["height"] = truth.height();
+  std::optional<Cell> start = parseCellOption("--start", o.start);
+  const bool start_given = start.has_value();
+  if (!start) start = drawStartCell(truth, deriveSeed(o.seed, 0x5747));
+  if (!start) throw Error("the map has no free cell to start from");
+
+  EpisodeParams ep;
+  ep.sensor.shape = parseSensorShape(o.sensor);
+  ep.sensor.radius = o.radius;
+  ep.sensor.occlusion = o.occlusion;
+  ep.connectivity = o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
+  ep.mode = parseExecutionMode(o.replan);
+  ep.max_steps = o.max_steps;
+  ep.seed = o.episode_seed_given ? o.episode_seed : o.seed;
+  ep.validate();
+
+  PictureOptions pictures;
+  pictures.snapshots = parseSnapshotSpecs(o.snapshots);
+  pictures.overlay = !o.no_overlay;
+  pictures.scale = o.scale;
+  pictures.gif = !o.no_gif;
+  pictures.gif_every = o.gif_every;
+  requireInRange("--scale", pictures.scale, 0, 64);
+  requireInRange("--gif-every", pictures.gif_every, 0, 1 << 30);
+
+  std::vector<std::string> names = o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
+  std::vector<PlannedRun> runs;
+  for (const std::string& name : names) runs.push_back({plannerConfig(o, name), {}, nullptr});
+
+  const bool live = !o.quiet && isatty(STDERR_FILENO);
+  bool all_succeeded = true;
+  for (PlannedRun& r : runs) {
+    auto planner = makePlanner(r.config, ep.sensor);
+    r.observer = std::make_unique<RunObserver>(r.config.name, live);
+    r.record = runEpisode(truth, *start, *planner, ep, r.observer.get());
+    if (!o.quiet) printSummary(r.config.name, r.record);
+    all_succeeded = all_succeeded && r.record.success;
+  }
+
+  if (!o.out.empty()) {
+    for (const PlannedRun& r : runs) {
+      nlohmann::ordered_json params;
+      params["scout_version"] = "0.1.0";
+      params["map"] = map_json;
+      params["start"] = {start->x, start->y};
+      params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
+      params["episode_seed"] = ep.seed;
+      params["planner"] = plannerJson(r.config);
+      params["sensor"] = {{"shape", toString(ep.sensor.shape)},
+                          {"radius", ep.sensor.radius},
+                          {"occlusion", ep.sensor.occlusion}};
+      params["connectivity"] = o.connectivity;
+      params["replan"] = toString(ep.mode);
+      params["max_steps"] = ep.max_steps != 0 ? ep.max_steps
+                                              : std::int64_t{20} * truth.width() * truth.height();
+      const std::filesystem::path dir =
+          runs.size() == 1 ? std::filesystem::path(o.out) : std::filesystem::path(o.out) / r.config.name;
+      const EpisodeOutput out{truth, r.record, r.observer->decisions, r.observer->explored,
+                              ep.sensor};
+      const auto written = writeEpisodeFiles(dir, out, pictures, params);
+      if (!o.quiet) std::cout << "  wrote " << written.size() << " files to " << dir.string() << '\n';
+    }
+    if (runs.size() > 1) {
+      const int scale = o.scale > 0 ? o.scale : automaticScale(truth, 300);
+      const auto path = std::filesystem::path(o.out) / "compare.png";
+      viz::writePng(path, compareFigure(truth, runs, ep.sensor, scale));
+      if (!o.quiet) std::cout << "wrote " << path.string() << '\n';
+    }
+  }
+  exit_code = all_succeeded ? 0 : 1;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one exploration episode and write what happened");
+  cmd->add_option("--map", o->map_file, "Map file (.png, .pgm, .map, .yaml); default: generate one")
+      ->check(CLI::ExistingFile);
+  addMapOptions(*cmd, o->map);
+  cmd->add_option("--seed", o->seed, "Map seed (also the start cell's and, by default, the episode's)")
+      ->capture_default_str();
+  cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
+      ->each([o](const std::string&) { o->episode_seed_given = true; });
+  cmd->add_option("--start", o->start, "Start cell X,Y (default: drawn by the start-cell rule)");
+  cmd->add_option("--planner", o->planner, "paper, cost-utility, max-gain or nearest")
+      ->capture_default_str();
+  cmd->add_option("--compare", o->compare, "Run these planners on the same map and start")
+      ->expected(2, 8);
+  cmd->add_option("--alpha", o->alpha, "Weight of H1 (newly explored cells)");
+  cmd->add_option("--beta", o->beta, "Weight of H2 (path length)");
+  cmd->add_option("--gamma", o->gamma, "Weight of H3 (learned future return; needs a model)");
+  cmd->add_option("--delta", o->delta, "Weight of H4 (pocket filters)");
+  cmd->add_option("-N,--N", o->n, "Frontier points per decision")->capture_default_str();
+  cmd->add_option("-k,--k", o->k, "Of which the nearest k")->capture_default_str();
+  cmd->add_option("--filter-mask", o->filter_mask, "H4 on the current mask or temp_mask")
+      ->capture_default_str();
+  cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
+  cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
+  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")->capture_default_str();
+  cmd->add_flag("--occlusion", o->occlusion, "Line-of-sight occlusion");
+  cmd->add_option("--connectivity", o->connectivity, "Motion model: 4 or 8")
+      ->check(CLI::IsMember({4, 8}))
+      ->capture_default_str();
+  cmd->add_option("--replan", o->replan, "follow (whole path) or receding (replan every step)")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", o->max_steps, "Step cap (0: 20 W H)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder for summary.json, trajectory.csv, PNGs and the GIF");
+  cmd->add_option("--snapshots", o->snapshots, "Snapshot steps: numbers, cNN (coverage %), end")
+      ->capture_default_str();
+  cmd->add_flag("--no-overlay", o->no_overlay, "Snapshots without frontier points and path");
+  cmd->add_option("--scale", o->scale, "Pixels per cell (0: automatic)")->capture_default_str();
+  cmd->add_flag("--no-gif", o->no_gif, "Do not write the animated GIF");
+  cmd->add_option("--gif-every", o->gif_every, "Steps per GIF frame (0: about 200 frames)");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress line and no summary");
+  cmd->callback([o, &exit_code] { run(*o, exit_code); });
+}
+
+}  // namespace scout::cli
