@@ -78,6 +78,9 @@ std::vector<double> solve(const search::PassabilityGrid& passable,
 }
 
 int runPath(const PathOptions& options) {
+  if (options.connectivity != 4 && options.connectivity != 8) {
+    throw ParameterError("--connectivity", std::to_string(options.connectivity), "4 or 8");
+  }
   const Grid<CellState> cells = io::readMovingAiMap(options.map);
   const std::vector<search::Scenario> scenarios = search::readScenarios(options.scen);
   for (const search::Scenario& s : scenarios) {
@@ -122,16 +125,13 @@ void addPathCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PathOptions>();
   CLI::App* command = app.add_subcommand(
       "path", "Check shortest-path lengths against a Moving AI scenario file (.scen)");
-  command->add_option("--map", options->map, "Moving AI map (.map)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  command->add_option("--scen", options->scen, "Moving AI scenario file (.scen)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  // Files and values are checked by runPath, so that bad input throws
+  // scout::Error and exits with 2 like every other bad input.
+  command->add_option("--map", options->map, "Moving AI map (.map)")->required();
+  command->add_option("--scen", options->scen, "Moving AI scenario file (.scen)")->required();
   command
       ->add_option("--connectivity", options->connectivity,
                    "4 or 8 (8: diagonal steps cost sqrt(2), no corner cutting)")
-      ->check(CLI::IsMember({4, 8}))
       ->capture_default_str();
   command->add_flag("--multi", options->multi,
                     "Use one multi-goal search per distinct start instead of one A* per problem");

@@ -35,17 +35,16 @@ PathResult AStar::find(const PassabilityGrid& passable, Cell start, Cell goal) {
 }
 
 void AStar::beginSearch(std::size_t cells) {
-  if (stamp_.size() != cells) {
-    stamp_.assign(cells, 0);
-    open_stamp_ = 0;
-  }
-  if (options_.connectivity == Connectivity::Four) {
-    if (g_four_.size() != cells) g_four_.resize(cells);
-  } else if (g_eight_.size() != cells) {
-    g_eight_.resize(cells);
-  }
-  if (open_stamp_ >= std::numeric_limits<std::uint32_t>::max() - 3) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+  const bool resized =
+      options_.connectivity == Connectivity::Four ? four_.size() != cells : eight_.size() != cells;
+  const bool wrapped = open_stamp_ >= std::numeric_limits<std::uint32_t>::max() - 3;
+  if (resized || wrapped) {
+    // Fresh buffers: stamp 0 never matches a search's stamps, which start at 2.
+    if (options_.connectivity == Connectivity::Four) {
+      four_.assign(cells, FourNode{});
+    } else {
+      eight_.assign(cells, EightNode{});
+    }
     open_stamp_ = 0;
   }
   open_stamp_ += 2;
@@ -71,32 +70,31 @@ void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathRes
 
   beginSearch(passable.size());
   const std::uint32_t closed = open_stamp_ + 1;
-  const std::uint32_t* stamp = stamp_.data();
   const std::size_t goal_index = passable.index(goal);
   if (options_.connectivity == Connectivity::Four) {
     if (!searchFour(passable, start, goal)) {
       result.status = SearchStatus::NoPath;
       return;
     }
-    const std::uint32_t* g = g_four_.data();
-    result.length = static_cast<double>(g[goal_index]);
+    const FourNode* node = four_.data();
+    result.length = static_cast<double>(node[goal_index].g);
     detail::walkBack(passable, Connectivity::Four, start, goal, result.path,
-                     [stamp, g, closed](std::size_t n, std::size_t current, int) {
-                       return stamp[n] == closed && g[n] + 1 == g[current];
+                     [node, closed](std::size_t n, std::size_t current, int) {
+                       return node[n].stamp == closed && node[n].g + 1 == node[current].g;
                      });
   } else {
     if (!searchEight(passable, start, goal)) {
       result.status = SearchStatus::NoPath;
       return;
     }
-    const double* g = g_eight_.data();
-    result.length = g[goal_index];
+    const EightNode* node = eight_.data();
+    result.length = node[goal_index].g;
     detail::walkBack(passable, Connectivity::Eight, start, goal, result.path,
-                     [stamp, g, closed](std::size_t n, std::size_t current, int k) {
-                       return stamp[n] == closed &&
-                              std::abs(g[n] +
+                     [node, closed](std::size_t n, std::size_t current, int k) {
+                       return node[n].stamp == closed &&
+                              std::abs(node[n].g +
                                        stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
-                                       g[current]) <= detail::kLengthEpsilon;
+                                       node[current].g) <= detail::kLengthEpsilon;
                      });
   }
 }
@@ -105,8 +103,7 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
   const auto width = static_cast<std::uint32_t>(passable.width());
   const auto height = static_cast<std::uint32_t>(passable.height());
   const std::uint8_t* p = passable.data();
-  std::uint32_t* stamp = stamp_.data();
-  std::uint32_t* g = g_four_.data();
+  FourNode* node = four_.data();
   const std::uint32_t open = open_stamp_;
   const std::uint32_t closed = open_stamp_ + 1;
   const auto start_index = static_cast<std::uint32_t>(passable.index(start));
@@ -116,8 +113,7 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
 
   bucket_now_.clear();
   bucket_next_.clear();
-  g[start_index] = 0;
-  stamp[start_index] = open;
+  node[start_index] = {0, open};
   bucket_now_.push_back(start_index);
   std::size_t expanded = 0;
   bool reached = false;
@@ -125,10 +121,9 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
   // `toward`: the step reduces the Manhattan distance to the goal, so the child
   // keeps the parent's f; otherwise its f is two more.
   const auto relax = [&](std::uint32_t n, std::uint32_t gn, bool toward) {
-    const std::uint32_t s = stamp[n];
-    if (s == closed || (s == open && g[n] <= gn)) return;
-    g[n] = gn;
-    stamp[n] = open;
+    FourNode& child = node[n];
+    if (child.stamp == closed || (child.stamp == open && child.g <= gn)) return;
+    child = {gn, open};
     (toward ? bucket_now_ : bucket_next_).push_back(n);
   };
 
@@ -141,8 +136,8 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
     }
     const std::uint32_t i = bucket_now_.back();
     bucket_now_.pop_back();
-    if (stamp[i] == closed) continue;  // superseded by a shorter entry
-    stamp[i] = closed;
+    if (node[i].stamp == closed) continue;  // superseded by a shorter entry
+    node[i].stamp = closed;
     ++expanded;
     if (i == goal_index) {
       reached = true;
@@ -150,7 +145,7 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
     }
     const std::uint32_t y = i / width;
     const std::uint32_t x = i - y * width;
-    const std::uint32_t gn = g[i] + 1;
+    const std::uint32_t gn = node[i].g + 1;
     if (y > 0 && p[i - width]) relax(i - width, gn, y > gy);
     if (x > 0 && p[i - 1]) relax(i - 1, gn, x > gx);
     if (x + 1 < width && p[i + 1]) relax(i + 1, gn, x < gx);
@@ -164,8 +159,7 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
   const auto width = static_cast<std::uint32_t>(passable.width());
   const auto height = static_cast<std::uint32_t>(passable.height());
   const std::uint8_t* p = passable.data();
-  std::uint32_t* stamp = stamp_.data();
-  double* g = g_eight_.data();
+  EightNode* node = eight_.data();
   const std::uint32_t open = open_stamp_;
   const std::uint32_t closed = open_stamp_ + 1;
   const auto start_index = static_cast<std::uint32_t>(passable.index(start));
@@ -192,8 +186,7 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
   same_f_.clear();
   const auto bucketOf = [](double f) { return static_cast<std::uint64_t>(f * kBucketScale); };
 
-  g[start_index] = 0.0;
-  stamp[start_index] = open;
+  node[start_index] = {0.0, open};
   double f_now = octile(start.x, start.y);
   same_f_.push_back(start_index);
   std::uint64_t current_bucket = bucketOf(f_now);
@@ -204,13 +197,12 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
 
   double gi = 0.0;
   const auto relax = [&](std::uint32_t n, int nx, int ny, double cost) {
-    const std::uint32_t s = stamp[n];
-    if (s == closed) return;
+    EightNode& child = node[n];
+    if (child.stamp == closed) return;
     const double gn = gi + cost;
     // Ties within rounding keep the first entry: no duplicate queue work.
-    if (s == open && !(gn + detail::kLengthEpsilon < g[n])) return;
-    g[n] = gn;
-    stamp[n] = open;
+    if (child.stamp == open && !(gn + detail::kLengthEpsilon < child.g)) return;
+    child = {gn, open};
     const double fn = gn + octile(nx, ny);
     if (fn <= f_now + detail::kLengthEpsilon) {
       same_f_.push_back(n);
@@ -246,10 +238,10 @@ bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) 
       i = entry.index;
       f_now = entry.f;
     }
-    if (stamp[i] == closed) continue;  // superseded by a shorter entry
-    stamp[i] = closed;
+    if (node[i].stamp == closed) continue;  // superseded by a shorter entry
+    node[i].stamp = closed;
     ++expanded;
-    gi = g[i];
+    gi = node[i].g;
     if (i == goal_index) {
       goal_g = gi;
       continue;

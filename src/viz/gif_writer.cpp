@@ -1,6 +1,10 @@
+#include <fcntl.h>
 #include <gif_lib.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -85,8 +89,15 @@ GifWriter::GifWriter(const std::filesystem::path& path, int width, int height) {
   state->height = height;
   state->line.resize(static_cast<std::size_t>(width));
   int error = 0;
-  state->gif = EGifOpenFileName(state->temporary.c_str(), false, &error);
-  if (state->gif == nullptr) state->fail(gifError(error));
+  // Opened here rather than by EGifOpenFileName, which creates files readable
+  // by their owner only; this gives the usual 0666 less the umask.
+  const int fd = ::open(state->temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  if (fd < 0) state->fail(std::strerror(errno));
+  state->gif = EGifOpenFileHandle(fd, &error);
+  if (state->gif == nullptr) {
+    ::close(fd);
+    state->fail(gifError(error));
+  }
 
   // The colours are known only once every frame is in, so a zeroed palette
   // holds their place here and close() fills it in.

@@ -3,6 +3,7 @@
 /// exceptions are for misuse and bad input, and their messages say what is wrong.
 
 #include <cstddef>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -52,12 +53,21 @@ class ParseError : public Error {
   std::size_t line_;
 };
 
+/// A number as a person writes it: 0.25, 1e+06, 12 (not 0.250000).
+template <typename T>
+std::string formatNumber(T value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
 /// Throws ParameterError unless lo <= value <= hi.
 template <typename T>
 void requireInRange(const std::string& name, T value, T lo, T hi) {
   if (!(value >= lo && value <= hi)) {
-    throw ParameterError(name, std::to_string(value),
-                         "a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw ParameterError(name, formatNumber(value),
+                         "a value in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
   }
 }
 

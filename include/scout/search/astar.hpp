@@ -46,12 +46,20 @@ class AStar {
 
   SearchOptions options_;
   std::size_t expansions_ = 0;
-  // stamp_[i] == open_stamp_: g of cell i is valid this search; == open_stamp_ + 1:
-  // cell i is settled. Stamps let a search start without clearing the buffers.
-  std::vector<std::uint32_t> stamp_;
+  // Per-cell search state, g and stamp side by side (one cache line per visit).
+  // stamp == open_stamp_: g is valid this search; == open_stamp_ + 1: the cell is
+  // settled. Stamps let a search start without clearing the buffers.
+  struct FourNode {
+    std::uint32_t g = 0;  // [steps]
+    std::uint32_t stamp = 0;
+  };
+  struct EightNode {
+    double g = 0.0;  // [cells]
+    std::uint32_t stamp = 0;
+  };
+  std::vector<FourNode> four_;    // used with Connectivity::Four
+  std::vector<EightNode> eight_;  // used with Connectivity::Eight
   std::uint32_t open_stamp_ = 0;
-  std::vector<std::uint32_t> g_four_;  // 4-connected distances [steps]
-  std::vector<double> g_eight_;        // 8-connected distances [cells]
   // 4-connected: f only takes the values F and F + 2 at any time (Manhattan
   // changes by exactly 1 per step), so two stacks replace the priority queue.
   std::vector<std::uint32_t> bucket_now_;

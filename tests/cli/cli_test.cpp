@@ -1,0 +1,158 @@
+// Runs the scout binary as a user would and checks what it prints and writes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result scout(const std::string& args) {
+  const std::string command = std::string(SCOUT_EXECUTABLE) + " " + args + " 2>&1";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("scout_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, MapGenerateIsByteIdenticalForASeed) {
+  for (const std::string ext : {"png", "pgm", "map", "yaml"}) {
+    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("a." + ext)).exit_code, 0);
+    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("b." + ext)).exit_code, 0);
+    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 8 --out " + path("c." + ext)).exit_code, 0);
+    const std::string data_ext = ext == "yaml" ? "pgm" : ext;
+    const std::string a = slurp(path("a." + data_ext));
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a, slurp(path("b." + data_ext))) << ext;
+    EXPECT_NE(a, slurp(path("c." + data_ext))) << ext;
+  }
+}
+
+TEST_F(Cli, MapGenerateStructuredFamilies) {
+  EXPECT_EQ(scout("map generate --generator rooms --size 60 --seed 2 --out " + path("r.png")).exit_code, 0);
+  EXPECT_EQ(scout("map generate --generator maze --size 41 --seed 2 --out " + path("m.map")).exit_code, 0);
+  const Result bad = scout("map generate --generator caves --out " + path("x.png"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("generator"), std::string::npos) << bad.output;
+}
+
+TEST_F(Cli, MapInfoReportsCountsAndSets) {
+  ASSERT_EQ(scout("map generate --size 30 --density 0.2 --seed 3 --out " + path("m.map")).exit_code, 0);
+  const Result info = scout("map info " + path("m.map"));
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  for (const char* key : {"size: 30 x 30", "free:", "occupied:", "components:", "R (reachable):",
+                          "C (coverable):"}) {
+    EXPECT_NE(info.output.find(key), std::string::npos) << key << "\n" << info.output;
+  }
+}
+
+TEST_F(Cli, MapInfoNamesFileAndLineOfABadMap) {
+  {
+    std::ofstream f(path("bad.map"));
+    f << "type octile\nheight 3\nwidth 4\nmap\n....\n..\n....\n";
+  }
+  const Result r = scout("map info " + path("bad.map"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bad.map:6"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, RunWritesEveryFileAndIsDeterministic) {
+  const Result a = scout("run --size 30 --seed 4 --out " + path("a") + " --gif-every 10");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const Result b = scout("run --size 30 --seed 4 --quiet --no-gif --out " + path("b"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"summary.json", "trajectory.csv", "episode.gif", "snapshot_0_step0.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "a" / f)) << f;
+  }
+  EXPECT_EQ(slurp(dir_ / "a" / "trajectory.csv"), slurp(dir_ / "b" / "trajectory.csv"));
+  const auto summary = nlohmann::json::parse(slurp(dir_ / "a" / "summary.json"));
+  EXPECT_TRUE(summary["result"]["success"].get<bool>());
+  EXPECT_EQ(summary["planner"]["name"], "paper");
+  EXPECT_EQ(summary["map"]["seed"], 4);
+  const auto steps = summary["result"]["steps"].get<long>();
+  std::istringstream csv(slurp(dir_ / "a" / "trajectory.csv"));
+  std::string line;
+  long rows = -1;  // header
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, steps + 1);
+}
+
+TEST_F(Cli, RunCompareWritesTheSideBySideFigure) {
+  const Result r = scout("run --size 24 --seed 5 --compare paper nearest --no-gif --quiet --out " + path("c"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "c" / "compare.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "c" / "nearest" / "summary.json"));
+}
+
+struct BadRun {
+  const char* args;
+  const char* expected;
+};
+
+class CliBadParameters : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(CliBadParameters, ClearErrorAndNonZeroExit) {
+  const Result r = scout(std::string("run --size 20 --quiet ") + GetParam().args);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadParameters,
+    ::testing::Values(BadRun{"-N 5 -k 8", "k"}, BadRun{"-r 0", "sensor radius r"},
+                      BadRun{"--beta -1", "beta"}, BadRun{"--planner teleport", "planner"},
+                      BadRun{"--density-max 0.95", "density_max"},
+                      BadRun{"--snapshots c150", "--snapshots"},
+                      BadRun{"--gamma 1", "gamma"},
+                      BadRun{"--sensor circle -r 1 --connectivity 8", "sensor radius r"},
+                      BadRun{"--map /nonexistent/map.png", "map"}));
+
+TEST_F(Cli, RunRefusesAStartInsideAnObstacle) {
+  {
+    std::ofstream f(path("walls.map"));
+    f << "type octile\nheight 3\nwidth 3\nmap\n@..\n...\n...\n";
+  }
+  const Result r = scout("run --quiet --map " + path("walls.map") + " --start 0,0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("start"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("obstacle"), std::string::npos) << r.output;
+}
+
+}  // namespace
