@@ -46,6 +46,7 @@ add_library(scout_core
   src/search/scenario.cpp
   src/frontier/frontier.cpp
   src/frontier/sampling.cpp
+  src/frontier/frontier_tracker.cpp
   src/heuristic/evaluator.cpp
   src/planner/frontier_planner.cpp
   src/planner/nearest_frontier.cpp
@@ -83,6 +84,30 @@ add_library(scout_viz
 add_library(scout::viz ALIAS scout_viz)
 target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG GIF::GIF)
 
+# --- scout::experiment: configs, runner, results store, statistics, reports. --------
+find_package(SQLite3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+add_library(scout_experiment
+  src/experiment/config.cpp
+  src/experiment/jobs.cpp
+  src/experiment/sqlite.cpp
+  src/experiment/store.cpp
+  src/experiment/progress.cpp
+  src/experiment/runner.cpp
+  src/experiment/merge.cpp
+  src/experiment/statistics.cpp
+  src/experiment/report.cpp
+  src/experiment/paper.cpp
+)
+add_library(scout::experiment ALIAS scout_experiment)
+target_link_libraries(scout_experiment PUBLIC scout_core scout_io
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3
+                              tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(scout_experiment PRIVATE
+  SCOUT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report.py")
+
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -94,8 +119,10 @@ if(SCOUT_BUILD_CLI)
     apps/scout/run_command.cpp
     apps/scout/episode_output.cpp
     apps/scout/path_command.cpp
+    apps/scout/experiment_command.cpp
+    apps/scout/reproduce_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

@@ -3,3 +3,7 @@ target_link_libraries(scout_bench PRIVATE scout_core scout_io scout_warnings ben
                                           benchmark::benchmark_main)
 get_filename_component(SCOUT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 target_compile_definitions(scout_bench PRIVATE SCOUT_DATA_DIR="${SCOUT_DATA_DIR}")
+
+add_executable(scout_bench_planner bench_planner.cpp)
+target_link_libraries(scout_bench_planner PRIVATE scout_core scout_warnings benchmark::benchmark
+                                                  benchmark::benchmark_main)

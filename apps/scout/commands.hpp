@@ -9,5 +9,7 @@ namespace scout::cli {
 void addMapCommand(CLI::App& app, int& exit_code);
 void addPathCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
+void addExperimentCommand(CLI::App& app, int& exit_code);
+void addReproduceCommand(CLI::App& app, int& exit_code);
 
 }  // namespace scout::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   scout::cli::addMapCommand(app, exit_code);
   scout::cli::addPathCommand(app, exit_code);
   scout::cli::addRunCommand(app, exit_code);
+  scout::cli::addExperimentCommand(app, exit_code);
+  scout::cli::addReproduceCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

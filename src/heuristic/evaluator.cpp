@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "scout/core/error.hpp"
+#include "scout/grid/motion.hpp"
 #include "scout/search/astar.hpp"
 #include "scout/search/passability.hpp"
 
@@ -44,6 +45,20 @@ int bestCandidate(std::span<const Candidate> candidates) {
 
 namespace {
 
+// H2 from the path itself: cardinal steps + sqrt(2) * diagonal steps, summed in
+// this one way so that both evaluations give bit-identical lengths (a search's
+// running sums may round differently).
+double pathLength(Cell from, const std::vector<Cell>& path) {
+  std::int64_t cardinal = 0;
+  std::int64_t diagonal = 0;
+  for (const Cell step : path) {
+    const Cell d = step - from;
+    (d.x != 0 && d.y != 0 ? diagonal : cardinal) += 1;
+    from = step;
+  }
+  return static_cast<double>(cardinal) + kSqrt2 * static_cast<double>(diagonal);
+}
+
 double score(const HeuristicWeights& w, const Candidate& c) {
   return w.alpha * c.h1 - w.beta * c.h2 + w.gamma * c.h3 + w.delta * c.h4;
 }
@@ -73,40 +88,91 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
     : params_(params), footprint_(footprint), h3_(h3), search_(search::SearchOptions{params.connectivity}) {
   params_.validate();
   checkModel(params_, h3_);
+  if (!footprint_.model().occlusion) {
+    const auto& offsets = footprint_.offsets();
+    const auto inFootprint = [&offsets](Cell o) {
+      return std::find(offsets.begin(), offsets.end(), o) != offsets.end();
+    };
+    leading_edge_.resize(9);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        auto& edge = leading_edge_[static_cast<std::size_t>((dy + 1) * 3 + dx + 1)];
+        for (const Cell o : offsets) {
+          if (!inFootprint(o + Cell{dx, dy})) edge.push_back(o);
+        }
+      }
+    }
+  }
+}
+
+void CandidateEvaluator::updatePassability(const Belief& belief) {
+  const auto& log = belief.exploredLog();
+  if (belief.identity() != passable_identity_ || log.size() < passable_log_position_ ||
+      passable_.width() != belief.width() || passable_.height() != belief.height()) {
+    passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);
+    passable_identity_ = belief.identity();
+    passable_log_position_ = log.size();
+    return;
+  }
+  const Grid<CellState>& known = belief.map();
+  for (; passable_log_position_ < log.size(); ++passable_log_position_) {
+    const std::uint32_t i = log[passable_log_position_];
+    passable_[i] = known[i] != CellState::Occupied;
+  }
+}
+
+// Stamps and lists the cells the path explores for the first time. The first
+// step scans the whole footprint; later ones, without occlusion, only the
+// leading edge, since the rest was seen from the previous cell.
+void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen) {
+  const Mask& mask = belief.mask();
+  const Grid<CellState>& known = belief.map();
+  const int w = mask.width();
+  const int h = mask.height();
+  const auto visit = [&](Cell v) {
+    const std::size_t j = mask.index(v);
+    if (mask[j] || stamp_[j] == gen) return;
+    stamp_[j] = gen;
+    c.newly_explored.push_back(static_cast<std::uint32_t>(j));
+  };
+  const auto blocked = [&known](Cell v) { return known(v) == CellState::Occupied; };
+  for (std::size_t s = 0; s < c.path.size(); ++s) {
+    const Cell step = c.path[s];
+    if (s == 0 || leading_edge_.empty()) {
+      footprint_.forEachVisible(w, h, step, blocked, visit);
+      continue;
+    }
+    const Cell d = step - c.path[s - 1];
+    for (const Cell o : leading_edge_[static_cast<std::size_t>((d.y + 1) * 3 + d.x + 1)]) {
+      const Cell v = step + o;
+      if (v.x >= 0 && v.y >= 0 && v.x < w && v.y < h) visit(v);
+    }
+  }
 }
 
 int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,
                                  std::vector<Candidate>& out) {
   out.clear();
   const Mask& mask = belief.mask();
-  const Grid<CellState>& known = belief.map();
-  passable_ = search::makePassability(known, search::UnknownPolicy::Free);
+  updatePassability(belief);
   if (stamp_.width() != mask.width() || stamp_.height() != mask.height()) {
     stamp_ = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
     generation_ = 0;
   }
   search_.run(passable_, agent, points);
-  const auto blocked = [&known](Cell c) { return known(c) == CellState::Occupied; };
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (search_.length(i) < 0) continue;
     Candidate& c = out.emplace_back();
     c.point = points[i];
     c.reachable = true;
-    c.h2 = search_.length(i);
     search_.appendPath(c.point, c.path);
+    c.h2 = pathLength(agent, c.path);
     if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 candidates
       stamp_.fill(0);
       generation_ = 1;
     }
     const std::uint32_t gen = generation_;
-    for (const Cell step : c.path) {
-      footprint_.forEachVisible(mask.width(), mask.height(), step, blocked, [&](Cell v) {
-        const std::size_t j = mask.index(v);
-        if (mask[j] || stamp_[j] == gen) return;
-        stamp_[j] = gen;
-        c.newly_explored.push_back(static_cast<std::uint32_t>(j));
-      });
-    }
+    sweepPath(belief, c, gen);
     std::sort(c.newly_explored.begin(), c.newly_explored.end());
     c.h1 = static_cast<double>(c.newly_explored.size());
     if (params_.weights.delta != 0) {
@@ -138,7 +204,7 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
     c.point = point;
     c.reachable = true;
     c.path = std::move(found.path);
-    c.h2 = found.length;
+    c.h2 = pathLength(agent, c.path);
     Mask temp = mask;
     for (const Cell step : c.path) predictScan(temp, belief.map(), step, footprint);
     for (std::size_t j = 0; j < temp.size(); ++j) {

@@ -32,7 +32,12 @@ Decision FrontierPlanner::decide(const PlanningContext& context) {
   Decision decision;
   const Belief& belief = context.belief;
   frontier_.clear();
-  sobelFrontier(belief.mask(), belief.map(), context.agent, frontier_);
+  if (params_.reference) {
+    sobelFrontier(belief.mask(), belief.map(), context.agent, frontier_);
+  } else {
+    tracker_.update(belief);
+    tracker_.collect(context.agent, frontier_);
+  }
   if (frontier_.empty()) {
     plainFrontier(belief.mask(), belief.map(), context.agent, frontier_);
     decision.fallback = !frontier_.empty();

@@ -1,9 +1,36 @@
 #include "scout/world/belief.hpp"
 
+#include <atomic>
+
 namespace scout {
 
 Belief::Belief(int width, int height)
-    : mask_(width, height, 0), map_(width, height, CellState::Unknown) {}
+    : mask_(width, height, 0), map_(width, height, CellState::Unknown), identity_(nextIdentity()) {
+  log_.reserve(mask_.size());
+}
+
+Belief::Belief(const Belief& other)
+    : mask_(other.mask_),
+      map_(other.map_),
+      explored_count_(other.explored_count_),
+      log_(other.log_),
+      identity_(nextIdentity()) {}
+
+Belief& Belief::operator=(const Belief& other) {
+  if (this != &other) {
+    mask_ = other.mask_;
+    map_ = other.map_;
+    explored_count_ = other.explored_count_;
+    log_ = other.log_;
+    identity_ = nextIdentity();
+  }
+  return *this;
+}
+
+std::uint64_t Belief::nextIdentity() noexcept {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at,
                         const Footprint& footprint) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "scout/core/random.hpp"
 #include "scout/frontier/sampling.hpp"
 #include "scout/core/error.hpp"
@@ -114,6 +116,48 @@ TEST(Sampling, ValidatesNAndK) {
   EXPECT_THROW((SamplingParams{5, 6}.validate()), ParameterError);
   EXPECT_THROW((SamplingParams{0, 0}.validate()), ParameterError);
   EXPECT_NO_THROW((SamplingParams{15, 0}.validate()));
+}
+
+}  // namespace
+}  // namespace scout
+
+#include "scout/frontier/frontier_tracker.hpp"
+
+namespace scout {
+namespace {
+
+TEST(FrontierTracker, EqualsAFullSobelScanThroughoutExploration) {
+  RandomRectanglesParams p;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const OccupancyGrid truth = generateRandomRectangles(p, seed);
+    Belief belief(truth.width(), truth.height());
+    const Footprint fp(SensorModel{SensorShape::Square, static_cast<int>(1 + seed % 3), false});
+    FrontierTracker tracker;
+    Rng rng(seed);
+    Cell agent{0, 0};
+    for (int i = 0; i < 60; ++i) {
+      agent = {static_cast<int>(rng.uniformInt(0, 49)), static_cast<int>(rng.uniformInt(0, 49))};
+      belief.scan(truth, agent, fp);
+      if (i % 3 != 0) continue;  // several scans between updates, as in an episode
+      tracker.update(belief);
+      std::vector<Cell> incremental;
+      tracker.collect(agent, incremental);
+      std::vector<Cell> full;
+      sobelFrontier(belief.mask(), belief.map(), agent, full);
+      const auto rowMajor = [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; };
+      std::sort(incremental.begin(), incremental.end(), rowMajor);
+      ASSERT_EQ(incremental, full) << "seed " << seed << " scan " << i;
+    }
+    // A copy is another belief: the tracker rebuilds rather than mixing histories.
+    Belief copy = belief;
+    copy.scan(truth, Cell{25, 25}, fp);
+    tracker.update(copy);
+    std::vector<Cell> a;
+    std::vector<Cell> b;
+    tracker.collect(agent, a);
+    sobelFrontier(copy.mask(), copy.map(), agent, b);
+    EXPECT_EQ(a.size(), b.size());
+  }
 }
 
 }  // namespace

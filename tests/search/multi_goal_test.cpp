@@ -208,5 +208,40 @@ TEST(MultiGoalSearchTest, EqualsAStarOnRandomGrids) {
   }
 }
 
+// The same on larger maps with open areas (many tied shortest paths, long
+// searches through every bucket of A*'s open list).
+TEST(MultiGoalSearchTest, EqualsAStarOnLargeOpenGrids) {
+  std::mt19937_64 rng(77);
+  for (const SearchOptions options : {kFour, kEight}) {
+    AStar astar(options);
+    MultiGoalSearch search(options);
+    PathResult expected;
+    std::vector<Cell> goals;
+    for (int map = 0; map < 6; ++map) {
+      const PassabilityGrid grid = map % 2 == 0 ? test::randomRectangleGrid(rng, 220, 180, 60, 25)
+                                                : test::randomGrid(rng, 200, 200, 0.3);
+      for (int trial = 0; trial < 3; ++trial) {
+        const Cell start = test::randomCell(rng, grid);
+        goals.clear();
+        for (int g = 0; g < 15; ++g) goals.push_back(test::randomCell(rng, grid));
+        search.run(grid, start, goals);
+        for (std::size_t i = 0; i < goals.size(); ++i) {
+          SCOPED_TRACE(::testing::Message()
+                       << "map " << map << " start " << start << " goal " << goals[i]
+                       << " connectivity " << static_cast<int>(options.connectivity));
+          astar.find(grid, start, goals[i], expected);
+          const PathResult result = search.result(i);
+          ASSERT_EQ(result.status, expected.status);
+          if (!expected.found()) continue;
+          EXPECT_NEAR(result.length, expected.length, 1e-9);
+          ASSERT_EQ(result.path, expected.path);
+          EXPECT_TRUE(
+              isValidPath(grid, options.connectivity, start, goals[i], result.path, result.length));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace scout::search

@@ -68,6 +68,23 @@ inline PassabilityGrid randomGrid(std::mt19937_64& rng, int width, int height,
   return grid;
 }
 
+/// Open space with `count` random blocked rectangles of sides 1..max_side: large
+/// open areas, where many shortest paths tie.
+inline PassabilityGrid randomRectangleGrid(std::mt19937_64& rng, int width, int height, int count,
+                                           int max_side) {
+  PassabilityGrid grid(width, height, 1);
+  for (int r = 0; r < count; ++r) {
+    const int w = 1 + uniformIndex(rng, max_side);
+    const int h = 1 + uniformIndex(rng, max_side);
+    const int x0 = uniformIndex(rng, width);
+    const int y0 = uniformIndex(rng, height);
+    for (int y = y0; y < y0 + h && y < height; ++y) {
+      for (int x = x0; x < x0 + w && x < width; ++x) grid(Cell{x, y}) = 0;
+    }
+  }
+  return grid;
+}
+
 inline Cell randomCell(std::mt19937_64& rng, const PassabilityGrid& grid) {
   return {uniformIndex(rng, grid.width()), uniformIndex(rng, grid.height())};
 }

@@ -56,14 +56,24 @@ class CandidateEvaluator {
   [[nodiscard]] const EvaluatorParams& params() const noexcept { return params_; }
 
  private:
+  void updatePassability(const Belief& belief);
+  void sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation);
+
   EvaluatorParams params_;
   Footprint footprint_;
   FutureReturnModel* h3_;
   search::MultiGoalSearch search_;
+  // Passability of the belief (unknown as free), kept up to date from the
+  // belief's explored log rather than rebuilt per decision.
   search::PassabilityGrid passable_;
+  std::uint64_t passable_identity_ = 0;
+  std::size_t passable_log_position_ = 0;
   Grid<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<double> h3_buffer_;
+  /// Without occlusion, a step along direction d (index (dy+1)*3 + dx+1) sees
+  /// only these offsets for the first time: the footprint's leading edge.
+  std::vector<std::vector<Cell>> leading_edge_;
 };
 
 /// The reference evaluation (see the file comment); same contract as

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "scout/frontier/frontier_tracker.hpp"
 #include "scout/frontier/sampling.hpp"
 #include "scout/heuristic/evaluator.hpp"
 #include "scout/planner/planner.hpp"
@@ -40,6 +41,7 @@ class FrontierPlanner final : public Planner {
   Footprint footprint_;
   FutureReturnModel* h3_;
   CandidateEvaluator evaluator_;
+  FrontierTracker tracker_;
   std::vector<Cell> frontier_;
 };
 

@@ -2,6 +2,8 @@
 /// The agent's belief: the mask of explored cells and the map it has seen.
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "scout/grid/grid.hpp"
 #include "scout/world/sensor.hpp"
@@ -12,6 +14,12 @@ class Belief {
  public:
   Belief() = default;
   Belief(int width, int height);
+  /// A copy gets an identity of its own: its history may diverge from the original's.
+  Belief(const Belief& other);
+  Belief& operator=(const Belief& other);
+  Belief(Belief&&) noexcept = default;
+  Belief& operator=(Belief&&) noexcept = default;
+  ~Belief() = default;
 
   [[nodiscard]] int width() const noexcept { return mask_.width(); }
   [[nodiscard]] int height() const noexcept { return mask_.height(); }
@@ -24,6 +32,12 @@ class Belief {
   [[nodiscard]] bool knownOccupied(Cell c) const noexcept {
     return map_(c) == CellState::Occupied;
   }
+  /// Row-major indices of explored cells in the order they were explored. With
+  /// identity(), lets a consumer bring derived state (frontier, passability) up
+  /// to date from what changed since it last looked, instead of rescanning.
+  [[nodiscard]] const std::vector<std::uint32_t>& exploredLog() const noexcept { return log_; }
+  /// Unique per belief object (and per copy); 0 for a default-constructed one.
+  [[nodiscard]] std::uint64_t identity() const noexcept { return identity_; }
 
   /// Scans the truth from `agent`: every visible cell becomes explored and its
   /// true state is copied. Calls on_new(cell) for each newly explored cell and
@@ -38,6 +52,7 @@ class Belief {
       if (mask_[i]) return;
       mask_[i] = 1;
       map_[i] = truth[i];
+      log_.push_back(static_cast<std::uint32_t>(i));
       ++fresh;
       on_new(c);
     });
@@ -49,9 +64,13 @@ class Belief {
   }
 
  private:
+  static std::uint64_t nextIdentity() noexcept;
+
   Mask mask_;
   Grid<CellState> map_;
   std::size_t explored_count_ = 0;
+  std::vector<std::uint32_t> log_;
+  std::uint64_t identity_ = 0;
 };
 
 /// The scan the agent expects at `at`, applied to a copy of the mask (temp_mask):

@@ -1,0 +1,121 @@
+#pragma once
+/// An experiment as data: map sets, named planner configurations, episodes,
+/// seeds, the world every episode runs in, and which baseline each planner is
+/// compared with. Read from TOML (toml++); every unknown key, wrong type and
+/// out-of-range value is a ParseError "FILE:LINE: KEY: expected ...".
+///
+/// Seeds (all derived with scout::deriveSeed, so they never depend on the order
+/// in which jobs run or on the number of threads):
+///   generated map j of size W x H:  map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)
+///   map file j of a list / folder:  map_seed = deriveSeed(base_seed, j)
+///   episode e on a map:             episode_seed = deriveSeed(deriveSeed(map_seed, kEpisodeSalt), e)
+///   start cell, per map:            drawStartCell(map, deriveSeed(map_seed, kStartSalt))
+///   start cell, per episode:        drawStartCell(map, deriveSeed(episode_seed, kStartSalt))
+/// The per-map start is the one `scout run --seed MAP_SEED` uses. The episode
+/// seed does not depend on the planner, so every planner sees the same maps,
+/// starts and sampling streams (paired comparisons). Map sets used for training
+/// (issue 5) and for evaluation must have different base seeds.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scout/episode/episode.hpp"
+#include "scout/grid/map_generator.hpp"
+#include "scout/planner/planner_registry.hpp"
+
+namespace scout::experiment {
+
+/// Salt of the start-cell seed; the same one `scout run` uses.
+inline constexpr std::uint64_t kStartSalt = 0x5747;
+/// Salt of the per-map stream of episode seeds ("EPIS").
+inline constexpr std::uint64_t kEpisodeSalt = 0x45504953;
+
+/// Where episodes start.
+enum class StartPolicy : std::uint8_t {
+  PerMap,      ///< one start per map, drawn from the map seed (SPEC default)
+  PerEpisode,  ///< a start per episode, drawn from the episode seed
+};
+const char* toString(StartPolicy policy) noexcept;
+
+/// The world every episode of the experiment runs in (EpisodeParams without
+/// the seed, plus the start policy).
+struct WorldParams {
+  SensorModel sensor;
+  Connectivity connectivity = Connectivity::Four;
+  ExecutionMode mode = ExecutionMode::FollowPath;
+  /// Step cap; 0 means 20 * width * height [steps].
+  std::int64_t max_steps = 0;
+  StartPolicy start = StartPolicy::PerMap;
+  void validate() const;
+};
+
+/// A width x height pair [cells].
+struct MapSize {
+  int width = 50;
+  int height = 50;
+  friend bool operator==(const MapSize&, const MapSize&) = default;
+};
+
+/// A family of maps: generated (a generator, its parameters, sizes and a count
+/// per size) or read from files.
+struct MapSetSpec {
+  std::string name;  ///< unique in the experiment; letters, digits and _ . : + -
+  /// Generator parameters (width and height are replaced by each size); empty
+  /// for a file set.
+  std::optional<MapGeneratorParams> generator;
+  std::vector<MapSize> sizes;  ///< generated sets: the sizes, each its own group
+  int count = 0;               ///< generated sets: maps per size, 1 .. 100000
+  /// File sets: the map files in order (a folder is listed sorted by file name).
+  std::vector<std::filesystem::path> files;
+  std::uint64_t base_seed = 0;  ///< see the file comment
+  int episodes = 0;             ///< episodes per map; 0 = the experiment's
+  void validate() const;
+};
+
+/// A planner configuration under a label that names it in results and reports.
+struct PlannerSpec {
+  std::string label;  ///< unique in the experiment; letters, digits and _ . : + -
+  PlannerConfig config;
+  std::string baseline;  ///< label of the planner S is computed against ("" = none)
+};
+
+struct ExperimentConfig {
+  std::string name;
+  int episodes = 10;  ///< episodes per map, 1 .. 100000 (a map set may override)
+  WorldParams world;
+  std::vector<MapSetSpec> map_sets;
+  std::vector<PlannerSpec> planners;
+  /// The file it was read from and its text (stored in the results database).
+  std::string source_name;
+  std::string source_text;
+
+  /// Throws ParameterError for bad parameters, unknown or self baselines and
+  /// duplicate labels.
+  void validate() const;
+  [[nodiscard]] int episodesFor(const MapSetSpec& set) const noexcept {
+    return set.episodes > 0 ? set.episodes : episodes;
+  }
+  /// Index of the planner with this label, or -1.
+  [[nodiscard]] int plannerIndex(const std::string& label) const noexcept;
+};
+
+/// Parses a TOML experiment. `source_name` is used in messages and relative
+/// paths (map files) are resolved against `base_dir`. Throws ParseError.
+ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
+                                       const std::filesystem::path& base_dir);
+/// Reads and parses a TOML experiment file; relative paths are resolved against
+/// the file's folder.
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& path);
+
+/// The config as TOML that parseExperimentConfig reads back into the same jobs
+/// (map files as absolute paths).
+std::string configToToml(const ExperimentConfig& config);
+
+/// Throws ParameterError unless `name` is 1 .. 64 characters of letters,
+/// digits and _ . : + - (names appear in job keys, file names and tables).
+void requireLabel(const std::string& what, const std::string& name);
+
+}  // namespace scout::experiment

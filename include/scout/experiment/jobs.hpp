@@ -1,0 +1,65 @@
+#pragma once
+/// The job list of an experiment: one job per (map, planner, episode), each
+/// fully determined by its parameters and seeds, so a job gives the same
+/// result whichever thread, process or machine runs it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scout/experiment/config.hpp"
+
+namespace scout::experiment {
+
+/// One (map, planner, episode).
+struct Job {
+  /// "SET/GROUP/MAP/PLANNER/EPISODE", e.g. "params/50x50/3/1:12/7"; unique.
+  std::string key;
+  std::size_t set_index = 0;
+  std::string map_set;
+  /// "WxH" for generated maps, "files" for a file set.
+  std::string map_group;
+  int map_index = 0;  ///< j within its group
+  int width = 0;      ///< [cells]; 0 for a file (known once read)
+  int height = 0;     ///< [cells]; 0 for a file
+  std::size_t planner_index = 0;
+  std::string planner;
+  int episode = 0;
+  std::uint64_t map_seed = 0;
+  std::uint64_t episode_seed = 0;
+  /// Canonical JSON of everything the result depends on (map, start rule,
+  /// world, planner, seeds). Two jobs with the same key and the same params
+  /// give the same result.
+  std::string params;
+};
+
+/// Expands a validated config into its jobs, ordered by map set, group, map,
+/// planner, episode (consecutive jobs share a map). Map files are read to hash
+/// their content into the params, so editing a map file changes its jobs.
+std::vector<Job> expandJobs(const ExperimentConfig& config);
+
+/// Seeds (see config.hpp).
+std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index);
+std::uint64_t fileMapSeed(std::uint64_t base_seed, int index);
+std::uint64_t episodeSeed(std::uint64_t map_seed, int episode);
+
+/// 64-bit FNV-1a of bytes; used for fingerprints, file hashes and shards (not
+/// for security).
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
+/// Fingerprint of a job list: FNV-1a over "key\tparams\n" of the jobs sorted by
+/// key, as 16 hex digits. Equal job lists have equal fingerprints.
+std::string jobListFingerprint(std::vector<std::pair<std::string, std::string>> key_params);
+
+/// Whether job `key` belongs to shard `index` (1-based) of `count`: by a hash
+/// of the key, so shards stay disjoint and stable when jobs are added.
+bool inShard(const std::string& key, int index, int count);
+
+/// The map of a job: generated from its seed or read from its file.
+OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job);
+/// The job's start cell on its map; std::nullopt when the map has no free cell.
+std::optional<Cell> jobStart(const ExperimentConfig& config, const Job& job,
+                             const OccupancyGrid& map);
+/// The episode parameters of a job.
+EpisodeParams jobEpisodeParams(const ExperimentConfig& config, const Job& job);
+
+}  // namespace scout::experiment

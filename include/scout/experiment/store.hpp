@@ -1,0 +1,143 @@
+#pragma once
+/// The results database (SQLite, WAL mode). Tables:
+///
+///   meta(key PRIMARY KEY, value)     schema_version, fingerprint, config_name,
+///                                    config_text, planners, baselines, map_sets,
+///                                    scout_version, created_at, updated_at
+///   jobs(job_key PRIMARY KEY, map_set, map_group, map_index, planner, episode,
+///        params)                     the planned job list; params is canonical JSON
+///   results(job_key PRIMARY KEY REFERENCES jobs, ...)
+///                                    one row per finished episode (columns below)
+///   episodes                         a view: results joined with jobs.params
+///
+/// Every finished episode is one INSERT in its own transaction and job_key is
+/// the primary key, so a crash (SIGKILL included) loses at most the episodes
+/// not yet committed and never leaves a duplicate or a partial row. Seeds are
+/// stored as decimal TEXT (they are unsigned 64-bit). steps_to_* are NULL when
+/// never reached. coverage_curve is a BLOB: covered[0], then covered[s] -
+/// covered[s-1] for s = 1 .. steps, each as an unsigned LEB128 varint (explored
+/// cells of C after each step; see encodeCurve). wall_time_s, decision_time_s
+/// and finished_at are the only columns that differ between runs of one job.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "scout/episode/episode.hpp"
+#include "scout/experiment/jobs.hpp"
+
+namespace scout::experiment {
+
+inline constexpr int kSchemaVersion = 1;
+
+/// Coverage-curve BLOB codec (format in the file comment).
+std::string encodeCurve(const std::vector<std::uint32_t>& covered);
+/// Throws scout::Error for a truncated or overlong encoding.
+std::vector<std::uint32_t> decodeCurve(std::string_view bytes);
+
+/// One row of the results table.
+struct ResultRow {
+  std::string job_key;
+  std::string map_set;
+  std::string map_group;
+  int map_index = 0;
+  std::string planner;
+  int episode = 0;
+  std::uint64_t map_seed = 0;
+  std::uint64_t episode_seed = 0;
+  int width = 0;   ///< [cells]
+  int height = 0;  ///< [cells]
+  Cell start;
+  bool success = false;
+  std::string failure;
+  std::int64_t steps = 0;  ///< [steps]
+  std::int64_t decisions = 0;
+  std::int64_t replans = 0;
+  std::int64_t fallbacks = 0;
+  std::int64_t exhaustive = 0;
+  std::int64_t expansions = 0;
+  std::int64_t reachable = 0;  ///< |R| [cells]
+  std::int64_t coverable = 0;  ///< |C| [cells]
+  std::array<std::int64_t, 4> steps_to{-1, -1, -1, -1};  ///< 90/95/99/100 %, -1 never
+  std::vector<std::uint32_t> covered;  ///< explored cells of C after each step
+  double wall_time_s = 0;              ///< [s]
+  double decision_time_s = 0;          ///< [s]
+  std::string finished_at;             ///< UTC, ISO 8601
+
+  /// Equal in every column except the timings and finished_at.
+  [[nodiscard]] bool sameOutcome(const ResultRow& other) const;
+};
+
+/// What the store knows about the experiment beyond its jobs.
+struct StoreMeta {
+  std::string config_name;
+  std::string config_text;
+  std::vector<std::string> planners;             ///< labels, config order
+  std::map<std::string, std::string> baselines;  ///< label -> baseline label
+  std::vector<std::string> map_sets;             ///< names, config order
+};
+
+class ResultStore {
+ public:
+  enum class Mode {
+    Create,    ///< read-write, create the file if missing
+    Existing,  ///< read-write, the file must exist
+    ReadOnly,
+  };
+  ResultStore(const std::filesystem::path& path, Mode mode);
+  ~ResultStore();
+  ResultStore(ResultStore&&) noexcept;
+  ResultStore& operator=(ResultStore&&) noexcept;
+
+  [[nodiscard]] const std::filesystem::path& path() const noexcept;
+  /// Whether the schema and a job list are in place.
+  [[nodiscard]] bool initialized() const;
+  /// Throws scout::Error unless initialized() with this schema version.
+  void requireInitialized() const;
+  [[nodiscard]] std::optional<std::string> meta(const std::string& key) const;
+  [[nodiscard]] StoreMeta storeMeta() const;
+  [[nodiscard]] std::string fingerprint() const;
+
+  /// Creates the schema and stores the job list and meta, in one transaction.
+  void initialize(const std::vector<Job>& jobs, const StoreMeta& meta);
+  /// Adds jobs (keys not yet stored) and replaces the meta, in one
+  /// transaction; the fingerprint becomes that of the union.
+  void addJobs(const std::vector<Job>& jobs, const StoreMeta& meta);
+  /// The stored job list: key -> params.
+  [[nodiscard]] std::map<std::string, std::string> jobs() const;
+  [[nodiscard]] std::unordered_set<std::string> finishedKeys() const;
+  [[nodiscard]] std::size_t resultCount() const;
+
+  /// Writes one finished episode in its own transaction. Returns false (and
+  /// writes nothing) when the job already has a row.
+  bool insert(const Job& job, int width, int height, std::optional<Cell> start,
+              const EpisodeRecord& record);
+  /// All rows, ordered by job key.
+  [[nodiscard]] std::vector<ResultRow> results() const;
+
+  /// Outcome of mergeFrom.
+  struct MergeCounts {
+    std::size_t added = 0;      ///< rows copied
+    std::size_t identical = 0;  ///< rows already present with the same outcome
+  };
+  /// Copies the rows of other results databases with the same fingerprint
+  /// into this one, all in one transaction. Throws scout::Error naming the
+  /// first conflicting job (same key, different outcome); then nothing is
+  /// copied.
+  MergeCounts mergeFrom(const std::vector<std::filesystem::path>& inputs);
+  /// Initializes this (empty) store with the schema, jobs and meta of another.
+  void initializeFrom(const std::filesystem::path& other);
+
+ private:
+  void copyTable(const ResultStore& from, const std::string& table,
+                 const std::vector<std::string>& columns);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace scout::experiment

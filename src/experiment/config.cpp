@@ -1,0 +1,637 @@
+#include "scout/experiment/config.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "scout/core/error.hpp"
+
+namespace scout::experiment {
+
+const char* toString(StartPolicy policy) noexcept {
+  return policy == StartPolicy::PerMap ? "per-map" : "per-episode";
+}
+
+void WorldParams::validate() const {
+  EpisodeParams params;
+  params.sensor = sensor;
+  params.connectivity = connectivity;
+  params.mode = mode;
+  params.max_steps = max_steps;
+  params.validate();
+}
+
+void requireLabel(const std::string& what, const std::string& name) {
+  const bool good_chars = std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '.' || c == ':' || c == '+' || c == '-';
+  });
+  if (name.empty() || name.size() > 64 || !good_chars) {
+    throw ParameterError(what, "\"" + name + "\"",
+                         "1 to 64 characters of letters, digits and _ . : + -");
+  }
+}
+
+void MapSetSpec::validate() const {
+  requireLabel("map set name", name);
+  if (generator.has_value() == !files.empty()) {
+    throw ParameterError("map set " + name, "generator and files",
+                         "either a generator or a list of map files");
+  }
+  if (generator) {
+    if (sizes.empty()) throw ParameterError("map set " + name + " sizes", "[]", "at least one size");
+    requireInRange("count", count, 1, 100000);
+    for (const MapSize& size : sizes) {
+      MapGeneratorParams params = *generator;
+      std::visit(
+          [&](auto& p) {
+            p.width = size.width;
+            p.height = size.height;
+            p.validate();
+          },
+          params);
+    }
+  }
+  if (episodes != 0) requireInRange("episodes", episodes, 1, 100000);
+  requireInRange<std::uint64_t>("base_seed", base_seed, 0,
+                                std::numeric_limits<std::int64_t>::max());
+}
+
+int ExperimentConfig::plannerIndex(const std::string& label) const noexcept {
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    if (planners[i].label == label) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void ExperimentConfig::validate() const {
+  requireInRange("episodes", episodes, 1, 100000);
+  world.validate();
+  if (map_sets.empty()) throw ParameterError("map_sets", "none", "at least one map set");
+  if (planners.empty()) throw ParameterError("planners", "none", "at least one planner");
+  std::set<std::string> names;
+  for (const MapSetSpec& set : map_sets) {
+    set.validate();
+    if (!names.insert(set.name).second) {
+      throw ParameterError("map set name", set.name, "a name used by no other map set");
+    }
+  }
+  names.clear();
+  for (const PlannerSpec& p : planners) {
+    requireLabel("planner label", p.label);
+    p.config.validate();
+    if (!names.insert(p.label).second) {
+      throw ParameterError("planner label", p.label, "a label used by no other planner");
+    }
+    if (p.config.name != "nearest") {
+      if (p.config.frontier.evaluator.connectivity != world.connectivity) {
+        throw ParameterError("planner " + p.label + " connectivity", "differs from world",
+                             "the world's connectivity");
+      }
+      if (p.config.frontier.evaluator.weights.gamma != 0) {
+        throw ParameterError("planner " + p.label + " gamma",
+                             std::to_string(p.config.frontier.evaluator.weights.gamma),
+                             "0 (experiments do not load an H3 model yet)");
+      }
+    }
+  }
+  for (const PlannerSpec& p : planners) {
+    if (p.baseline.empty()) continue;
+    if (p.baseline == p.label) {
+      throw ParameterError("planner " + p.label + " baseline", p.baseline,
+                           "another planner's label");
+    }
+    if (plannerIndex(p.baseline) < 0) {
+      throw ParameterError("planner " + p.label + " baseline", p.baseline,
+                           "the label of a planner of this experiment");
+    }
+  }
+}
+
+namespace {
+
+// The keys and expected types of one TOML table, read once each, so that any
+// key left unread at the end is an unknown key.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string path, const std::string& file)
+      : table_(table), path_(std::move(path)), file_(file) {}
+
+  [[nodiscard]] bool has(const std::string& key) const { return table_.contains(key); }
+
+  std::optional<std::int64_t> integer(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* v = node->as_integer()) return v->get();
+    wrongType(key, *node, "an integer");
+  }
+  std::optional<double> number(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* v = node->as_floating_point()) return v->get();
+    if (const auto* v = node->as_integer()) return static_cast<double>(v->get());
+    wrongType(key, *node, "a number");
+  }
+  std::optional<bool> boolean(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* v = node->as_boolean()) return v->get();
+    wrongType(key, *node, "a boolean (true or false)");
+  }
+  std::optional<std::string> string(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* v = node->as_string()) return v->get();
+    wrongType(key, *node, "a string");
+  }
+  const toml::array* array(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return nullptr;
+    if (const auto* v = node->as_array()) return v;
+    wrongType(key, *node, "an array");
+  }
+  const toml::table* table(const std::string& key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return nullptr;
+    if (const auto* v = node->as_table()) return v;
+    wrongType(key, *node, "a table");
+  }
+
+  std::int64_t requiredInteger(const std::string& key) {
+    if (auto v = integer(key)) return *v;
+    missing(key, "an integer");
+  }
+  std::string requiredString(const std::string& key) {
+    if (auto v = string(key)) return *v;
+    missing(key, "a string");
+  }
+  template <typename T>
+  T integerIn(const std::string& key, T fallback, std::int64_t lo, std::int64_t hi) {
+    const auto v = integer(key);
+    if (!v) return fallback;
+    if (*v < lo || *v > hi) {
+      fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                    "], got " + std::to_string(*v));
+    }
+    return static_cast<T>(*v);
+  }
+  std::string oneOf(const std::string& key, const std::string& fallback,
+                    const std::vector<std::string>& allowed) {
+    const auto v = string(key);
+    if (!v) return fallback;
+    if (std::find(allowed.begin(), allowed.end(), *v) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+      fail(key, "expected one of " + list + ", got \"" + *v + "\"");
+    }
+    return *v;
+  }
+
+  /// Throws for the first key (in file order) that no getter asked for.
+  void finish() const {
+    const toml::node* first = nullptr;
+    std::string first_key;
+    for (const auto& [key, node] : table_) {
+      if (read_.count(std::string(key.str())) != 0) continue;
+      if (first == nullptr || lineOf(node) < lineOf(*first)) {
+        first = &node;
+        first_key = std::string(key.str());
+      }
+    }
+    if (first == nullptr) return;
+    std::string list;
+    for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
+    throw ParseError(file_, lineOf(*first),
+                     "unknown key " + qualified(first_key) + " (known here: " + list + ")");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    const toml::node* node = table_.get(key);
+    throw ParseError(file_, node != nullptr ? lineOf(*node) : line(), qualified(key) + ": " + what);
+  }
+  [[noreturn]] void failHere(const std::string& what) const {
+    throw ParseError(file_, line(), (path_.empty() ? "" : path_ + ": ") + what);
+  }
+  // A ParameterError from a core validate() is reported at the key it names
+  // when the table has one, else at the table.
+  [[noreturn]] void rethrow(const ParameterError& e,
+                            const std::vector<std::pair<std::string, std::string>>& names) const {
+    for (const auto& [core_name, key] : names) {
+      if (e.name() == core_name && table_.contains(key)) fail(key, e.what());
+    }
+    if (table_.contains(e.name())) fail(e.name(), e.what());
+    failHere(e.what());
+  }
+
+  [[nodiscard]] std::size_t line() const { return lineOf(table_); }
+  [[nodiscard]] std::string qualified(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+  static std::size_t lineOf(const toml::node& node) {
+    return static_cast<std::size_t>(node.source().begin.line);
+  }
+
+ private:
+  const toml::node* find(const std::string& key) {
+    read_.insert(key);
+    if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
+    return table_.get(key);
+  }
+  [[noreturn]] void wrongType(const std::string& key, const toml::node& node,
+                              const std::string& expected) const {
+    std::ostringstream got;
+    got << node.type();
+    fail(key, "expected " + expected + ", got " + got.str());
+  }
+  [[noreturn]] void missing(const std::string& key, const std::string& expected) const {
+    failHere("missing key " + qualified(key) + " (" + expected + ")");
+  }
+
+  const toml::table& table_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> read_;
+  std::vector<std::string> asked_;
+};
+
+std::string indexed(const std::string& name, std::size_t i) {
+  return name + "[" + std::to_string(i) + "]";
+}
+
+WorldParams readWorld(TableReader& r) {
+  WorldParams w;
+  w.sensor.shape = parseSensorShape(r.oneOf("sensor", "square", {"square", "circle"}));
+  w.sensor.radius = r.integerIn("radius", w.sensor.radius, 1, 64);
+  if (auto v = r.boolean("occlusion")) w.sensor.occlusion = *v;
+  const int connectivity = r.integerIn("connectivity", 4, 4, 8);
+  if (connectivity != 4 && connectivity != 8) {
+    r.fail("connectivity", "expected 4 or 8, got " + std::to_string(connectivity));
+  }
+  w.connectivity = connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
+  w.mode = parseExecutionMode(r.oneOf("replan", "follow", {"follow", "receding"}));
+  w.max_steps = r.integerIn<std::int64_t>("max_steps", 0, 0, std::int64_t{1} << 40);
+  r.finish();
+  try {
+    w.validate();
+  } catch (const ParameterError& e) {
+    r.rethrow(e, {{"sensor radius r", "radius"}});
+  }
+  return w;
+}
+
+std::vector<MapSize> readSizes(TableReader& r) {
+  std::vector<MapSize> sizes;
+  const auto readOne = [&](const toml::node& node) {
+    if (const auto* v = node.as_integer()) {
+      const int side = static_cast<int>(std::clamp<std::int64_t>(v->get(), -1, 1 << 20));
+      sizes.push_back({side, side});
+      return;
+    }
+    if (const auto* a = node.as_array(); a != nullptr && a->size() == 2 &&
+                                         a->get(0)->is_integer() && a->get(1)->is_integer()) {
+      sizes.push_back({static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(0), -1,
+                                                                 1 << 20)),
+                       static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(1), -1,
+                                                                 1 << 20))});
+      return;
+    }
+    throw ParseError(r.file(), TableReader::lineOf(node),
+                     r.qualified("sizes") +
+                         ": expected a side L (an integer) or a [width, height] pair of integers");
+  };
+  if (auto side = r.integer("size")) {
+    if (r.has("sizes")) r.fail("size", "give either size or sizes, not both");
+    sizes.push_back({static_cast<int>(std::clamp<std::int64_t>(*side, -1, 1 << 20)),
+                     static_cast<int>(std::clamp<std::int64_t>(*side, -1, 1 << 20))});
+  } else if (const toml::array* list = r.array("sizes")) {
+    for (const toml::node& node : *list) readOne(node);
+    if (sizes.empty()) r.fail("sizes", "expected at least one size");
+  } else {
+    r.failHere("missing key " + r.qualified("size") + " or " + r.qualified("sizes") +
+               " (an integer side L, or an array of sides or [width, height] pairs)");
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (sizes[i] == sizes[j]) r.fail(r.has("sizes") ? "sizes" : "size", "a size appears twice");
+    }
+  }
+  return sizes;
+}
+
+MapGeneratorParams readGenerator(TableReader& r, const std::string& name) {
+  MapGeneratorParams params = defaultMapGeneratorParams(name);
+  if (auto* p = std::get_if<RandomRectanglesParams>(&params)) {
+    if (auto d = r.number("density")) {
+      if (r.has("density_min") || r.has("density_max")) {
+        r.fail("density", "give either density or density_min and density_max");
+      }
+      p->density_min = p->density_max = *d;
+    }
+    if (auto v = r.number("density_min")) p->density_min = *v;
+    if (auto v = r.number("density_max")) p->density_max = *v;
+    p->max_obstacle_size = r.integerIn("max_obstacle_size", p->max_obstacle_size, 1, 4096);
+  } else if (auto* rooms = std::get_if<RoomsParams>(&params)) {
+    rooms->min_room_size = r.integerIn("min_room_size", rooms->min_room_size, 2, 1024);
+    rooms->max_room_size = r.integerIn("max_room_size", rooms->max_room_size, 2, 4096);
+    rooms->door_width = r.integerIn("door_width", rooms->door_width, 1, 1024);
+  } else if (auto* maze = std::get_if<MazeParams>(&params)) {
+    maze->corridor_width = r.integerIn("corridor_width", maze->corridor_width, 1, 64);
+    maze->wall_thickness = r.integerIn("wall_thickness", maze->wall_thickness, 1, 64);
+    if (auto v = r.number("loop_fraction")) maze->loop_fraction = *v;
+  }
+  return params;
+}
+
+bool isMapFile(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".map" || ext == ".yaml" || ext == ".yml" || ext == ".png" || ext == ".pgm";
+}
+
+MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
+  MapSetSpec set;
+  set.name = r.requiredString("name");
+  const std::int64_t seed = r.requiredInteger("base_seed");
+  if (seed < 0) r.fail("base_seed", "expected an integer >= 0, got " + std::to_string(seed));
+  set.base_seed = static_cast<std::uint64_t>(seed);
+  set.episodes = r.integerIn("episodes", 0, 1, 100000);
+  const bool has_files = r.has("files") || r.has("folder");
+  if (auto generator = r.string("generator")) {
+    if (has_files) r.fail("generator", "give either a generator or files / folder, not both");
+    try {
+      set.generator = readGenerator(r, *generator);
+    } catch (const ParameterError& e) {
+      r.fail("generator", e.what());
+    }
+    set.sizes = readSizes(r);
+    r.requiredInteger("count");
+    set.count = r.integerIn("count", 0, 1, 100000);
+  } else if (has_files) {
+    if (const toml::array* files = r.array("files")) {
+      for (const toml::node& node : *files) {
+        const auto* s = node.as_string();
+        if (s == nullptr) {
+          throw ParseError(r.file(), TableReader::lineOf(node),
+                           r.qualified("files") + ": expected an array of strings (file paths)");
+        }
+        std::filesystem::path path(s->get());
+        if (path.is_relative()) path = base_dir / path;
+        if (!std::filesystem::is_regular_file(path)) {
+          throw ParseError(r.file(), TableReader::lineOf(node),
+                           r.qualified("files") + ": no such map file: " + path.string());
+        }
+        set.files.push_back(path.lexically_normal());
+      }
+      if (set.files.empty()) r.fail("files", "expected at least one map file");
+    }
+    if (auto folder = r.string("folder")) {
+      if (!set.files.empty()) r.fail("folder", "give either files or folder, not both");
+      std::filesystem::path dir(*folder);
+      if (dir.is_relative()) dir = base_dir / dir;
+      if (!std::filesystem::is_directory(dir)) {
+        r.fail("folder", "expected a folder of map files; no such folder: " + dir.string());
+      }
+      for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.is_regular_file() && isMapFile(entry.path())) {
+          set.files.push_back(entry.path().lexically_normal());
+        }
+      }
+      std::sort(set.files.begin(), set.files.end());
+      if (set.files.empty()) {
+        r.fail("folder", "expected map files (.map, .yaml, .yml, .png, .pgm) in " + dir.string());
+      }
+    }
+  } else {
+    r.failHere("missing key " + r.qualified("generator") + " (a string) or " +
+               r.qualified("files") + " / " + r.qualified("folder"));
+  }
+  r.finish();
+  try {
+    set.validate();
+  } catch (const ParameterError& e) {
+    r.rethrow(e, {});
+  }
+  return set;
+}
+
+PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
+  PlannerSpec spec;
+  spec.label = r.requiredString("name");
+  try {
+    requireLabel("planner name", spec.label);
+  } catch (const ParameterError& e) {
+    r.fail("name", e.what());
+  }
+  const std::string planner = r.requiredString("planner");
+  try {
+    spec.config = defaultPlannerConfig(planner);
+  } catch (const ParameterError& e) {
+    r.fail("planner", e.what());
+  }
+  FrontierPlannerParams& f = spec.config.frontier;
+  HeuristicWeights& w = f.evaluator.weights;
+  if (auto v = r.number("alpha")) w.alpha = *v;
+  if (auto v = r.number("beta")) w.beta = *v;
+  if (auto v = r.number("gamma")) w.gamma = *v;
+  if (auto v = r.number("delta")) w.delta = *v;
+  f.sampling.n = r.integerIn("N", f.sampling.n, 1, 4096);
+  f.sampling.k = r.integerIn("k", f.sampling.k, 0, 4096);
+  f.evaluator.filter_mask =
+      r.oneOf("filter_mask", "current", {"current", "temp"}) == "temp" ? PocketFilterMask::Temp
+                                                                       : PocketFilterMask::Current;
+  const auto readTriple = [&](const std::string& key, std::array<int, 3>& out) {
+    const toml::array* a = r.array(key);
+    if (a == nullptr) return;
+    if (a->size() != 3 || !a->is_homogeneous(toml::node_type::integer)) {
+      r.fail(key, "expected an array of 3 integers");
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      out[i] = static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(i), -1, 1 << 20));
+    }
+  };
+  readTriple("filter_sizes", f.evaluator.filters.sizes);
+  readTriple("filter_thresholds", f.evaluator.filters.thresholds);
+  if (auto v = r.boolean("reference")) f.reference = *v;
+  f.evaluator.connectivity = connectivity;
+  if (auto b = r.string("baseline")) spec.baseline = *b;
+  r.finish();
+  try {
+    spec.config.validate();
+  } catch (const ParameterError& e) {
+    r.rethrow(e, {});
+  }
+  if (planner != "nearest" && w.gamma != 0) {
+    r.fail("gamma", "expected 0: experiments do not load an H3 model yet");
+  }
+  return spec;
+}
+
+}  // namespace
+
+ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
+                                       const std::filesystem::path& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw ParseError(source_name, static_cast<std::size_t>(e.source().begin.line),
+                     "TOML syntax: " + std::string(e.description()));
+  }
+  ExperimentConfig config;
+  config.source_name = source_name;
+  config.source_text = text;
+  TableReader top(root, "", source_name);
+  if (auto v = top.string("name")) config.name = *v;
+  config.episodes = top.integerIn("episodes", config.episodes, 1, 100000);
+  const std::string start = top.oneOf("start", "per-map", {"per-map", "per-episode"});
+  const std::string default_baseline = top.string("baseline").value_or("");
+
+  if (const toml::table* world = top.table("world")) {
+    TableReader r(*world, "world", source_name);
+    config.world = readWorld(r);
+  }
+  config.world.start = start == "per-map" ? StartPolicy::PerMap : StartPolicy::PerEpisode;
+
+  const auto arrayOfTables = [&](const std::string& key) {
+    const toml::array* list = top.array(key);
+    if (list == nullptr) top.failHere("missing [[" + key + "]] tables");
+    for (const toml::node& node : *list) {
+      if (!node.is_table()) top.fail(key, "expected an array of tables ([[" + key + "]])");
+    }
+    if (list->empty()) top.fail(key, "expected at least one [[" + key + "]] table");
+    return list;
+  };
+  const toml::array* sets = arrayOfTables("map_sets");
+  const toml::array* planners = arrayOfTables("planners");
+  top.finish();
+
+  for (std::size_t i = 0; i < sets->size(); ++i) {
+    TableReader r(*sets->get(i)->as_table(), indexed("map_sets", i), source_name);
+    config.map_sets.push_back(readMapSet(r, base_dir));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (config.map_sets[j].name == config.map_sets[i].name) {
+        r.fail("name", "the map set name \"" + config.map_sets[i].name + "\" is used twice");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < planners->size(); ++i) {
+    TableReader r(*planners->get(i)->as_table(), indexed("planners", i), source_name);
+    config.planners.push_back(readPlanner(r, config.world.connectivity));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (config.planners[j].label == config.planners[i].label) {
+        r.fail("name", "the planner name \"" + config.planners[i].label + "\" is used twice");
+      }
+    }
+  }
+  // Baselines are checked once every label is known.
+  for (std::size_t i = 0; i < planners->size(); ++i) {
+    PlannerSpec& p = config.planners[i];
+    TableReader r(*planners->get(i)->as_table(), indexed("planners", i), source_name);
+    if (p.baseline.empty() && p.label != default_baseline) p.baseline = default_baseline;
+    if (p.baseline.empty()) continue;
+    const bool own = r.has("baseline");
+    if (config.plannerIndex(p.baseline) < 0) {
+      const std::string what = "no planner is named \"" + p.baseline + "\"";
+      if (own) r.fail("baseline", what);
+      top.fail("baseline", what);
+    }
+    if (p.baseline == p.label) r.fail("baseline", "a planner cannot be its own baseline");
+  }
+  try {
+    config.validate();
+  } catch (const ParameterError& e) {
+    throw ParseError(source_name, 1, e.what());
+  }
+  return config;
+}
+
+std::string configToToml(const ExperimentConfig& c) {
+  toml::table root;
+  if (!c.name.empty()) root.insert("name", c.name);
+  root.insert("episodes", c.episodes);
+  root.insert("start", toString(c.world.start));
+  toml::table world;
+  world.insert("sensor", toString(c.world.sensor.shape));
+  world.insert("radius", c.world.sensor.radius);
+  world.insert("occlusion", c.world.sensor.occlusion);
+  world.insert("connectivity", c.world.connectivity == Connectivity::Eight ? 8 : 4);
+  world.insert("replan", toString(c.world.mode));
+  world.insert("max_steps", c.world.max_steps);
+  root.insert("world", world);
+  toml::array sets;
+  for (const MapSetSpec& set : c.map_sets) {
+    toml::table t;
+    t.insert("name", set.name);
+    t.insert("base_seed", static_cast<std::int64_t>(set.base_seed));
+    if (set.episodes != 0) t.insert("episodes", set.episodes);
+    if (set.generator) {
+      t.insert("generator", mapGeneratorName(*set.generator));
+      toml::array sizes;
+      for (const MapSize& size : set.sizes) sizes.push_back(toml::array{size.width, size.height});
+      t.insert("sizes", sizes);
+      t.insert("count", set.count);
+      if (const auto* p = std::get_if<RandomRectanglesParams>(&*set.generator)) {
+        t.insert("density_min", p->density_min);
+        t.insert("density_max", p->density_max);
+        t.insert("max_obstacle_size", p->max_obstacle_size);
+      } else if (const auto* r = std::get_if<RoomsParams>(&*set.generator)) {
+        t.insert("min_room_size", r->min_room_size);
+        t.insert("max_room_size", r->max_room_size);
+        t.insert("door_width", r->door_width);
+      } else if (const auto* m = std::get_if<MazeParams>(&*set.generator)) {
+        t.insert("corridor_width", m->corridor_width);
+        t.insert("wall_thickness", m->wall_thickness);
+        t.insert("loop_fraction", m->loop_fraction);
+      }
+    } else {
+      toml::array files;
+      for (const auto& f : set.files) files.push_back(std::filesystem::absolute(f).string());
+      t.insert("files", files);
+    }
+    sets.push_back(t);
+  }
+  root.insert("map_sets", sets);
+  toml::array planners;
+  for (const PlannerSpec& p : c.planners) {
+    toml::table t;
+    t.insert("name", p.label);
+    t.insert("planner", p.config.name);
+    if (p.config.name != "nearest") {
+      const EvaluatorParams& e = p.config.frontier.evaluator;
+      t.insert("alpha", e.weights.alpha);
+      t.insert("beta", e.weights.beta);
+      t.insert("gamma", e.weights.gamma);
+      t.insert("delta", e.weights.delta);
+      t.insert("N", p.config.frontier.sampling.n);
+      t.insert("k", p.config.frontier.sampling.k);
+      t.insert("filter_mask", e.filter_mask == PocketFilterMask::Temp ? "temp" : "current");
+      t.insert("filter_sizes", toml::array{e.filters.sizes[0], e.filters.sizes[1], e.filters.sizes[2]});
+      t.insert("filter_thresholds", toml::array{e.filters.thresholds[0], e.filters.thresholds[1],
+                                                e.filters.thresholds[2]});
+      t.insert("reference", p.config.frontier.reference);
+    }
+    if (!p.baseline.empty()) t.insert("baseline", p.baseline);
+    planners.push_back(t);
+  }
+  root.insert("planners", planners);
+  std::ostringstream out;
+  out << toml::toml_formatter(root) << '\n';
+  return out.str();
+}
+
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path.string(), "cannot open the experiment config");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  return parseExperimentConfig(text.str(), path.string(), dir);
+}
+
+}  // namespace scout::experiment

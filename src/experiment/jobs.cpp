@@ -1,0 +1,233 @@
+#include "scout/experiment/jobs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/io/map_file.hpp"
+
+namespace scout::experiment {
+
+std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index) {
+  const std::uint64_t size_salt =
+      65536ULL * static_cast<std::uint64_t>(size.width) + static_cast<std::uint64_t>(size.height);
+  return deriveSeed(deriveSeed(base_seed, size_salt), static_cast<std::uint64_t>(index));
+}
+
+std::uint64_t fileMapSeed(std::uint64_t base_seed, int index) {
+  return deriveSeed(base_seed, static_cast<std::uint64_t>(index));
+}
+
+std::uint64_t episodeSeed(std::uint64_t map_seed, int episode) {
+  return deriveSeed(deriveSeed(map_seed, kEpisodeSalt), static_cast<std::uint64_t>(episode));
+}
+
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+namespace {
+
+std::string hex64(std::uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+std::string fileHash(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path.string(), "cannot open the map file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return hex64(fnv1a64(bytes.str()));
+}
+
+using Json = nlohmann::ordered_json;
+
+Json generatorJson(const MapGeneratorParams& params) {
+  Json j;
+  j["generator"] = mapGeneratorName(params);
+  if (const auto* p = std::get_if<RandomRectanglesParams>(&params)) {
+    j["density_min"] = p->density_min;
+    j["density_max"] = p->density_max;
+    j["max_obstacle_size"] = p->max_obstacle_size;
+  } else if (const auto* r = std::get_if<RoomsParams>(&params)) {
+    j["min_room_size"] = r->min_room_size;
+    j["max_room_size"] = r->max_room_size;
+    j["door_width"] = r->door_width;
+  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
+    j["corridor_width"] = m->corridor_width;
+    j["wall_thickness"] = m->wall_thickness;
+    j["loop_fraction"] = m->loop_fraction;
+  }
+  return j;
+}
+
+Json worldJson(const WorldParams& w) {
+  Json j;
+  j["sensor"] = toString(w.sensor.shape);
+  j["radius"] = w.sensor.radius;
+  j["occlusion"] = w.sensor.occlusion;
+  j["connectivity"] = w.connectivity == Connectivity::Eight ? 8 : 4;
+  j["replan"] = toString(w.mode);
+  j["max_steps"] = w.max_steps;
+  j["start"] = toString(w.start);
+  return j;
+}
+
+Json plannerJson(const PlannerSpec& p) {
+  Json j;
+  j["label"] = p.label;
+  j["name"] = p.config.name;
+  if (p.config.name != "nearest") {
+    const EvaluatorParams& e = p.config.frontier.evaluator;
+    j["alpha"] = e.weights.alpha;
+    j["beta"] = e.weights.beta;
+    j["gamma"] = e.weights.gamma;
+    j["delta"] = e.weights.delta;
+    j["N"] = p.config.frontier.sampling.n;
+    j["k"] = p.config.frontier.sampling.k;
+    j["filter_mask"] = e.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_sizes"] = e.filters.sizes;
+    j["filter_thresholds"] = e.filters.thresholds;
+    j["reference"] = p.config.frontier.reference;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::vector<Job> expandJobs(const ExperimentConfig& config) {
+  config.validate();
+  std::vector<Json> planner_json;
+  for (const PlannerSpec& p : config.planners) planner_json.push_back(plannerJson(p));
+  const Json world = worldJson(config.world);
+
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < config.map_sets.size(); ++s) {
+    const MapSetSpec& set = config.map_sets[s];
+    const int episodes = config.episodesFor(set);
+    // One entry per map: group, index, size, seed and the map's JSON.
+    struct MapEntry {
+      std::string group;
+      int index;
+      MapSize size;
+      std::uint64_t seed;
+      Json json;
+    };
+    std::vector<MapEntry> maps;
+    if (set.generator) {
+      for (const MapSize size : set.sizes) {
+        const std::string group = std::to_string(size.width) + "x" + std::to_string(size.height);
+        for (int j = 0; j < set.count; ++j) {
+          MapEntry m{group, j, size, generatedMapSeed(set.base_seed, size, j), Json{}};
+          m.json["set"] = set.name;
+          m.json.update(generatorJson(*set.generator));
+          m.json["width"] = size.width;
+          m.json["height"] = size.height;
+          m.json["index"] = j;
+          m.json["seed"] = std::to_string(m.seed);
+          maps.push_back(std::move(m));
+        }
+      }
+    } else {
+      for (std::size_t j = 0; j < set.files.size(); ++j) {
+        const int index = static_cast<int>(j);
+        MapEntry m{"files", index, MapSize{0, 0}, fileMapSeed(set.base_seed, index), Json{}};
+        m.json["set"] = set.name;
+        m.json["file"] = set.files[j].filename().string();
+        m.json["file_fnv1a64"] = fileHash(set.files[j]);
+        m.json["index"] = index;
+        m.json["seed"] = std::to_string(m.seed);
+        maps.push_back(std::move(m));
+      }
+    }
+    for (const MapEntry& m : maps) {
+      for (std::size_t p = 0; p < config.planners.size(); ++p) {
+        for (int e = 0; e < episodes; ++e) {
+          Job job;
+          job.set_index = s;
+          job.map_set = set.name;
+          job.map_group = m.group;
+          job.map_index = m.index;
+          job.width = m.size.width;
+          job.height = m.size.height;
+          job.planner_index = p;
+          job.planner = config.planners[p].label;
+          job.episode = e;
+          job.map_seed = m.seed;
+          job.episode_seed = episodeSeed(m.seed, e);
+          job.key = set.name + "/" + m.group + "/" + std::to_string(m.index) + "/" + job.planner +
+                    "/" + std::to_string(e);
+          Json params;
+          params["map"] = m.json;
+          params["world"] = world;
+          params["planner"] = planner_json[p];
+          params["episode"] = {{"index", e}, {"seed", std::to_string(job.episode_seed)}};
+          job.params = params.dump();
+          jobs.push_back(std::move(job));
+        }
+      }
+    }
+  }
+  return jobs;
+}
+
+std::string jobListFingerprint(std::vector<std::pair<std::string, std::string>> key_params) {
+  std::sort(key_params.begin(), key_params.end());
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const auto& [key, params] : key_params) {
+    hash = fnv1a64(key, hash);
+    hash = fnv1a64("\t", hash);
+    hash = fnv1a64(params, hash);
+    hash = fnv1a64("\n", hash);
+  }
+  return hex64(hash);
+}
+
+bool inShard(const std::string& key, int index, int count) {
+  requireInRange("shard count", count, 1, 1 << 20);
+  requireInRange("shard index", index, 1, count);
+  return static_cast<int>(fnv1a64(key) % static_cast<std::uint64_t>(count)) == index - 1;
+}
+
+OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job) {
+  const MapSetSpec& set = config.map_sets.at(job.set_index);
+  if (!set.generator) return io::readTruthMap(set.files.at(static_cast<std::size_t>(job.map_index)));
+  MapGeneratorParams params = *set.generator;
+  std::visit(
+      [&](auto& p) {
+        p.width = job.width;
+        p.height = job.height;
+      },
+      params);
+  return generateMap(params, job.map_seed);
+}
+
+std::optional<Cell> jobStart(const ExperimentConfig& config, const Job& job,
+                             const OccupancyGrid& map) {
+  const std::uint64_t seed =
+      config.world.start == StartPolicy::PerMap ? job.map_seed : job.episode_seed;
+  return drawStartCell(map, deriveSeed(seed, kStartSalt));
+}
+
+EpisodeParams jobEpisodeParams(const ExperimentConfig& config, const Job& job) {
+  EpisodeParams params;
+  params.sensor = config.world.sensor;
+  params.connectivity = config.world.connectivity;
+  params.mode = config.world.mode;
+  params.max_steps = config.world.max_steps;
+  params.seed = job.episode_seed;
+  return params;
+}
+
+}  // namespace scout::experiment

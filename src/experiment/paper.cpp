@@ -1,0 +1,163 @@
+#include "scout/experiment/paper.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "scout/core/error.hpp"
+
+namespace scout::experiment {
+
+std::string weightLabel(double alpha, double beta) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g:%g", alpha, beta);
+  return buffer;
+}
+
+namespace {
+
+std::vector<PlannerSpec> paramsPlanners() {
+  std::vector<PlannerSpec> planners;
+  for (const PaperParamsRow& row : kPaperParamsGamma0) {
+    PlannerSpec p;
+    p.label = weightLabel(row.alpha, row.beta);
+    p.config = defaultPlannerConfig("cost-utility");
+    p.config.frontier.evaluator.weights = {row.alpha, row.beta, 0, 0};
+    p.config.frontier.sampling = {15, 12};
+    planners.push_back(p);
+  }
+  return planners;
+}
+
+MapSetSpec squareMapSet(const std::string& name, RandomRectanglesParams generator, int maps,
+                        std::uint64_t base_seed) {
+  MapSetSpec set;
+  set.name = name;
+  generator.width = generator.height = 50;
+  set.generator.emplace(std::in_place_type<RandomRectanglesParams>, generator);
+  set.sizes = {{50, 50}};
+  set.count = maps;
+  set.base_seed = base_seed;
+  return set;
+}
+
+WorldParams paperWorld(StartPolicy start) {
+  WorldParams w;
+  w.sensor.shape = SensorShape::Square;
+  w.sensor.radius = 3;
+  w.sensor.occlusion = false;
+  w.connectivity = Connectivity::Four;
+  w.mode = ExecutionMode::FollowPath;
+  w.start = start;
+  return w;
+}
+
+}  // namespace
+
+ExperimentConfig paramsExperimentConfig(const ParamsExperiment& e) {
+  ExperimentConfig config;
+  config.name = "paper parameter variation (gamma = 0)";
+  config.episodes = e.episodes;
+  config.world = paperWorld(e.start);
+  config.map_sets.push_back(squareMapSet(e.map_set, e.generator, e.maps, e.base_seed));
+  config.planners = paramsPlanners();
+  config.source_name = "scout reproduce params";
+  config.validate();
+  config.source_text = configToToml(config);
+  return config;
+}
+
+bool ReproductionRow::withinTolerance() const noexcept {
+  return std::fabs(muError()) <= kMuTolerance && std::fabs(sigmaError()) <= kSigmaTolerance &&
+         failed == 0;
+}
+
+std::vector<ReproductionRow> compareWithPaper(const Report& report, const std::string& map_set) {
+  std::vector<ReproductionRow> rows;
+  for (const PaperParamsRow& paper : kPaperParamsGamma0) {
+    ReproductionRow row;
+    row.label = weightLabel(paper.alpha, paper.beta);
+    row.paper = paper;
+    const GroupStats* g = findRow(report, map_set, "50x50", row.label);
+    if (g == nullptr) {
+      throw Error("the results have no row for planner " + row.label + " on map set " + map_set);
+    }
+    row.mu = g->mu;
+    row.sigma = g->sigma;
+    row.mu_se = g->mu_interval.se;
+    row.maps = g->maps;
+    row.failed = g->failed;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::pair<double, double> worstErrors(const std::vector<ReproductionRow>& rows) {
+  double mu = 0;
+  double sigma = 0;
+  for (const ReproductionRow& r : rows) {
+    mu = std::max(mu, std::fabs(r.muError()));
+    sigma = std::max(sigma, std::fabs(r.sigmaError()));
+  }
+  return {mu, sigma};
+}
+
+std::string reproductionTable(const std::vector<ReproductionRow>& rows) {
+  std::ostringstream out;
+  out << "| alpha:beta | mu (scout) | mu (paper) | diff | sigma (scout) | sigma (paper) | diff "
+         "| SE(mu) | maps | failed | within 5 % / 30 % |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  char line[320];
+  for (const ReproductionRow& r : rows) {
+    std::snprintf(line, sizeof line,
+                  "| %s | %.1f | %.0f | %+.1f %% | %.0f | %.0f | %+.1f %% | %.1f | %zu | %zu | "
+                  "%s |\n",
+                  r.label.c_str(), r.mu, r.paper.mu, 100 * r.muError(), r.sigma, r.paper.sigma,
+                  100 * r.sigmaError(), r.mu_se, r.maps, r.failed,
+                  r.withinTolerance() ? "yes" : "NO");
+    out << line;
+  }
+  return out.str();
+}
+
+std::vector<CalibrationCandidate> calibrationGrid(const std::vector<double>& density_min,
+                                                  const std::vector<double>& density_max,
+                                                  const std::vector<int>& max_size) {
+  std::vector<CalibrationCandidate> out;
+  for (const double lo : density_min) {
+    for (const double hi : density_max) {
+      if (hi < lo) continue;
+      for (const int s : max_size) {
+        CalibrationCandidate c;
+        char name[64];
+        std::snprintf(name, sizeof name, "r%.3g-%.3g-s%d", lo, hi, s);
+        c.name = name;
+        c.generator.density_min = lo;
+        c.generator.density_max = hi;
+        c.generator.max_obstacle_size = s;
+        c.generator.validate();
+        out.push_back(c);
+      }
+    }
+  }
+  if (out.empty()) throw ParameterError("calibration grid", "empty", "at least one candidate");
+  return out;
+}
+
+ExperimentConfig calibrationConfig(const std::vector<CalibrationCandidate>& candidates, int maps,
+                                   int episodes, std::uint64_t base_seed, StartPolicy start) {
+  ExperimentConfig config;
+  config.name = "generator calibration against the paper's parameter variation";
+  config.episodes = episodes;
+  config.world = paperWorld(start);
+  for (const CalibrationCandidate& c : candidates) {
+    config.map_sets.push_back(squareMapSet(c.name, c.generator, maps, base_seed));
+  }
+  config.planners = paramsPlanners();
+  config.source_name = "scout reproduce calibrate";
+  config.validate();
+  config.source_text = configToToml(config);
+  return config;
+}
+
+}  // namespace scout::experiment

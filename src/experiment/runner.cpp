@@ -1,0 +1,305 @@
+#include "scout/experiment/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "progress.hpp"
+#include "scout/core/error.hpp"
+#include "scout/experiment/store.hpp"
+#include "scout/planner/planner_registry.hpp"
+
+namespace scout::experiment {
+
+void RunOptions::validate() const {
+  if (db.empty()) throw ParameterError("--db", "\"\"", "a results database file");
+  requireInRange("--jobs", jobs, 1, 256);
+  requireInRange("shard count K", shard_count, 1, 1 << 20);
+  requireInRange("shard index I", shard_index, 1, shard_count);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+StoreMeta metaOf(const ExperimentConfig& config) {
+  StoreMeta meta;
+  meta.config_name = config.name;
+  meta.config_text = config.source_text;
+  for (const PlannerSpec& p : config.planners) {
+    meta.planners.push_back(p.label);
+    if (!p.baseline.empty()) meta.baselines[p.label] = p.baseline;
+  }
+  for (const MapSetSpec& s : config.map_sets) meta.map_sets.push_back(s.name);
+  return meta;
+}
+
+// The config's meta first, then whatever only the database knew.
+StoreMeta unionMeta(const StoreMeta& stored, const StoreMeta& fresh) {
+  StoreMeta out = fresh;
+  for (const std::string& p : stored.planners) {
+    if (std::find(out.planners.begin(), out.planners.end(), p) == out.planners.end()) {
+      out.planners.push_back(p);
+    }
+  }
+  for (const std::string& s : stored.map_sets) {
+    if (std::find(out.map_sets.begin(), out.map_sets.end(), s) == out.map_sets.end()) {
+      out.map_sets.push_back(s);
+    }
+  }
+  for (const auto& [label, baseline] : stored.baselines) out.baselines.emplace(label, baseline);
+  return out;
+}
+
+// The first top-level key path where two JSON documents differ, for messages.
+std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b,
+                            const std::string& path) {
+  if (a.is_object() && b.is_object()) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.insert(k);
+    for (const auto& [k, v] : b.items()) keys.insert(k);
+    for (const std::string& k : keys) {
+      const std::string sub = path.empty() ? k : path + "." + k;
+      if (!a.contains(k)) return sub + " (new)";
+      if (!b.contains(k)) return sub + " (gone)";
+      if (a[k] != b[k]) return firstDifference(a[k], b[k], sub);
+    }
+    return path;
+  }
+  return path + ": " + a.dump() + " -> " + b.dump();
+}
+
+// Checks the config's jobs against the database's job list; returns the jobs
+// to add to the list.
+std::vector<Job> reconcile(const ResultStore& store, const std::vector<Job>& jobs,
+                           const RunOptions& options) {
+  const std::map<std::string, std::string> stored = store.jobs();
+  std::vector<Job> added;
+  std::size_t changed = 0;
+  std::string example;
+  std::set<std::string> in_config;
+  for (const Job& job : jobs) {
+    in_config.insert(job.key);
+    const auto it = stored.find(job.key);
+    if (it == stored.end()) {
+      added.push_back(job);
+    } else if (it->second != job.params) {
+      if (changed++ == 0) {
+        example = "job " + job.key + ": " +
+                  firstDifference(nlohmann::json::parse(it->second),
+                                  nlohmann::json::parse(job.params), "");
+      }
+    }
+  }
+  const std::size_t removed = std::count_if(stored.begin(), stored.end(), [&](const auto& kv) {
+    return in_config.count(kv.first) == 0;
+  });
+  const std::string db = options.db.string();
+  if (changed > 0) {
+    throw Error(db + " was made by a config whose jobs differ from this one: " +
+                std::to_string(changed) + " job(s) have other parameters under the same name, " +
+                "e.g. " + example +
+                ". Results made with other parameters cannot be mixed; use a new database "
+                "(or give the changed planner / map set a new name and run with --extend).");
+  }
+  if ((!added.empty() || removed > 0) && !options.extend) {
+    throw Error(db + " was made by a config with another job list: this config adds " +
+                std::to_string(added.size()) + " job(s) and lacks " + std::to_string(removed) +
+                " of the database's " + std::to_string(stored.size()) +
+                ". Run with --extend to add the new jobs (the database keeps all its jobs and "
+                "results), or use a new database.");
+  }
+  return added;
+}
+
+struct Finished {
+  std::size_t todo_index;
+  int width;
+  int height;
+  std::optional<Cell> start;
+  EpisodeRecord record;
+};
+
+// The last map a worker built: consecutive jobs mostly share one.
+struct MapCache {
+  std::size_t set = SIZE_MAX;
+  std::string group;
+  int index = -1;
+  OccupancyGrid grid;
+};
+
+}  // namespace
+
+RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& options) {
+  options.validate();
+  const std::vector<Job> jobs = expandJobs(config);
+  RunSummary summary;
+  summary.jobs_total = jobs.size();
+  std::ostream* log = options.log;
+
+  // A dry run on a database that does not exist yet creates nothing.
+  std::optional<ResultStore> store;
+  if (!options.dry_run || std::filesystem::exists(options.db)) {
+    store.emplace(options.db, ResultStore::Mode::Create);
+  }
+  const StoreMeta meta = metaOf(config);
+  if (!store || !store->initialized()) {
+    summary.jobs_added = jobs.size();
+    if (!options.dry_run) store->initialize(jobs, meta);
+  } else {
+    store->requireInitialized();
+    const std::vector<Job> added = reconcile(*store, jobs, options);
+    summary.jobs_added = added.size();
+    if (!added.empty() && !options.dry_run) {
+      store->addJobs(added, unionMeta(store->storeMeta(), meta));
+    }
+  }
+
+  const std::unordered_set<std::string> finished =
+      store && store->initialized() ? store->finishedKeys() : std::unordered_set<std::string>{};
+  std::vector<const Job*> todo;
+  for (const Job& job : jobs) {
+    if (finished.count(job.key) != 0) {
+      ++summary.already_done;
+    } else if (inShard(job.key, options.shard_index, options.shard_count)) {
+      todo.push_back(&job);
+    }
+  }
+  summary.in_shard = todo.size();
+  if (log != nullptr) {
+    *log << "scout experiment: " << jobs.size() << " jobs, " << summary.already_done
+         << " already done, " << todo.size() << " to run";
+    if (options.shard_count > 1) {
+      *log << " in shard " << options.shard_index << "/" << options.shard_count;
+    }
+    *log << " on " << std::min<std::size_t>(static_cast<std::size_t>(options.jobs),
+                                            std::max<std::size_t>(todo.size(), 1))
+         << " thread(s) into " << options.db.string() << '\n';
+  }
+  if (options.dry_run || todo.empty()) return summary;
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<Finished> queue;
+  std::exception_ptr error;
+  const int workers =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(options.jobs), todo.size()));
+  int active = workers;
+
+  const auto work = [&] {
+    MapCache cache;
+    try {
+      while (!stop.load()) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= todo.size()) break;
+        const Job& job = *todo[i];
+        if (cache.set != job.set_index || cache.group != job.map_group ||
+            cache.index != job.map_index) {
+          cache.grid = buildMap(config, job);
+          cache.set = job.set_index;
+          cache.group = job.map_group;
+          cache.index = job.map_index;
+        }
+        Finished done{i, cache.grid.width(), cache.grid.height(), std::nullopt, {}};
+        done.start = jobStart(config, job, cache.grid);
+        if (done.start) {
+          const auto planner =
+              makePlanner(config.planners[job.planner_index].config, config.world.sensor);
+          done.record = runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
+        } else {
+          done.record.failure = "the map has no free cell to start from";
+        }
+        done.record.trajectory = {};  // not stored; only the start is
+        {
+          const std::lock_guard lock(mutex);
+          queue.push_back(std::move(done));
+        }
+        ready.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+    {
+      const std::lock_guard lock(mutex);
+      --active;
+    }
+    ready.notify_one();
+  };
+
+  const bool bar = options.progress == ProgressStyle::Bar ||
+                   (options.progress == ProgressStyle::Auto && options.log_is_terminal);
+  Progress progress(options.progress == ProgressStyle::None ? nullptr : log, bar, todo.size(),
+                    "scout experiment");
+  const auto t0 = Clock::now();
+  std::vector<std::thread> threads;
+  // Workers must be stopped and joined on every way out, errors included.
+  struct Joiner {
+    std::vector<std::thread>& threads;
+    std::atomic<bool>& stop;
+    ~Joiner() {
+      stop = true;
+      for (std::thread& t : threads) {
+        if (t.joinable()) t.join();
+      }
+    }
+  } joiner{threads, stop};
+  for (int w = 0; w < workers; ++w) threads.emplace_back(work);
+
+  std::deque<Finished> batch;
+  while (true) {
+    {
+      std::unique_lock lock(mutex);
+      ready.wait_for(lock, std::chrono::milliseconds(250),
+                     [&] { return !queue.empty() || active == 0; });
+      batch.swap(queue);
+      if (batch.empty() && active == 0) break;
+    }
+    for (Finished& f : batch) {
+      const auto tw = Clock::now();
+      store->insert(*todo[f.todo_index], f.width, f.height, f.start, f.record);
+      summary.write_s += since(tw);
+      ++summary.ran;
+      summary.failed += f.record.success ? 0 : 1;
+      summary.episode_s += f.record.wall_time_s;
+    }
+    batch.clear();
+    progress.update(summary.ran, summary.failed);
+  }
+  summary.wall_s = since(t0);
+  {
+    const std::lock_guard lock(mutex);
+    if (error) std::rethrow_exception(error);
+  }
+  progress.finish();
+  if (log != nullptr) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "scout experiment: ran %zu episodes in %.2f s (%.1f episodes/s on %d "
+                  "thread(s)), %zu failed; writing results took %.3f s (%.2f %% of the run)\n",
+                  summary.ran, summary.wall_s, summary.episodesPerSecond(), workers,
+                  summary.failed, summary.write_s,
+                  summary.wall_s > 0 ? 100 * summary.write_s / summary.wall_s : 0.0);
+    *log << line << std::flush;
+  }
+  return summary;
+}
+
+}  // namespace scout::experiment
