@@ -189,7 +189,7 @@ void calibrateCommand(const CalibrateCli& o) {
     const auto [mu_error, sigma_error] = worstErrors(rows);
     const auto in = std::count_if(rows.begin(), rows.end(),
                                   [](const ReproductionRow& r) { return r.withinTolerance(); });
-    std::printf("| %s | %+.1f %% | %+.1f %% | %ld |", c.name.c_str(), 100 * mu_error,
+    std::printf("| %s | %.1f %% | %.1f %% | %ld |", c.name.c_str(), 100 * mu_error,
                 100 * sigma_error, static_cast<long>(in));
     for (const ReproductionRow& r : rows) {
       std::printf(" %.0f (%+.0f %%) / %.0f (%+.0f %%) |", r.mu, 100 * r.muError(), r.sigma,

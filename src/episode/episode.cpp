@@ -82,13 +82,14 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
     return belief.mask().contains(c) && !belief.knownOccupied(c);
   };
 
+  Decision decision;
   while (covered < target.coverable_count) {
     if (record.steps >= cap) {
       record.failure = "step cap of " + std::to_string(cap) + " reached";
       break;
     }
     const auto td = Clock::now();
-    const Decision decision = planner.decide(PlanningContext{belief, agent, rng});
+    planner.decide(PlanningContext{belief, agent, rng}, decision);
     record.decision_time_s += secondsSince(td);
     ++record.decisions;
     record.fallbacks += decision.fallback;

@@ -28,6 +28,8 @@ void FrontierTracker::reset(const Belief& belief) {
   identity_ = belief.identity();
   log_position_ = 0;
   position_ = Grid<std::int32_t>(belief.width(), belief.height(), -1);
+  queued_ = Grid<std::uint32_t>(belief.width(), belief.height(), 0);
+  update_count_ = 0;
   cells_.clear();
 }
 
@@ -54,16 +56,25 @@ void FrontierTracker::update(const Belief& belief) {
   }
   const int w = belief.width();
   const int h = belief.height();
+  if (++update_count_ == 0) {  // wrapped: forget old marks once every 2^32 updates
+    queued_.fill(0);
+    update_count_ = 1;
+  }
+  dirty_.clear();
   for (; log_position_ < log.size(); ++log_position_) {
     const Cell c = position_.cell(log[log_position_]);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell n{c.x + dx, c.y + dy};
         if (n.x < 0 || n.y < 0 || n.x >= w || n.y >= h) continue;
-        refresh(belief, position_.index(n));
+        const std::size_t i = position_.index(n);
+        if (queued_[i] == update_count_) continue;
+        queued_[i] = update_count_;
+        dirty_.push_back(static_cast<std::uint32_t>(i));
       }
     }
   }
+  for (const std::uint32_t i : dirty_) refresh(belief, i);
 }
 
 void FrontierTracker::collect(Cell agent, std::vector<Cell>& out) const {

@@ -152,7 +152,9 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint
 
 int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,
                                  std::vector<Candidate>& out) {
-  out.clear();
+  // Candidates left in `out` by the last decision are overwritten in place, so
+  // their path buffers are reused rather than reallocated.
+  std::size_t used = 0;
   const Mask& mask = belief.mask();
   updatePassability(belief);
   if (stamp_.width() != mask.width() || stamp_.height() != mask.height()) {
@@ -162,7 +164,12 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
   search_.run(passable_, agent, points);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (search_.length(i) < 0) continue;
-    Candidate& c = out.emplace_back();
+    if (used == out.size()) out.emplace_back();
+    Candidate& c = out[used++];
+    c.path.clear();
+    c.newly_explored.clear();
+    c.h3 = 0;
+    c.h4 = 0;
     c.point = points[i];
     c.reachable = true;
     search_.appendPath(c.point, c.path);
@@ -183,6 +190,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
       });
     }
   }
+  out.resize(used);
   finishScores(params_, h3_, belief, out, h3_buffer_);
   return bestCandidate(out);
 }

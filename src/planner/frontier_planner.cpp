@@ -28,8 +28,8 @@ int FrontierPlanner::evaluate(const PlanningContext& context, std::span<const Ce
   return evaluator_.evaluate(context.belief, context.agent, points, out);
 }
 
-Decision FrontierPlanner::decide(const PlanningContext& context) {
-  Decision decision;
+void FrontierPlanner::decide(const PlanningContext& context, Decision& decision) {
+  decision.clear();
   const Belief& belief = context.belief;
   frontier_.clear();
   if (params_.reference) {
@@ -42,8 +42,11 @@ Decision FrontierPlanner::decide(const PlanningContext& context) {
     plainFrontier(belief.mask(), belief.map(), context.agent, frontier_);
     decision.fallback = !frontier_.empty();
   }
-  if (frontier_.empty()) return decision;
-  decision.sampled = sampleFrontier(frontier_, context.agent, params_.sampling, context.rng);
+  if (frontier_.empty()) {
+    decision.candidates.clear();
+    return;
+  }
+  sampleFrontier(frontier_, context.agent, params_.sampling, context.rng, decision.sampled);
   decision.chosen = evaluate(context, decision.sampled, decision.candidates);
   decision.expansions = params_.reference ? 0 : evaluator_.expansions();
   if (decision.chosen < 0 && decision.sampled.size() < frontier_.size()) {
@@ -53,7 +56,6 @@ Decision FrontierPlanner::decide(const PlanningContext& context) {
     decision.expansions += params_.reference ? 0 : evaluator_.expansions();
   }
   decision.frontier = frontier_;
-  return decision;
 }
 
 }  // namespace scout

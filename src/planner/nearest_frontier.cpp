@@ -10,15 +10,16 @@ namespace scout {
 NearestFrontierPlanner::NearestFrontierPlanner(Connectivity connectivity)
     : search_(search::SearchOptions{connectivity}) {}
 
-Decision NearestFrontierPlanner::decide(const PlanningContext& context) {
-  Decision decision;
+void NearestFrontierPlanner::decide(const PlanningContext& context, Decision& decision) {
+  decision.clear();
+  decision.candidates.clear();
   const Belief& belief = context.belief;
   sobelFrontier(belief.mask(), belief.map(), context.agent, decision.frontier);
   if (decision.frontier.empty()) {
     plainFrontier(belief.mask(), belief.map(), context.agent, decision.frontier);
     decision.fallback = !decision.frontier.empty();
   }
-  if (decision.frontier.empty()) return decision;
+  if (decision.frontier.empty()) return;
   const Cell a = context.agent;
   std::stable_sort(decision.frontier.begin(), decision.frontier.end(), [a](Cell p, Cell q) {
     const long dp = static_cast<long>(p.x - a.x) * (p.x - a.x) + static_cast<long>(p.y - a.y) * (p.y - a.y);
@@ -35,7 +36,7 @@ Decision NearestFrontierPlanner::decide(const PlanningContext& context) {
       best = static_cast<int>(i);
     }
   }
-  if (best < 0) return decision;
+  if (best < 0) return;
   Candidate& c = decision.candidates.emplace_back();
   c.point = decision.frontier[static_cast<std::size_t>(best)];
   c.reachable = true;
@@ -44,7 +45,6 @@ Decision NearestFrontierPlanner::decide(const PlanningContext& context) {
   search_.appendPath(c.point, c.path);
   decision.sampled = {c.point};
   decision.chosen = 0;
-  return decision;
 }
 
 }  // namespace scout

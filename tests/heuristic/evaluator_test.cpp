@@ -72,6 +72,34 @@ TEST(Evaluator, PocketFilterFiresOnlyNearAPocket) {
   EXPECT_EQ(pocketFilter(filters, 11, 11, Cell{0, 0}, explored), 1);
 }
 
+// The filter stops counting early; this checks it against the plain sums.
+TEST(Evaluator, PocketFilterEqualsPlainWindowSums) {
+  const PocketFilterParams filters;
+  Rng rng(4);
+  for (int trial = 0; trial < 300; ++trial) {
+    Mask mask(12, 10, 1);
+    const auto holes = rng.uniformInt(0, 6);
+    for (int h = 0; h < holes; ++h) {
+      mask(Cell{static_cast<int>(rng.uniformInt(0, 11)), static_cast<int>(rng.uniformInt(0, 9))}) = 0;
+    }
+    const Cell p{static_cast<int>(rng.uniformInt(0, 11)), static_cast<int>(rng.uniformInt(0, 9))};
+    int expected = 0;
+    for (std::size_t f = 0; f < 3; ++f) {
+      const int half = filters.sizes[f] / 2;
+      int sum = 0;
+      for (int dy = -half; dy <= half; ++dy)
+        for (int dx = -half; dx <= half; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const Cell c{p.x + dx, p.y + dy};
+          sum += !mask.contains(c) || mask(c) != 0;
+        }
+      expected |= sum >= filters.thresholds[f];
+    }
+    ASSERT_EQ(pocketFilter(filters, 12, 10, p, [&mask](Cell c) { return mask(c) != 0; }), expected)
+        << "trial " << trial;
+  }
+}
+
 TEST(Evaluator, RejectsNegativeWeightsAndGammaWithoutModel) {
   EvaluatorParams params;
   params.weights.beta = -1;

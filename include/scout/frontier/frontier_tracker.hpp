@@ -30,6 +30,11 @@ class FrontierTracker {
   std::size_t log_position_ = 0;
   Grid<std::int32_t> position_;  ///< index into cells_, -1 when not a frontier cell
   std::vector<std::uint32_t> cells_;
+  // Cells to re-examine in one update, each once (newly explored cells come in
+  // blocks whose 3 x 3 neighbourhoods overlap).
+  Grid<std::uint32_t> queued_;
+  std::uint32_t update_count_ = 0;
+  std::vector<std::uint32_t> dirty_;
 };
 
 }  // namespace scout

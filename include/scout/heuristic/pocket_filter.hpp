@@ -32,16 +32,19 @@ int pocketFilter(const PocketFilterParams& params, int width, int height, Cell p
                  const Explored& explored) {
   for (std::size_t f = 0; f < params.sizes.size(); ++f) {
     const int half = params.sizes[f] / 2;
-    int sum = 0;
-    for (int dy = -half; dy <= half; ++dy) {
+    // The filter fires when at most `allowed` window cells are unexplored, so
+    // counting stops at the first one too many (near a frontier, very soon).
+    const int allowed = params.sizes[f] * params.sizes[f] - 1 - params.thresholds[f];
+    int unexplored = 0;
+    for (int dy = -half; dy <= half && unexplored <= allowed; ++dy) {
       for (int dx = -half; dx <= half; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const Cell c{point.x + dx, point.y + dy};
         const bool inside = c.x >= 0 && c.y >= 0 && c.x < width && c.y < height;
-        sum += !inside || explored(c);
+        if (inside && !explored(c) && ++unexplored > allowed) break;
       }
     }
-    if (sum >= params.thresholds[f]) return 1;
+    if (unexplored <= allowed) return 1;
   }
   return 0;
 }

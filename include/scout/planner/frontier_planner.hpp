@@ -29,7 +29,8 @@ class FrontierPlanner final : public Planner {
                   FutureReturnModel* h3 = nullptr);
 
   [[nodiscard]] std::string name() const override { return name_; }
-  Decision decide(const PlanningContext& context) override;
+  using Planner::decide;
+  void decide(const PlanningContext& context, Decision& out) override;
   [[nodiscard]] const FrontierPlannerParams& params() const noexcept { return params_; }
 
  private:

@@ -12,7 +12,8 @@ class NearestFrontierPlanner final : public Planner {
  public:
   explicit NearestFrontierPlanner(Connectivity connectivity);
   [[nodiscard]] std::string name() const override { return "nearest"; }
-  Decision decide(const PlanningContext& context) override;
+  using Planner::decide;
+  void decide(const PlanningContext& context, Decision& out) override;
 
  private:
   search::MultiGoalSearch search_;

@@ -30,6 +30,18 @@ struct Decision {
   bool exhaustive = false;            ///< no sampled point was reachable: all were tried
   std::size_t expansions = 0;         ///< search nodes expanded
 
+  /// Empties every field but `candidates`, keeping the vectors' capacity. The
+  /// candidates are left for the next evaluation to overwrite in place, which
+  /// reuses their path buffers too.
+  void clear() noexcept {
+    frontier.clear();
+    sampled.clear();
+    chosen = -1;
+    fallback = false;
+    exhaustive = false;
+    expansions = 0;
+  }
+
   [[nodiscard]] const Candidate* best() const noexcept {
     return chosen < 0 ? nullptr : &candidates[static_cast<std::size_t>(chosen)];
   }
@@ -40,8 +52,16 @@ class Planner {
   virtual ~Planner() = default;
   /// Registered name ("paper", "cost-utility", "nearest", "max-gain").
   [[nodiscard]] virtual std::string name() const = 0;
-  /// Chooses the next path. Implementations may keep buffers between calls.
-  virtual Decision decide(const PlanningContext& context) = 0;
+  /// Chooses the next path, overwriting `out` (whose buffers are reused, so an
+  /// episode's decisions allocate little). Implementations may keep state
+  /// between calls, such as an incrementally maintained frontier.
+  virtual void decide(const PlanningContext& context, Decision& out) = 0;
+  /// Convenience: the decision as a fresh value.
+  Decision decide(const PlanningContext& context) {
+    Decision out;
+    decide(context, out);
+    return out;
+  }
 };
 
 }  // namespace scout
