@@ -1,8 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
 project(scout VERSION 0.1.0 LANGUAGES CXX)
 
-option(SCOUT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SCOUT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Tests, benchmarks and examples build by default only when scout is the top-level
+# project, not when another project pulls it in with add_subdirectory().
+option(SCOUT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(SCOUT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+option(SCOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_CLI "Build the scout command-line tool" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -133,12 +136,27 @@ if(SCOUT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(SCOUT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
 if(SCOUT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
 
+set_target_properties(scout_core PROPERTIES EXPORT_NAME core)
+set_target_properties(scout_io PROPERTIES EXPORT_NAME io)
+set_target_properties(scout_viz PROPERTIES EXPORT_NAME viz)
 install(TARGETS scout_core scout_io scout_viz EXPORT scoutTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/scout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT scoutTargets NAMESPACE scout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/scoutConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/scoutConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/scoutConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/scoutConfig.cmake ${PROJECT_BINARY_DIR}/scoutConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)

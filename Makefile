@@ -28,6 +28,7 @@ demo: build
 
 bench: build
 	$(BUILD_DIR)/bench/scout_bench --benchmark_min_time=0.2
+	$(BUILD_DIR)/bench/scout_bench_planner
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

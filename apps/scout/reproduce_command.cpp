@@ -148,7 +148,8 @@ struct CalibrateCli {
   std::string density_max = "0.40,0.45";
   std::string max_size = "8,10";
   int maps = 28;
-  int episodes = 3;
+  int blocks = 4;
+  int episodes = 10;
   std::uint64_t seed = kCalibrationSeed;
   std::string start = "per-map";
   std::string db;
@@ -159,11 +160,15 @@ struct CalibrateCli {
 void calibrateCommand(const CalibrateCli& o) {
   std::vector<int> sizes;
   for (const double s : parseNumbers("--max-size", o.max_size)) sizes.push_back(static_cast<int>(s));
-  const std::vector<CalibrationCandidate> candidates =
-      calibrationGrid(parseNumbers("--density-min", o.density_min),
-                      parseNumbers("--density-max", o.density_max), sizes);
-  const ExperimentConfig config =
-      calibrationConfig(candidates, o.maps, o.episodes, o.seed, parseStart(o.start));
+  Calibration calibration;
+  calibration.candidates = calibrationGrid(parseNumbers("--density-min", o.density_min),
+                                           parseNumbers("--density-max", o.density_max), sizes);
+  calibration.maps = o.maps;
+  calibration.blocks = o.blocks;
+  calibration.episodes = o.episodes;
+  calibration.base_seed = o.seed;
+  calibration.start = parseStart(o.start);
+  const ExperimentConfig config = calibrationConfig(calibration);
   const Database db(o.db);
   RunOptions options = runOptions(db.path(), o.jobs, o.quiet);
   // A calibration database grows as candidates are added to the grid.
@@ -171,40 +176,40 @@ void calibrateCommand(const CalibrateCli& o) {
   runExperiment(config, options);
   const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
   const Report report = buildReport(store);
-  std::printf("Calibration: %d maps x %d episodes per candidate, %s starts, base seed %llu "
-              "(the evaluation uses %llu).\n\n",
-              o.maps, o.episodes, o.start.c_str(), static_cast<unsigned long long>(o.seed),
-              static_cast<unsigned long long>(kParamsEvaluationSeed));
-  std::printf("| candidate | worst mu | worst sigma | rows in tolerance |");
+  const std::vector<CalibrationResult> results = evaluateCalibration(report, calibration);
+  std::printf(
+      "Calibration: %d block(s) of %d maps x %d episodes per candidate, %s starts, base seeds "
+      "%llu .. %llu (the evaluation uses %llu). Pooled over blocks: mu / sigma and the "
+      "difference from the paper.\n\n",
+      o.blocks, o.maps, o.episodes, o.start.c_str(), static_cast<unsigned long long>(o.seed),
+      static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(o.blocks) - 1),
+      static_cast<unsigned long long>(kParamsEvaluationSeed));
+  std::printf("| candidate | score | blocks passing |");
   for (const PaperParamsRow& p : kPaperParamsGamma0) {
-    std::printf(" %s mu / sigma |", weightLabel(p.alpha, p.beta).c_str());
+    std::printf(" %s |", weightLabel(p.alpha, p.beta).c_str());
   }
-  std::printf("\n|---|---:|---:|---:|");
+  std::printf("\n|---|---:|---:|");
   for (std::size_t i = 0; i < kPaperParamsGamma0.size(); ++i) std::printf("---|");
   std::printf("\n");
-  std::string best;
-  double best_score = 1e300;
-  for (const CalibrationCandidate& c : candidates) {
-    const std::vector<ReproductionRow> rows = compareWithPaper(report, c.name);
-    const auto [mu_error, sigma_error] = worstErrors(rows);
-    const auto in = std::count_if(rows.begin(), rows.end(),
-                                  [](const ReproductionRow& r) { return r.withinTolerance(); });
-    std::printf("| %s | %.1f %% | %.1f %% | %ld |", c.name.c_str(), 100 * mu_error,
-                100 * sigma_error, static_cast<long>(in));
-    for (const ReproductionRow& r : rows) {
-      std::printf(" %.0f (%+.0f %%) / %.0f (%+.0f %%) |", r.mu, 100 * r.muError(), r.sigma,
-                  100 * r.sigmaError());
+  const CalibrationResult* best = nullptr;
+  for (const CalibrationResult& r : results) {
+    std::printf("| %s | %.2f | %d of %d |", r.candidate.c_str(), r.score, r.blocks_passing,
+                o.blocks);
+    for (const ReproductionRow& row : r.pooled) {
+      std::printf(" %.0f (%+.1f %%) / %.0f (%+.0f %%) |", row.mu, 100 * row.muError(), row.sigma,
+                  100 * row.sigmaError());
     }
     std::printf("\n");
-    // Both errors as fractions of their tolerance; the worse one decides.
-    const double score = std::max(mu_error / kMuTolerance, sigma_error / kSigmaTolerance);
-    if (score < best_score) {
-      best_score = score;
-      best = c.name;
+    if (best == nullptr || r.blocks_passing > best->blocks_passing ||
+        (r.blocks_passing == best->blocks_passing && r.score < best->score)) {
+      best = &r;
     }
   }
-  std::printf("\nBest: %s (worst error %.2f of the tolerance; <= 1 means every row within).\n",
-              best.c_str(), best_score);
+  std::printf(
+      "\nscore: the worst pooled |difference| as a fraction of its tolerance (5 %% for mu, "
+      "30 %% for sigma), <= 1 when every pooled row is within. Best (most blocks passing, then "
+      "lowest score): %s.\n",
+      best->candidate.c_str());
 }
 
 }  // namespace
@@ -239,9 +244,12 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   calibrate->add_option("--max-size", c->max_size, "Candidates for max_obstacle_size")
       ->capture_default_str();
-  calibrate->add_option("--maps", c->maps, "Maps per candidate")->capture_default_str();
+  calibrate->add_option("--maps", c->maps, "Maps per block")->capture_default_str();
+  calibrate->add_option("--blocks", c->blocks, "Disjoint map blocks per candidate")
+      ->capture_default_str();
   calibrate->add_option("--episodes", c->episodes, "Episodes per map")->capture_default_str();
-  calibrate->add_option("--seed", c->seed, "Base seed (keep it apart from the evaluation seed)")
+  calibrate->add_option("--seed", c->seed,
+                        "Base seed of block 1 (keep the blocks apart from the evaluation seed)")
       ->capture_default_str();
   calibrate->add_option("--start", c->start, "per-map or per-episode")->capture_default_str();
   calibrate->add_option("--db", c->db, "Keep the results here (resumable, extended per grid)");

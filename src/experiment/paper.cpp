@@ -1,5 +1,6 @@
 #include "scout/experiment/paper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -144,20 +145,80 @@ std::vector<CalibrationCandidate> calibrationGrid(const std::vector<double>& den
   return out;
 }
 
-ExperimentConfig calibrationConfig(const std::vector<CalibrationCandidate>& candidates, int maps,
-                                   int episodes, std::uint64_t base_seed, StartPolicy start) {
+void Calibration::validate() const {
+  if (candidates.empty()) throw ParameterError("calibration candidates", "none", "at least one");
+  requireInRange("maps per block", maps, 2, 100000);
+  requireInRange("blocks", blocks, 1, 1000);
+  requireInRange("episodes", episodes, 1, 100000);
+}
+
+std::string calibrationBlockName(const Calibration& calibration, const std::string& candidate,
+                                 int block) {
+  return calibration.blocks == 1 ? candidate : candidate + ".b" + std::to_string(block);
+}
+
+ExperimentConfig calibrationConfig(const Calibration& calibration) {
+  calibration.validate();
   ExperimentConfig config;
   config.name = "generator calibration against the paper's parameter variation";
-  config.episodes = episodes;
-  config.world = paperWorld(start);
-  for (const CalibrationCandidate& c : candidates) {
-    config.map_sets.push_back(squareMapSet(c.name, c.generator, maps, base_seed));
+  config.episodes = calibration.episodes;
+  config.world = paperWorld(calibration.start);
+  for (const CalibrationCandidate& c : calibration.candidates) {
+    for (int b = 1; b <= calibration.blocks; ++b) {
+      config.map_sets.push_back(squareMapSet(calibrationBlockName(calibration, c.name, b),
+                                             c.generator, calibration.maps,
+                                             calibration.base_seed + static_cast<std::uint64_t>(b - 1)));
+    }
   }
   config.planners = paramsPlanners();
   config.source_name = "scout reproduce calibrate";
   config.validate();
   config.source_text = configToToml(config);
   return config;
+}
+
+std::vector<CalibrationResult> evaluateCalibration(const Report& report,
+                                                   const Calibration& calibration) {
+  std::vector<CalibrationResult> out;
+  for (const CalibrationCandidate& c : calibration.candidates) {
+    CalibrationResult result;
+    result.candidate = c.name;
+    std::vector<std::vector<ReproductionRow>> blocks;
+    for (int b = 1; b <= calibration.blocks; ++b) {
+      blocks.push_back(compareWithPaper(report, calibrationBlockName(calibration, c.name, b)));
+      const auto& rows = blocks.back();
+      result.blocks_passing += std::all_of(rows.begin(), rows.end(), [](const ReproductionRow& r) {
+        return r.withinTolerance();
+      });
+    }
+    // Pooled over blocks: mu and sigma of all maps, from each block's n, mu
+    // and sigma (sigma_b + mu_b^2 is the block's mean of squared map means).
+    for (std::size_t row = 0; row < kPaperParamsGamma0.size(); ++row) {
+      ReproductionRow pooled = blocks.front()[row];
+      double n = 0;
+      double sum = 0;
+      double sum_squares = 0;
+      std::size_t failed = 0;
+      for (const auto& block : blocks) {
+        const ReproductionRow& r = block[row];
+        const double nb = static_cast<double>(r.maps);
+        n += nb;
+        sum += nb * r.mu;
+        sum_squares += nb * (r.sigma + r.mu * r.mu);
+        failed += r.failed;
+      }
+      pooled.maps = static_cast<std::size_t>(n);
+      pooled.failed = failed;
+      pooled.mu = sum / n;
+      pooled.sigma = sum_squares / n - pooled.mu * pooled.mu;
+      pooled.mu_se = n > 1 ? std::sqrt(pooled.sigma / (n - 1)) : 0;
+      result.pooled.push_back(pooled);
+    }
+    const auto [mu_error, sigma_error] = worstErrors(result.pooled);
+    result.score = std::max(mu_error / kMuTolerance, sigma_error / kSigmaTolerance);
+    out.push_back(result);
+  }
+  return out;
 }
 
 }  // namespace scout::experiment

@@ -155,4 +155,16 @@ TEST_F(Cli, RunRefusesAStartInsideAnObstacle) {
   EXPECT_NE(r.output.find("obstacle"), std::string::npos) << r.output;
 }
 
+TEST(CliPath, MatchesOnlyUnderTheBenchmarksMotionModel) {
+  const std::string dir = std::string(SCOUT_DATA_DIR) + "/movingai/";
+  const std::string args = "path --map " + dir + "arena.map --scen " + dir + "arena.map.scen";
+  const Result eight = scout(args);
+  EXPECT_EQ(eight.exit_code, 0) << eight.output;
+  EXPECT_NE(eight.output.find("scenarios: 160, matched: 160"), std::string::npos) << eight.output;
+  // 4-connected lengths are longer: the check must notice.
+  const Result four = scout(args + " --connectivity 4");
+  EXPECT_EQ(four.exit_code, 1);
+  EXPECT_EQ(scout("path --map " + dir + "arena.map --scen /nonexistent.scen").exit_code, 2);
+}
+
 }  // namespace

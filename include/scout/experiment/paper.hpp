@@ -83,9 +83,36 @@ struct CalibrationCandidate {
 std::vector<CalibrationCandidate> calibrationGrid(const std::vector<double>& density_min,
                                                   const std::vector<double>& density_max,
                                                   const std::vector<int>& max_size);
-/// One experiment with a map set per candidate (same base seed, so candidates
-/// differ only through the generator) and the params planners.
-ExperimentConfig calibrationConfig(const std::vector<CalibrationCandidate>& candidates, int maps,
-                                   int episodes, std::uint64_t base_seed, StartPolicy start);
+/// A calibration run: every candidate on `blocks` disjoint blocks of `maps`
+/// maps each. One block is one experiment of the paper's size, so the number
+/// of blocks that pass says how likely one 28-map experiment is to pass; the
+/// blocks pooled estimate the candidate's population mu and sigma.
+struct Calibration {
+  std::vector<CalibrationCandidate> candidates;
+  int maps = 28;      ///< per block
+  int blocks = 4;     ///< 1 .. 1000
+  int episodes = 10;  ///< per map
+  /// Block b (1-based) has base seed base_seed + b - 1; the same for every
+  /// candidate, so candidates differ only through the generator parameters.
+  std::uint64_t base_seed = kCalibrationSeed;
+  StartPolicy start = StartPolicy::PerMap;
+  void validate() const;
+};
+/// Map-set name of a candidate's block: "NAME.bB" (just NAME with one block).
+std::string calibrationBlockName(const Calibration& calibration, const std::string& candidate,
+                                 int block);
+/// One experiment with a map set per candidate and block, and the params planners.
+ExperimentConfig calibrationConfig(const Calibration& calibration);
+
+struct CalibrationResult {
+  std::string candidate;
+  std::vector<ReproductionRow> pooled;  ///< all blocks' maps together
+  int blocks_passing = 0;               ///< blocks with every row within tolerance
+  /// Worst |error| of mu and sigma over the pooled rows, each as a fraction of
+  /// its tolerance; the larger one (<= 1: every pooled row within).
+  double score = 0;
+};
+std::vector<CalibrationResult> evaluateCalibration(const Report& report,
+                                                   const Calibration& calibration);
 
 }  // namespace scout::experiment
