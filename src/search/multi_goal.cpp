@@ -35,6 +35,7 @@ void MultiGoalSearch::beginRun(std::size_t cells) {
     if (dist_four_.size() != cells) {
       dist_four_.resize(cells);
       queue_.resize(cells);
+      queue_x_.resize(cells);
     }
   } else if (dist_eight_.size() != cells) {
     dist_eight_.resize(cells);
@@ -109,6 +110,8 @@ void MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) 
   std::uint32_t* stamp = stamp_.data();
   std::uint32_t* dist = dist_four_.data();
   std::uint32_t* queue = queue_.data();
+  std::uint32_t* queue_x = queue_x_.data();
+  const std::uint32_t cells = width * height;
   const std::uint32_t settled_value = settled_stamp_;
 
   // Breadth-first: a distance is final when first assigned, so a cell counts as
@@ -118,25 +121,26 @@ void MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) 
   std::size_t tail = 0;
   dist[start_index] = 0;
   stamp[start_index] = settled_value;
+  queue_x[tail] = start_index % width;
   queue[tail++] = start_index;
   std::size_t expanded = 0;
-  const auto visit = [&](std::uint32_t n, std::uint32_t dn) {
+  const auto visit = [&](std::uint32_t n, std::uint32_t nx, std::uint32_t dn) {
     if (stamp[n] == settled_value) return false;
     stamp[n] = settled_value;
     dist[n] = dn;
+    queue_x[tail] = nx;
     queue[tail++] = n;
     return is_goal[n] != 0 && --remaining == 0;
   };
   while (head < tail) {
+    const std::uint32_t x = queue_x[head];
     const std::uint32_t i = queue[head++];
     ++expanded;
-    const std::uint32_t y = i / width;
-    const std::uint32_t x = i - y * width;
     const std::uint32_t dn = dist[i] + 1;
-    if (y > 0 && p[i - width] && visit(i - width, dn)) break;
-    if (x > 0 && p[i - 1] && visit(i - 1, dn)) break;
-    if (x + 1 < width && p[i + 1] && visit(i + 1, dn)) break;
-    if (y + 1 < height && p[i + width] && visit(i + width, dn)) break;
+    if (i >= width && p[i - width] && visit(i - width, x, dn)) break;
+    if (x > 0 && p[i - 1] && visit(i - 1, x - 1, dn)) break;
+    if (x + 1 < width && p[i + 1] && visit(i + 1, x + 1, dn)) break;
+    if (i + width < cells && p[i + width] && visit(i + width, x, dn)) break;
   }
   expansions_ = expanded;
 }

@@ -76,6 +76,7 @@ class MultiGoalSearch {
   std::vector<std::uint32_t> dist_four_;  // 4-connected distances [steps]
   std::vector<double> dist_eight_;        // 8-connected distances [cells]
   std::vector<std::uint32_t> queue_;      // breadth-first queue, one slot per cell
+  std::vector<std::uint32_t> queue_x_;    // column of each queued cell: saves a division
   // Dijkstra with two step costs: entries reached by a cardinal step are pushed in
   // nondecreasing distance order, and so are those reached by a diagonal step, so
   // two FIFO queues replace the priority queue.
