@@ -40,7 +40,8 @@ void BM_Decision(benchmark::State& state, const std::string& planner_name, bool 
     const EpisodeRecord r = runEpisode(truth, start, *planner, ep);
     decisions += r.decisions;
     expansions += r.expansions;
-    state.SetIterationTime(r.decision_time_s / static_cast<double>(std::max<std::int64_t>(1, r.decisions)));
+    state.SetIterationTime(r.decision_time_s /
+                           static_cast<double>(std::max<std::int64_t>(1, r.decisions)));
   }
   state.counters["decisions/episode"] =
       static_cast<double>(decisions) / static_cast<double>(state.iterations());
@@ -100,7 +101,8 @@ BENCHMARK_CAPTURE(BM_Decision, nearest, std::string("nearest"), false)
     ->Iterations(40)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Episode, paper, std::string("paper"))
-    ->Arg(50)->Arg(150)
+    ->Arg(50)
+    ->Arg(150)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, cost_utility, std::string("cost-utility"))
     ->Arg(50)

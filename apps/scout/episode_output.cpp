@@ -107,8 +107,8 @@ std::string trajectoryCsv(const EpisodeOutput& out) {
   csv << "step,x,y,explored,covered\n";
   for (std::size_t s = 0; s < out.record.trajectory.size(); ++s) {
     const Cell c = out.record.trajectory[s];
-    csv << s << ',' << c.x << ',' << c.y << ',' << out.explored[s] << ','
-        << out.record.covered[s] << '\n';
+    csv << s << ',' << c.x << ',' << c.y << ',' << out.explored[s] << ',' << out.record.covered[s]
+        << '\n';
   }
   return csv.str();
 }

@@ -36,7 +36,7 @@ struct PictureOptions {
   bool overlay = true;  ///< frontier points and the chosen path on snapshots
   int scale = 0;        ///< pixels per cell, 0 = automatic
   bool gif = true;
-  int gif_every = 0;    ///< steps per GIF frame, 0 = automatic
+  int gif_every = 0;  ///< steps per GIF frame, 0 = automatic
 };
 
 struct EpisodeOutput {

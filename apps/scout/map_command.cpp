@@ -66,8 +66,8 @@ void addInfo(CLI::App& map, int& exit_code) {
               << "free: " << counts[1] << '\n'
               << "occupied: " << counts[2] << '\n'
               << "unknown: " << counts[0] << " (read as occupied)\n"
-              << "components: " << components.count() << " ("
-              << options->connectivity << "-connected)\n";
+              << "components: " << components.count() << " (" << options->connectivity
+              << "-connected)\n";
     if (components.count() > 0) {
       std::cout << "largest component: "
                 << components.sizes[static_cast<std::size_t>(components.largest())] << '\n';

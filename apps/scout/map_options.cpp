@@ -9,7 +9,8 @@ namespace scout::cli {
 void addMapOptions(CLI::App& cmd, MapOptions& o) {
   cmd.add_option("--generator", o.generator, "Map generator: rectangles (the paper's), rooms, maze")
       ->capture_default_str();
-  cmd.add_option("--size", o.size, "Side L of a generated L x L map [cells]")->capture_default_str();
+  cmd.add_option("--size", o.size, "Side L of a generated L x L map [cells]")
+      ->capture_default_str();
   cmd.add_option("--width", o.width, "Width of a generated map [cells] (overrides --size)");
   cmd.add_option("--height", o.height, "Height of a generated map [cells] (overrides --size)");
   cmd.add_option("--density", o.density, "rectangles: fixed occupied fraction rho");

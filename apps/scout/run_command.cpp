@@ -73,7 +73,9 @@ class RunObserver final : public EpisodeObserver {
     last_print_ = now;
     std::fprintf(stderr, "\r%s: step %lld, coverage %.1f %% of %zu cells, %zu decisions   ",
                  label_.c_str(), static_cast<long long>(step),
-                 coverable == 0 ? 100.0 : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
+                 coverable == 0
+                     ? 100.0
+                     : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
                  coverable, decisions.size());
   }
   void onEnd(const Belief&, Cell, const EpisodeRecord&) override {
@@ -189,10 +191,9 @@ viz::Image compareFigure(const OccupancyGrid& truth, const std::vector<PlannedRu
                                    static_cast<double>(run.record.coverable);
       std::ostringstream title;
       title.precision(3);
-      title << run.config.name << (row < 0 ? " END" : "") << " STEP " << step << " " << pct
-            << "%";
-      cells.push_back(viz::withTitle(renderSnapshot(out, step, false, scale), title.str(),
-                                     background, ink, 1));
+      title << run.config.name << (row < 0 ? " END" : "") << " STEP " << step << " " << pct << "%";
+      cells.push_back(
+          viz::withTitle(renderSnapshot(out, step, false, scale), title.str(), background, ink, 1));
     }
     // Stack the rows: hconcat of one column at a time, transposed by building a
     // tall image directly.
@@ -253,7 +254,8 @@ void run(const RunOptions& o, int& exit_code) {
   requireInRange("--scale", pictures.scale, 0, 64);
   requireInRange("--gif-every", pictures.gif_every, 0, 1 << 30);
 
-  std::vector<std::string> names = o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
+  std::vector<std::string> names =
+      o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
   std::vector<PlannedRun> runs;
   for (const std::string& name : names) runs.push_back({plannerConfig(o, name), {}, nullptr});
 
@@ -281,14 +283,16 @@ void run(const RunOptions& o, int& exit_code) {
                           {"occlusion", ep.sensor.occlusion}};
       params["connectivity"] = o.connectivity;
       params["replan"] = toString(ep.mode);
-      params["max_steps"] = ep.max_steps != 0 ? ep.max_steps
-                                              : std::int64_t{20} * truth.width() * truth.height();
-      const std::filesystem::path dir =
-          runs.size() == 1 ? std::filesystem::path(o.out) : std::filesystem::path(o.out) / r.config.name;
+      params["max_steps"] =
+          ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+      const std::filesystem::path dir = runs.size() == 1
+                                            ? std::filesystem::path(o.out)
+                                            : std::filesystem::path(o.out) / r.config.name;
       const EpisodeOutput out{truth, r.record, r.observer->decisions, r.observer->explored,
                               ep.sensor};
       const auto written = writeEpisodeFiles(dir, out, pictures, params);
-      if (!o.quiet) std::cout << "  wrote " << written.size() << " files to " << dir.string() << '\n';
+      if (!o.quiet)
+        std::cout << "  wrote " << written.size() << " files to " << dir.string() << '\n';
     }
     if (runs.size() > 1) {
       const int scale = o.scale > 0 ? o.scale : automaticScale(truth, 300);
@@ -308,7 +312,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--map", o->map_file, "Map file (.png, .pgm, .map, .yaml); default: generate one")
       ->check(CLI::ExistingFile);
   addMapOptions(*cmd, o->map);
-  cmd->add_option("--seed", o->seed, "Map seed (also the start cell's and, by default, the episode's)")
+  cmd->add_option("--seed", o->seed,
+                  "Map seed (also the start cell's and, by default, the episode's)")
       ->capture_default_str();
   cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
       ->each([o](const std::string&) { o->episode_seed_given = true; });
@@ -327,7 +332,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
   cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
-  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")->capture_default_str();
+  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")
+      ->capture_default_str();
   cmd->add_flag("--occlusion", o->occlusion, "Line-of-sight occlusion");
   cmd->add_option("--connectivity", o->connectivity, "Motion model: 4 or 8")
       ->check(CLI::IsMember({4, 8}))

@@ -7,11 +7,12 @@ namespace scout {
 std::int64_t Rng::uniformInt(std::int64_t lo, std::int64_t hi) {
   if (hi <= lo) return lo;
   const std::uint64_t range = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo);
-  if (range == std::numeric_limits<std::uint64_t>::max()) return static_cast<std::int64_t>(engine_());
+  if (range == std::numeric_limits<std::uint64_t>::max())
+    return static_cast<std::int64_t>(engine_());
   const std::uint64_t span = range + 1;
   // Reject the top partial block so every value is equally likely.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % span;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % span;
   std::uint64_t draw = engine_();
   while (draw >= limit) draw = engine_();
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + draw % span);

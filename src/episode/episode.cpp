@@ -21,7 +21,8 @@ ExecutionMode parseExecutionMode(const std::string& name) {
 
 void EpisodeParams::validate() const {
   sensor.validate(connectivity);
-  if (max_steps != 0) requireInRange<std::int64_t>("max_steps", max_steps, 1, std::int64_t{1} << 40);
+  if (max_steps != 0)
+    requireInRange<std::int64_t>("max_steps", max_steps, 1, std::int64_t{1} << 40);
 }
 
 namespace {
@@ -58,9 +59,8 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
     milestone[m] = static_cast<std::size_t>(
         std::ceil(kCoverageMilestones[m] * static_cast<double>(target.coverable_count) - 1e-9));
   }
-  const std::int64_t cap = params.max_steps != 0
-                               ? params.max_steps
-                               : std::int64_t{20} * truth.width() * truth.height();
+  const std::int64_t cap =
+      params.max_steps != 0 ? params.max_steps : std::int64_t{20} * truth.width() * truth.height();
 
   const Footprint footprint(params.sensor);
   Belief belief(truth.width(), truth.height());

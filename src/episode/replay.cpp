@@ -8,7 +8,10 @@ namespace scout {
 
 EpisodeReplay::EpisodeReplay(const OccupancyGrid& truth, const std::vector<Cell>& trajectory,
                              const SensorModel& sensor)
-    : truth_(truth), trajectory_(trajectory), footprint_(sensor), belief_(truth.width(), truth.height()) {
+    : truth_(truth),
+      trajectory_(trajectory),
+      footprint_(sensor),
+      belief_(truth.width(), truth.height()) {
   if (trajectory.empty()) throw Error("EpisodeReplay: empty trajectory");
   belief_.scan(truth_, trajectory_.front(), footprint_);
 }

@@ -18,8 +18,8 @@ void sobelFrontier(const Mask& mask, const Grid<CellState>& known, Cell agent,
   const int h = mask.height();
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-                            static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
       if (!mask[i] || known[i] != CellState::Free) continue;
       if (x == agent.x && y == agent.y) continue;
       const int a = maskAt(mask, x - 1, y - 1), b = maskAt(mask, x, y - 1),

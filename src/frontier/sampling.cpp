@@ -29,8 +29,8 @@ DistanceKey distanceKey(Cell c, Cell agent) {
 
 }  // namespace
 
-void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParams& params,
-                    Rng& rng, std::vector<Cell>& chosen) {
+void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParams& params, Rng& rng,
+                    std::vector<Cell>& chosen) {
   thread_local std::vector<DistanceKey> keys;
   keys.clear();
   for (const Cell c : frontier) keys.push_back(distanceKey(c, agent));

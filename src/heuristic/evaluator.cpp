@@ -85,7 +85,10 @@ void checkModel(const EvaluatorParams& params, const FutureReturnModel* h3) {
 
 CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Footprint& footprint,
                                        FutureReturnModel* h3)
-    : params_(params), footprint_(footprint), h3_(h3), search_(search::SearchOptions{params.connectivity}) {
+    : params_(params),
+      footprint_(footprint),
+      h3_(h3),
+      search_(search::SearchOptions{params.connectivity}) {
   params_.validate();
   checkModel(params_, h3_);
   if (!footprint_.model().occlusion) {

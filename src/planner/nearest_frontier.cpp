@@ -22,8 +22,10 @@ void NearestFrontierPlanner::decide(const PlanningContext& context, Decision& de
   if (decision.frontier.empty()) return;
   const Cell a = context.agent;
   std::stable_sort(decision.frontier.begin(), decision.frontier.end(), [a](Cell p, Cell q) {
-    const long dp = static_cast<long>(p.x - a.x) * (p.x - a.x) + static_cast<long>(p.y - a.y) * (p.y - a.y);
-    const long dq = static_cast<long>(q.x - a.x) * (q.x - a.x) + static_cast<long>(q.y - a.y) * (q.y - a.y);
+    const long dp =
+        static_cast<long>(p.x - a.x) * (p.x - a.x) + static_cast<long>(p.y - a.y) * (p.y - a.y);
+    const long dq =
+        static_cast<long>(q.x - a.x) * (q.x - a.x) + static_cast<long>(q.y - a.y) * (q.y - a.y);
     return dp < dq;
   });
   passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);

@@ -26,7 +26,8 @@ Result scout(const std::string& args) {
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
@@ -43,7 +44,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("scout_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("scout_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -54,9 +56,15 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, MapGenerateIsByteIdenticalForASeed) {
   for (const std::string ext : {"png", "pgm", "map", "yaml"}) {
-    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("a." + ext)).exit_code, 0);
-    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("b." + ext)).exit_code, 0);
-    ASSERT_EQ(scout("map generate --size 40 --density 0.3 --seed 8 --out " + path("c." + ext)).exit_code, 0);
+    ASSERT_EQ(
+        scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("a." + ext)).exit_code,
+        0);
+    ASSERT_EQ(
+        scout("map generate --size 40 --density 0.3 --seed 7 --out " + path("b." + ext)).exit_code,
+        0);
+    ASSERT_EQ(
+        scout("map generate --size 40 --density 0.3 --seed 8 --out " + path("c." + ext)).exit_code,
+        0);
     const std::string data_ext = ext == "yaml" ? "pgm" : ext;
     const std::string a = slurp(path("a." + data_ext));
     ASSERT_FALSE(a.empty());
@@ -66,19 +74,24 @@ TEST_F(Cli, MapGenerateIsByteIdenticalForASeed) {
 }
 
 TEST_F(Cli, MapGenerateStructuredFamilies) {
-  EXPECT_EQ(scout("map generate --generator rooms --size 60 --seed 2 --out " + path("r.png")).exit_code, 0);
-  EXPECT_EQ(scout("map generate --generator maze --size 41 --seed 2 --out " + path("m.map")).exit_code, 0);
+  EXPECT_EQ(
+      scout("map generate --generator rooms --size 60 --seed 2 --out " + path("r.png")).exit_code,
+      0);
+  EXPECT_EQ(
+      scout("map generate --generator maze --size 41 --seed 2 --out " + path("m.map")).exit_code,
+      0);
   const Result bad = scout("map generate --generator caves --out " + path("x.png"));
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("generator"), std::string::npos) << bad.output;
 }
 
 TEST_F(Cli, MapInfoReportsCountsAndSets) {
-  ASSERT_EQ(scout("map generate --size 30 --density 0.2 --seed 3 --out " + path("m.map")).exit_code, 0);
+  ASSERT_EQ(scout("map generate --size 30 --density 0.2 --seed 3 --out " + path("m.map")).exit_code,
+            0);
   const Result info = scout("map info " + path("m.map"));
   ASSERT_EQ(info.exit_code, 0) << info.output;
-  for (const char* key : {"size: 30 x 30", "free:", "occupied:", "components:", "R (reachable):",
-                          "C (coverable):"}) {
+  for (const char* key :
+       {"size: 30 x 30", "free:", "occupied:", "components:", "R (reachable):", "C (coverable):"}) {
     EXPECT_NE(info.output.find(key), std::string::npos) << key << "\n" << info.output;
   }
 }
@@ -115,7 +128,8 @@ TEST_F(Cli, RunWritesEveryFileAndIsDeterministic) {
 }
 
 TEST_F(Cli, RunCompareWritesTheSideBySideFigure) {
-  const Result r = scout("run --size 24 --seed 5 --compare paper nearest --no-gif --quiet --out " + path("c"));
+  const Result r =
+      scout("run --size 24 --seed 5 --compare paper nearest --no-gif --quiet --out " + path("c"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "c" / "compare.png"));
   EXPECT_TRUE(fs::exists(dir_ / "c" / "nearest" / "summary.json"));
@@ -139,8 +153,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadRun{"-N 5 -k 8", "k"}, BadRun{"-r 0", "sensor radius r"},
                       BadRun{"--beta -1", "beta"}, BadRun{"--planner teleport", "planner"},
                       BadRun{"--density-max 0.95", "density_max"},
-                      BadRun{"--snapshots c150", "--snapshots"},
-                      BadRun{"--gamma 1", "gamma"},
+                      BadRun{"--snapshots c150", "--snapshots"}, BadRun{"--gamma 1", "gamma"},
                       BadRun{"--sensor circle -r 1 --connectivity 8", "sensor radius r"},
                       BadRun{"--map /nonexistent/map.png", "map"}));
 

@@ -1,9 +1,9 @@
 #include "scout/episode/episode.hpp"
-#include "scout/episode/replay.hpp"
 
 #include <gtest/gtest.h>
 
 #include "scout/core/error.hpp"
+#include "scout/episode/replay.hpp"
 #include "scout/grid/maze_generator.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/rooms_generator.hpp"
@@ -96,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner,
                          ::testing::Values("paper", "cost-utility", "max-gain", "nearest"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string s = param_info.param;
-                           for (char& c : s) if (c == '-') c = '_';
+                           for (char& c : s)
+                             if (c == '-') c = '_';
                            return s;
                          });
 

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
 #include "scout/frontier/sampling.hpp"
-#include "scout/core/error.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/world/belief.hpp"
 
@@ -62,7 +62,8 @@ TEST(SobelFrontier, PropertyOnRandomBeliefs) {
     Rng rng(seed);
     const Footprint fp(SensorModel{});
     for (int i = 0; i < 15; ++i) {
-      const Cell c{static_cast<int>(rng.uniformInt(0, 49)), static_cast<int>(rng.uniformInt(0, 49))};
+      const Cell c{static_cast<int>(rng.uniformInt(0, 49)),
+                   static_cast<int>(rng.uniformInt(0, 49))};
       belief.scan(truth, c, fp);
     }
     std::vector<Cell> f;

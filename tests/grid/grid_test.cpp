@@ -49,7 +49,8 @@ TEST(Motion, NoCornerCutting) {
 
 TEST(Motion, Heuristics) {
   EXPECT_DOUBLE_EQ(distanceHeuristic(Connectivity::Four, Cell{0, 0}, Cell{3, 4}), 7.0);
-  EXPECT_DOUBLE_EQ(distanceHeuristic(Connectivity::Eight, Cell{0, 0}, Cell{3, 4}), 1.0 + 3 * kSqrt2);
+  EXPECT_DOUBLE_EQ(distanceHeuristic(Connectivity::Eight, Cell{0, 0}, Cell{3, 4}),
+                   1.0 + 3 * kSqrt2);
   EXPECT_EQ(neighbourCount(Connectivity::Four), 4);
   EXPECT_DOUBLE_EQ(stepCost(Cell{1, -1}), kSqrt2);
 }

@@ -80,7 +80,8 @@ TEST(Evaluator, PocketFilterEqualsPlainWindowSums) {
     Mask mask(12, 10, 1);
     const auto holes = rng.uniformInt(0, 6);
     for (int h = 0; h < holes; ++h) {
-      mask(Cell{static_cast<int>(rng.uniformInt(0, 11)), static_cast<int>(rng.uniformInt(0, 9))}) = 0;
+      mask(Cell{static_cast<int>(rng.uniformInt(0, 11)), static_cast<int>(rng.uniformInt(0, 9))}) =
+          0;
     }
     const Cell p{static_cast<int>(rng.uniformInt(0, 11)), static_cast<int>(rng.uniformInt(0, 9))};
     int expected = 0;
@@ -193,19 +194,38 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Variants, FastEqualsReference,
-    ::testing::Values(
-        Variant{"paper", Connectivity::Four, {SensorShape::Square, 3, false}, PocketFilterMask::Current, false},
-        Variant{"rooms", Connectivity::Four, {SensorShape::Square, 3, false}, PocketFilterMask::Current, true},
-        Variant{"eight", Connectivity::Eight, {SensorShape::Square, 2, false}, PocketFilterMask::Temp, false},
-        Variant{"circle-occluded", Connectivity::Four, {SensorShape::Circle, 3, true}, PocketFilterMask::Temp, true},
-        Variant{"r1", Connectivity::Four, {SensorShape::Square, 1, false}, PocketFilterMask::Temp, false}),
-    [](const ::testing::TestParamInfo<Variant>& param_info) {
-      std::string s = param_info.param.label;
-      for (char& c : s) if (c == '-') c = '_';
-      return s;
-    });
+INSTANTIATE_TEST_SUITE_P(Variants, FastEqualsReference,
+                         ::testing::Values(Variant{"paper",
+                                                   Connectivity::Four,
+                                                   {SensorShape::Square, 3, false},
+                                                   PocketFilterMask::Current,
+                                                   false},
+                                           Variant{"rooms",
+                                                   Connectivity::Four,
+                                                   {SensorShape::Square, 3, false},
+                                                   PocketFilterMask::Current,
+                                                   true},
+                                           Variant{"eight",
+                                                   Connectivity::Eight,
+                                                   {SensorShape::Square, 2, false},
+                                                   PocketFilterMask::Temp,
+                                                   false},
+                                           Variant{"circle-occluded",
+                                                   Connectivity::Four,
+                                                   {SensorShape::Circle, 3, true},
+                                                   PocketFilterMask::Temp,
+                                                   true},
+                                           Variant{"r1",
+                                                   Connectivity::Four,
+                                                   {SensorShape::Square, 1, false},
+                                                   PocketFilterMask::Temp,
+                                                   false}),
+                         [](const ::testing::TestParamInfo<Variant>& param_info) {
+                           std::string s = param_info.param.label;
+                           for (char& c : s)
+                             if (c == '-') c = '_';
+                           return s;
+                         });
 
 TEST(Evaluator, PathLengthsEqualPerCandidateAStar) {
   RandomRectanglesParams p;

@@ -20,8 +20,7 @@ class Error : public std::runtime_error {
 class ParameterError : public Error {
  public:
   ParameterError(const std::string& name, const std::string& value, const std::string& allowed)
-      : Error("invalid parameter " + name + " = " + value + ": expected " + allowed),
-        name_(name) {}
+      : Error("invalid parameter " + name + " = " + value + ": expected " + allowed), name_(name) {}
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
 
  private:

@@ -19,7 +19,9 @@ class Rng {
   /// Uniform integer in [lo, hi] (inclusive); unbiased (rejection sampling).
   std::int64_t uniformInt(std::int64_t lo, std::int64_t hi);
   /// Uniform index in [0, n); n > 0.
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniformInt(0, static_cast<std::int64_t>(n) - 1)); }
+  std::size_t index(std::size_t n) {
+    return static_cast<std::size_t>(uniformInt(0, static_cast<std::int64_t>(n) - 1));
+  }
   /// Uniform real in [0, 1) with 53 random bits.
   double uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// Uniform real in [lo, hi).

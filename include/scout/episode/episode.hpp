@@ -35,17 +35,17 @@ struct EpisodeParams {
 /// Everything measured in one episode.
 struct EpisodeRecord {
   bool success = false;
-  std::string failure;        ///< why it failed ("" on success)
-  std::int64_t steps = 0;     ///< [steps]
+  std::string failure;     ///< why it failed ("" on success)
+  std::int64_t steps = 0;  ///< [steps]
   std::int64_t decisions = 0;
-  std::int64_t replans = 0;   ///< paths abandoned because the next cell was occupied
-  std::int64_t fallbacks = 0; ///< decisions that used the plain frontier
-  std::int64_t exhaustive = 0;///< decisions where no sampled point was reachable
-  std::int64_t expansions = 0;///< search nodes expanded, all decisions
-  double wall_time_s = 0;     ///< [s]
-  double decision_time_s = 0; ///< total time inside decide() [s]
-  std::size_t coverable = 0;  ///< |C| [cells]
-  std::size_t reachable = 0;  ///< |R| [cells]
+  std::int64_t replans = 0;     ///< paths abandoned because the next cell was occupied
+  std::int64_t fallbacks = 0;   ///< decisions that used the plain frontier
+  std::int64_t exhaustive = 0;  ///< decisions where no sampled point was reachable
+  std::int64_t expansions = 0;  ///< search nodes expanded, all decisions
+  double wall_time_s = 0;       ///< [s]
+  double decision_time_s = 0;   ///< total time inside decide() [s]
+  std::size_t coverable = 0;    ///< |C| [cells]
+  std::size_t reachable = 0;    ///< |R| [cells]
   /// Explored cells of C after each step; covered[0] is after the first scan.
   std::vector<std::uint32_t> covered;
   /// Agent positions, trajectory[0] = start; steps == trajectory.size() - 1.

@@ -20,8 +20,8 @@ struct SamplingParams {
 /// otherwise the k nearest, then N - k drawn uniformly without replacement from
 /// the rest with `rng`, in the order drawn (a partial Fisher-Yates shuffle of
 /// the rest in distance order). `frontier` is reordered in place.
-void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParams& params,
-                    Rng& rng, std::vector<Cell>& chosen);
+void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParams& params, Rng& rng,
+                    std::vector<Cell>& chosen);
 /// Convenience: the chosen points as a fresh vector.
 std::vector<Cell> sampleFrontier(std::vector<Cell>& frontier, Cell agent,
                                  const SamplingParams& params, Rng& rng);

@@ -31,7 +31,8 @@ enum class Connectivity : std::uint8_t { Four = 4, Eight = 8 };
 template <>
 struct std::hash<scout::Cell> {
   std::size_t operator()(scout::Cell c) const noexcept {
-    return std::hash<std::uint64_t>{}((static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
-                                      static_cast<std::uint32_t>(c.y));
+    return std::hash<std::uint64_t>{}(
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
+        static_cast<std::uint32_t>(c.y));
   }
 };

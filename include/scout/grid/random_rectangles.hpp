@@ -13,11 +13,11 @@ namespace scout {
 /// positions where they fit (overlaps allowed) until the occupied fraction
 /// reaches that density (the last one may overshoot). No border wall.
 struct RandomRectanglesParams {
-  int width = 50;                ///< [cells], 1 .. 16384
-  int height = 50;               ///< [cells], 1 .. 16384
-  double density_min = 0.10;     ///< occupied fraction, 0 .. 0.9
-  double density_max = 0.40;     ///< occupied fraction, density_min .. 0.9
-  int max_obstacle_size = 8;     ///< s_max [cells], 1 .. 4096
+  int width = 50;             ///< [cells], 1 .. 16384
+  int height = 50;            ///< [cells], 1 .. 16384
+  double density_min = 0.10;  ///< occupied fraction, 0 .. 0.9
+  double density_max = 0.40;  ///< occupied fraction, density_min .. 0.9
+  int max_obstacle_size = 8;  ///< s_max [cells], 1 .. 4096
   /// Throws ParameterError naming the first bad parameter and its allowed range.
   void validate() const;
 };

@@ -21,10 +21,10 @@ namespace scout {
 
 /// Weights of H. None may be negative: a negative weight turns a gain into a cost.
 struct HeuristicWeights {
-  double alpha = 1;   ///< H1, newly explored cells, 0 .. 1e6
-  double beta = 15;   ///< H2, path length, 0 .. 1e6
-  double gamma = 0;   ///< H3, learned future return, 0 .. 1e6
-  double delta = 0;   ///< H4, pocket filters, 0 .. 1e6
+  double alpha = 1;  ///< H1, newly explored cells, 0 .. 1e6
+  double beta = 15;  ///< H2, path length, 0 .. 1e6
+  double gamma = 0;  ///< H3, learned future return, 0 .. 1e6
+  double delta = 0;  ///< H4, pocket filters, 0 .. 1e6
   void validate() const;
 };
 

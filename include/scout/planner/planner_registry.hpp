@@ -3,10 +3,10 @@
 ///
 /// | name         | what it is                                     | defaults                     |
 /// |--------------|------------------------------------------------|------------------------------|
-/// | paper        | the paper's planner: H1, H2, H3, H4            | 1 : 12 : 0 : 20 (gamma = 1 with a model) |
-/// | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2         | 1 : 15 (the paper's baseline) |
-/// | max-gain     | maximum information gain: H1 only               | 1 : 0                        |
-/// | nearest      | Yamauchi 1997: nearest frontier by path length  | -                            |
+/// | paper        | the paper's planner: H1, H2, H3, H4            | 1 : 12 : 0 : 20 (gamma = 1
+/// with a model) | | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2         | 1 : 15 (the
+/// paper's baseline) | | max-gain     | maximum information gain: H1 only               | 1 : 0 |
+/// | nearest      | Yamauchi 1997: nearest frontier by path length  | - |
 
 #include <memory>
 #include <optional>

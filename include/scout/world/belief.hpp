@@ -29,9 +29,7 @@ class Belief {
   [[nodiscard]] const Grid<CellState>& map() const noexcept { return map_; }
   [[nodiscard]] std::size_t exploredCount() const noexcept { return explored_count_; }
   [[nodiscard]] bool explored(Cell c) const noexcept { return mask_(c) != 0; }
-  [[nodiscard]] bool knownOccupied(Cell c) const noexcept {
-    return map_(c) == CellState::Occupied;
-  }
+  [[nodiscard]] bool knownOccupied(Cell c) const noexcept { return map_(c) == CellState::Occupied; }
   /// Row-major indices of explored cells in the order they were explored. With
   /// identity(), lets a consumer bring derived state (frontier, passability) up
   /// to date from what changed since it last looked, instead of rescanning.
