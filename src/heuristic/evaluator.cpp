@@ -45,20 +45,6 @@ int bestCandidate(std::span<const Candidate> candidates) {
 
 namespace {
 
-// H2 from the path itself: cardinal steps + sqrt(2) * diagonal steps, summed in
-// this one way so that both evaluations give bit-identical lengths (a search's
-// running sums may round differently).
-double pathLength(Cell from, const std::vector<Cell>& path) {
-  std::int64_t cardinal = 0;
-  std::int64_t diagonal = 0;
-  for (const Cell step : path) {
-    const Cell d = step - from;
-    (d.x != 0 && d.y != 0 ? diagonal : cardinal) += 1;
-    from = step;
-  }
-  return static_cast<double>(cardinal) + kSqrt2 * static_cast<double>(diagonal);
-}
-
 double score(const HeuristicWeights& w, const Candidate& c) {
   return w.alpha * c.h1 - w.beta * c.h2 + w.gamma * c.h3 + w.delta * c.h4;
 }
@@ -176,7 +162,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
     c.point = points[i];
     c.reachable = true;
     search_.appendPath(c.point, c.path);
-    c.h2 = pathLength(agent, c.path);
+    c.h2 = search::pathLength(agent, c.path);
     if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 candidates
       stamp_.fill(0);
       generation_ = 1;
@@ -215,7 +201,7 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
     c.point = point;
     c.reachable = true;
     c.path = std::move(found.path);
-    c.h2 = pathLength(agent, c.path);
+    c.h2 = search::pathLength(agent, c.path);
     Mask temp = mask;
     for (const Cell step : c.path) predictScan(temp, belief.map(), step, footprint);
     for (std::size_t j = 0; j < temp.size(); ++j) {

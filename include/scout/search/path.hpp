@@ -30,6 +30,12 @@ struct PathResult {
   [[nodiscard]] bool found() const noexcept { return status == SearchStatus::Found; }
 };
 
+/// Length of a path that starts next to `from` [cells]: cardinal steps plus
+/// sqrt(2) per diagonal step, summed in this one way, so that every caller gets
+/// bit-identical lengths for equal paths (a search's running sums may round
+/// differently).
+double pathLength(Cell from, const std::vector<Cell>& path) noexcept;
+
 /// What the search may pass through: 1 = passable. Built from a truth map or from
 /// the agent's belief with an unknown-cell policy (see passability.hpp).
 using PassabilityGrid = Grid<std::uint8_t>;
