@@ -111,6 +111,32 @@ target_link_libraries(scout_experiment PUBLIC scout_core scout_io
 target_compile_definitions(scout_experiment PRIVATE
   SCOUT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report.py")
 
+# --- scout::learn: the learned H3. scout_learn_core (oracle, states, datasets)
+# needs no libtorch; scout_learn (the CNN: training, inference) keeps every
+# libtorch header inside its own two translation units. ---------------------------
+option(SCOUT_WITH_TORCH "Build H3 training and inference with libtorch" ON)
+add_library(scout_learn_core
+  src/learn/state.cpp
+  src/learn/oracle.cpp
+  src/learn/oracle_reference.cpp
+  src/learn/npy.cpp
+  src/learn/dataset.cpp
+)
+add_library(scout::learn_core ALIAS scout_learn_core)
+target_link_libraries(scout_learn_core PUBLIC scout_core
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> nlohmann_json::nlohmann_json Threads::Threads)
+if(SCOUT_WITH_TORCH)
+  find_package(Torch REQUIRED)
+  add_library(scout_learn src/learn/torch_model.cpp src/learn/torch_train.cpp src/learn/model_card.cpp)
+  # libtorch's headers are imported as system headers (its warnings are not ours).
+  target_link_libraries(scout_learn PUBLIC scout_learn_core
+                        PRIVATE $<BUILD_INTERFACE:scout_warnings> torch nlohmann_json::nlohmann_json)
+else()
+  add_library(scout_learn src/learn/torch_stub.cpp src/learn/model_card.cpp)
+  target_link_libraries(scout_learn PUBLIC scout_learn_core PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+endif()
+add_library(scout::learn ALIAS scout_learn)
+
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -124,9 +150,14 @@ if(SCOUT_BUILD_CLI)
     apps/scout/path_command.cpp
     apps/scout/experiment_command.cpp
     apps/scout/reproduce_command.cpp
+    apps/scout/dataset_command.cpp
+    apps/scout/train_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
+  # `scout run --planner paper` uses the shipped H3 model when it is there.
+  target_compile_definitions(scout PRIVATE
+    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
 endif()
 
 if(SCOUT_BUILD_TESTS)

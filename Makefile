@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_OUT ?= demo
 
-.PHONY: all deps configure build test demo bench clean format
+.PHONY: all deps configure build test demo bench clean format model
 
 all: build
 
@@ -25,6 +25,11 @@ test: build
 
 demo: build
 	./scripts/demo.sh $(BUILD_DIR) $(DEMO_OUT)
+
+# The shipped H3 model (models/h3_d40_T1.pt): training data and training, about
+# 3 minutes on two cores.
+model: build
+	./scripts/make_model.sh $(BUILD_DIR)
 
 bench: build
 	$(BUILD_DIR)/bench/scout_bench --benchmark_min_time=0.2

@@ -7,3 +7,9 @@ target_compile_definitions(scout_bench PRIVATE SCOUT_DATA_DIR="${SCOUT_DATA_DIR}
 add_executable(scout_bench_planner bench_planner.cpp)
 target_link_libraries(scout_bench_planner PRIVATE scout_core scout_warnings benchmark::benchmark
                                                   benchmark::benchmark_main)
+
+add_executable(scout_bench_learn bench_learn.cpp)
+target_link_libraries(scout_bench_learn PRIVATE scout_learn scout_core scout_warnings
+                                                benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(scout_bench_learn PRIVATE
+  SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make demo`: one episode of the paper's planner on a random 50 x 50 map, with
-# pictures. Usage: scripts/demo.sh BUILD_DIR OUT_DIR
+# pictures. The planner "paper" loads the shipped H3 model
+# (models/h3_d40_T1.pt, gamma = 1: 1:12:1:20). Usage: scripts/demo.sh BUILD_DIR OUT_DIR
 set -euo pipefail
 build=${1:-build}
 out=${2:-demo}

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
+  libtorch-dev
+  python3-matplotlib
 )
 
 missing=()

@@ -11,5 +11,7 @@ void addPathCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addExperimentCommand(CLI::App& app, int& exit_code);
 void addReproduceCommand(CLI::App& app, int& exit_code);
+void addDatasetCommand(CLI::App& app, int& exit_code);
+void addTrainCommand(CLI::App& app, int& exit_code);
 
 }  // namespace scout::cli

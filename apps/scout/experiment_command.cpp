@@ -47,6 +47,7 @@ struct RunCli {
   std::string shard = "1/1";
   bool extend = false;
   bool dry_run = false;
+  bool allow_other_build = false;
   std::string progress = "auto";
   bool quiet = false;
 };
@@ -59,6 +60,7 @@ void runCommand(const RunCli& o) {
   std::tie(options.shard_index, options.shard_count) = parseShard(o.shard);
   options.extend = o.extend;
   options.dry_run = o.dry_run;
+  options.allow_other_build = o.allow_other_build;
   options.progress = o.quiet ? ProgressStyle::None : parseProgress(o.progress);
   options.log = o.quiet ? nullptr : &std::cerr;
   options.log_is_terminal = isatty(STDERR_FILENO) != 0;
@@ -98,7 +100,8 @@ void reportCommand(const ReportCli& o) {
       o.out.empty() ? defaultReportDir(o.db) : std::filesystem::path(o.out);
   const WrittenReport written = writeReport(report, dir, plots);
   if (!o.quiet) std::cout << reportMarkdown(report);
-  if (!written.plotted && plots.enabled) std::cerr << "scout experiment report: " << written.plot_message << '\n';
+  if (!written.plotted && plots.enabled)
+    std::cerr << "scout experiment report: " << written.plot_message << '\n';
   if (!o.quiet) {
     std::cerr << "scout experiment report: wrote " << written.files.size() << " files to "
               << dir.string() << '\n';
@@ -135,6 +138,8 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
   r->add_flag("--extend", run->extend,
               "Allow a config with jobs the database lacks: add them (nothing is removed)");
   r->add_flag("--dry-run", run->dry_run, "Check the config against the database, run nothing");
+  r->add_flag("--allow-other-build", run->allow_other_build,
+              "Resume although this build's planners behave differently (results will mix)");
   r->add_option("--progress", run->progress, "auto (bar on a terminal), bar, lines or none")
       ->capture_default_str();
   r->add_flag("-q,--quiet", run->quiet, "No progress and no summary");
@@ -148,8 +153,7 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
   auto merge_quiet = std::make_shared<bool>(false);
   CLI::App* m = cmd->add_subcommand(
       "merge", "Merge shard databases of one config; conflicting duplicates are refused");
-  m->add_option("out", *merge_out, "Output database (new, or one of the same config)")
-      ->required();
+  m->add_option("out", *merge_out, "Output database (new, or one of the same config)")->required();
   m->add_option("inputs", *merge_in, "Databases to merge")->required()->check(CLI::ExistingFile);
   m->add_flag("-q,--quiet", *merge_quiet, "No summary");
   m->callback([merge_out, merge_in, merge_quiet, &exit_code] {
@@ -158,8 +162,8 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
   });
 
   auto report = std::make_shared<ReportCli>();
-  CLI::App* p = cmd->add_subcommand(
-      "report", "Tables (Markdown, CSV, JSON) and plots of a results database");
+  CLI::App* p =
+      cmd->add_subcommand("report", "Tables (Markdown, CSV, JSON) and plots of a results database");
   p->add_option("--db", report->db, "Results database")->required()->check(CLI::ExistingFile);
   p->add_option("--out", report->out, "Folder for the files (default: DB name + -report)");
   p->add_option("--baseline", report->baseline,

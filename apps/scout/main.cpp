@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   scout::cli::addRunCommand(app, exit_code);
   scout::cli::addExperimentCommand(app, exit_code);
   scout::cli::addReproduceCommand(app, exit_code);
+  scout::cli::addDatasetCommand(app, exit_code);
+  scout::cli::addTrainCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -112,7 +112,8 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
   const Database db(o.db);
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
   const Report report = buildReport(store);
   const std::vector<ReproductionRow> rows = compareWithPaper(report, e.map_set);
@@ -159,7 +160,8 @@ struct CalibrateCli {
 
 void calibrateCommand(const CalibrateCli& o) {
   std::vector<int> sizes;
-  for (const double s : parseNumbers("--max-size", o.max_size)) sizes.push_back(static_cast<int>(s));
+  for (const double s : parseNumbers("--max-size", o.max_size))
+    sizes.push_back(static_cast<int>(s));
   Calibration calibration;
   calibration.candidates = calibrationGrid(parseNumbers("--density-min", o.density_min),
                                            parseNumbers("--density-max", o.density_max), sizes);
@@ -248,8 +250,9 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   calibrate->add_option("--blocks", c->blocks, "Disjoint map blocks per candidate")
       ->capture_default_str();
   calibrate->add_option("--episodes", c->episodes, "Episodes per map")->capture_default_str();
-  calibrate->add_option("--seed", c->seed,
-                        "Base seed of block 1 (keep the blocks apart from the evaluation seed)")
+  calibrate
+      ->add_option("--seed", c->seed,
+                   "Base seed of block 1 (keep the blocks apart from the evaluation seed)")
       ->capture_default_str();
   calibrate->add_option("--start", c->start, "per-map or per-episode")->capture_default_str();
   calibrate->add_option("--db", c->db, "Keep the results here (resumable, extended per grid)");

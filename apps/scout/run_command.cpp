@@ -2,9 +2,11 @@
 // map file or a generated map, with a live progress line and files to look at.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -16,6 +18,7 @@
 #include "scout/core/error.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
+#include "scout/learn/model.hpp"
 #include "scout/planner/planner_registry.hpp"
 #include "scout/viz/episode_frame.hpp"
 
@@ -51,7 +54,25 @@ struct RunOptions {
   bool no_gif = false;
   int gif_every = 0;
   bool quiet = false;
+  std::string model;
+  bool no_model = false;
+  int state_size = 0;
 };
+
+// The H3 model of the run: --model, or for the paper planner (unless --gamma
+// or --no-model says otherwise) the shipped default, so that "paper" is the
+// paper's full planner, 1:12:1:20. Loaded and checked before any episode.
+std::unique_ptr<learn::LearnedModel> loadRunModel(const RunOptions& o,
+                                                  const std::vector<std::string>& names) {
+  std::string path = o.model;
+  if (path.empty() && !o.no_model && std::isnan(o.gamma) &&
+      std::find(names.begin(), names.end(), "paper") != names.end() &&
+      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
+    path = SCOUT_DEFAULT_MODEL;
+  }
+  if (path.empty()) return nullptr;
+  return learn::loadModel(path, {o.state_size, 1});
+}
 
 // Records what the pictures need and prints a live progress line on a terminal.
 class RunObserver final : public EpisodeObserver {
@@ -91,9 +112,10 @@ class RunObserver final : public EpisodeObserver {
   std::chrono::steady_clock::time_point last_print_{};
 };
 
-PlannerConfig plannerConfig(const RunOptions& o, const std::string& name) {
+PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool have_model) {
   PlannerConfig config = defaultPlannerConfig(name);
   HeuristicWeights& w = config.frontier.evaluator.weights;
+  if (have_model && name == "paper") w.gamma = 1;
   if (!std::isnan(o.alpha)) w.alpha = o.alpha;
   if (!std::isnan(o.beta)) w.beta = o.beta;
   if (!std::isnan(o.gamma)) w.gamma = o.gamma;
@@ -113,7 +135,7 @@ PlannerConfig plannerConfig(const RunOptions& o, const std::string& name) {
   return config;
 }
 
-nlohmann::ordered_json plannerJson(const PlannerConfig& c) {
+nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedModel* model) {
   nlohmann::ordered_json j;
   j["name"] = c.name;
   if (c.name != "nearest") {
@@ -129,6 +151,10 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c) {
     j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
     j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
     j["reference_evaluation"] = c.frontier.reference;
+    if (w.gamma != 0 && model != nullptr) {
+      j["h3_model"] = model->path().string();
+      j["h3_model_d"] = model->d();
+    }
   }
   return j;
 }
@@ -256,13 +282,16 @@ void run(const RunOptions& o, int& exit_code) {
 
   std::vector<std::string> names =
       o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
+  const std::unique_ptr<learn::LearnedModel> model = loadRunModel(o, names);
   std::vector<PlannedRun> runs;
-  for (const std::string& name : names) runs.push_back({plannerConfig(o, name), {}, nullptr});
+  for (const std::string& name : names) {
+    runs.push_back({plannerConfig(o, name, model != nullptr), {}, nullptr});
+  }
 
   const bool live = !o.quiet && isatty(STDERR_FILENO);
   bool all_succeeded = true;
   for (PlannedRun& r : runs) {
-    auto planner = makePlanner(r.config, ep.sensor);
+    auto planner = makePlanner(r.config, ep.sensor, model.get());
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, *start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
@@ -277,7 +306,7 @@ void run(const RunOptions& o, int& exit_code) {
       params["start"] = {start->x, start->y};
       params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
       params["episode_seed"] = ep.seed;
-      params["planner"] = plannerJson(r.config);
+      params["planner"] = plannerJson(r.config, model.get());
       params["sensor"] = {{"shape", toString(ep.sensor.shape)},
                           {"radius", ep.sensor.radius},
                           {"occlusion", ep.sensor.occlusion}};
@@ -326,6 +355,13 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--beta", o->beta, "Weight of H2 (path length)");
   cmd->add_option("--gamma", o->gamma, "Weight of H3 (learned future return; needs a model)");
   cmd->add_option("--delta", o->delta, "Weight of H4 (pocket filters)");
+  cmd->add_option("--model", o->model,
+                  "H3 model (scout's or TorchScript); default for paper: the shipped model, gamma 1")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--no-model", o->no_model, "Do not load the shipped H3 model (paper: gamma 0)");
+  cmd->add_option("--state-size", o->state_size,
+                  "H3 state size d the model must have (0: the model card's)")
+      ->capture_default_str();
   cmd->add_option("-N,--N", o->n, "Frontier points per decision")->capture_default_str();
   cmd->add_option("-k,--k", o->k, "Of which the nearest k")->capture_default_str();
   cmd->add_option("--filter-mask", o->filter_mask, "H4 on the current mask or temp_mask")

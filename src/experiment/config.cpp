@@ -1,11 +1,12 @@
 #include "scout/experiment/config.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "scout/core/error.hpp"
 
@@ -26,8 +27,8 @@ void WorldParams::validate() const {
 
 void requireLabel(const std::string& what, const std::string& name) {
   const bool good_chars = std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '.' || c == ':' || c == '+' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == ':' || c == '+' || c == '-';
   });
   if (name.empty() || name.size() > 64 || !good_chars) {
     throw ParameterError(what, "\"" + name + "\"",
@@ -42,7 +43,8 @@ void MapSetSpec::validate() const {
                          "either a generator or a list of map files");
   }
   if (generator) {
-    if (sizes.empty()) throw ParameterError("map set " + name + " sizes", "[]", "at least one size");
+    if (sizes.empty())
+      throw ParameterError("map set " + name + " sizes", "[]", "at least one size");
     requireInRange("count", count, 1, 100000);
     for (const MapSize& size : sizes) {
       MapGeneratorParams params = *generator;
@@ -292,12 +294,11 @@ std::vector<MapSize> readSizes(TableReader& r) {
       sizes.push_back({side, side});
       return;
     }
-    if (const auto* a = node.as_array(); a != nullptr && a->size() == 2 &&
-                                         a->get(0)->is_integer() && a->get(1)->is_integer()) {
-      sizes.push_back({static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(0), -1,
-                                                                 1 << 20)),
-                       static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(1), -1,
-                                                                 1 << 20))});
+    if (const auto* a = node.as_array();
+        a != nullptr && a->size() == 2 && a->get(0)->is_integer() && a->get(1)->is_integer()) {
+      sizes.push_back(
+          {static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(0), -1, 1 << 20)),
+           static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(1), -1, 1 << 20))});
       return;
     }
     throw ParseError(r.file(), TableReader::lineOf(node),
@@ -442,9 +443,9 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
   if (auto v = r.number("delta")) w.delta = *v;
   f.sampling.n = r.integerIn("N", f.sampling.n, 1, 4096);
   f.sampling.k = r.integerIn("k", f.sampling.k, 0, 4096);
-  f.evaluator.filter_mask =
-      r.oneOf("filter_mask", "current", {"current", "temp"}) == "temp" ? PocketFilterMask::Temp
-                                                                       : PocketFilterMask::Current;
+  f.evaluator.filter_mask = r.oneOf("filter_mask", "current", {"current", "temp"}) == "temp"
+                                ? PocketFilterMask::Temp
+                                : PocketFilterMask::Current;
   const auto readTriple = [&](const std::string& key, std::array<int, 3>& out) {
     const toml::array* a = r.array(key);
     if (a == nullptr) return;
@@ -452,7 +453,8 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
       r.fail(key, "expected an array of 3 integers");
     }
     for (std::size_t i = 0; i < 3; ++i) {
-      out[i] = static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(i), -1, 1 << 20));
+      out[i] =
+          static_cast<int>(std::clamp<std::int64_t>(**a->get_as<std::int64_t>(i), -1, 1 << 20));
     }
   };
   readTriple("filter_sizes", f.evaluator.filters.sizes);
@@ -611,7 +613,8 @@ std::string configToToml(const ExperimentConfig& c) {
       t.insert("N", p.config.frontier.sampling.n);
       t.insert("k", p.config.frontier.sampling.k);
       t.insert("filter_mask", e.filter_mask == PocketFilterMask::Temp ? "temp" : "current");
-      t.insert("filter_sizes", toml::array{e.filters.sizes[0], e.filters.sizes[1], e.filters.sizes[2]});
+      t.insert("filter_sizes",
+               toml::array{e.filters.sizes[0], e.filters.sizes[1], e.filters.sizes[2]});
       t.insert("filter_thresholds", toml::array{e.filters.thresholds[0], e.filters.thresholds[1],
                                                 e.filters.thresholds[2]});
       t.insert("reference", p.config.frontier.reference);

@@ -106,6 +106,9 @@ Json plannerJson(const PlannerSpec& p) {
 
 }  // namespace
 
+std::string plannerParamsJson(const PlannerSpec& planner) { return plannerJson(planner).dump(); }
+std::string worldParamsJson(const WorldParams& world) { return worldJson(world).dump(); }
+
 std::vector<Job> expandJobs(const ExperimentConfig& config) {
   config.validate();
   std::vector<Json> planner_json;
@@ -202,7 +205,8 @@ bool inShard(const std::string& key, int index, int count) {
 
 OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job) {
   const MapSetSpec& set = config.map_sets.at(job.set_index);
-  if (!set.generator) return io::readTruthMap(set.files.at(static_cast<std::size_t>(job.map_index)));
+  if (!set.generator)
+    return io::readTruthMap(set.files.at(static_cast<std::size_t>(job.map_index)));
   MapGeneratorParams params = *set.generator;
   std::visit(
       [&](auto& p) {

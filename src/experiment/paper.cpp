@@ -165,9 +165,9 @@ ExperimentConfig calibrationConfig(const Calibration& calibration) {
   config.world = paperWorld(calibration.start);
   for (const CalibrationCandidate& c : calibration.candidates) {
     for (int b = 1; b <= calibration.blocks; ++b) {
-      config.map_sets.push_back(squareMapSet(calibrationBlockName(calibration, c.name, b),
-                                             c.generator, calibration.maps,
-                                             calibration.base_seed + static_cast<std::uint64_t>(b - 1)));
+      config.map_sets.push_back(
+          squareMapSet(calibrationBlockName(calibration, c.name, b), c.generator, calibration.maps,
+                       calibration.base_seed + static_cast<std::uint64_t>(b - 1)));
     }
   }
   config.planners = paramsPlanners();
@@ -187,9 +187,8 @@ std::vector<CalibrationResult> evaluateCalibration(const Report& report,
     for (int b = 1; b <= calibration.blocks; ++b) {
       blocks.push_back(compareWithPaper(report, calibrationBlockName(calibration, c.name, b)));
       const auto& rows = blocks.back();
-      result.blocks_passing += std::all_of(rows.begin(), rows.end(), [](const ReproductionRow& r) {
-        return r.withinTolerance();
-      });
+      result.blocks_passing += std::all_of(
+          rows.begin(), rows.end(), [](const ReproductionRow& r) { return r.withinTolerance(); });
     }
     // Pooled over blocks: mu and sigma of all maps, from each block's n, mu
     // and sigma (sigma_b + mu_b^2 is the block's mean of squared map means).

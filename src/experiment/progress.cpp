@@ -52,9 +52,10 @@ void Progress::draw() {
   drawn_ = true;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0;
-  const double eta =
-      rate > 0 ? static_cast<double>(total_ - done_) / rate : std::numeric_limits<double>::quiet_NaN();
-  const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+  const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate
+                              : std::numeric_limits<double>::quiet_NaN();
+  const double fraction =
+      total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   char stats[160];
   std::snprintf(stats, sizeof stats, "%zu/%zu %5.1f %%  %.1f episodes/s  %s %s%s", done_, total_,
                 100 * fraction, rate, done_ == total_ ? "took" : "ETA",

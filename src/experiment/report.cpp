@@ -10,8 +10,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "scout/core/error.hpp"
@@ -81,21 +81,23 @@ CoverageBand makeBand(const GroupKey& key, const GroupData& c) {
   for (const ResultRow* r : c.rows) {
     longest = std::max<std::int64_t>(longest, static_cast<std::int64_t>(r->covered.size()) - 1);
   }
-  const std::size_t points = std::min<std::size_t>(kBandPoints, static_cast<std::size_t>(longest) + 1);
+  const std::size_t points =
+      std::min<std::size_t>(kBandPoints, static_cast<std::size_t>(longest) + 1);
   std::vector<double> values(c.rows.size());
   for (std::size_t i = 0; i < points; ++i) {
     const std::int64_t step =
         points == 1 ? 0
-                    : static_cast<std::int64_t>(std::llround(static_cast<double>(i) *
-                                                             static_cast<double>(longest) /
-                                                             static_cast<double>(points - 1)));
+                    : static_cast<std::int64_t>(
+                          std::llround(static_cast<double>(i) * static_cast<double>(longest) /
+                                       static_cast<double>(points - 1)));
     for (std::size_t e = 0; e < c.rows.size(); ++e) {
       const ResultRow& r = *c.rows[e];
       if (r.covered.empty() || r.coverable == 0) {
         values[e] = 100;
         continue;
       }
-      const std::size_t at = std::min<std::size_t>(static_cast<std::size_t>(step), r.covered.size() - 1);
+      const std::size_t at =
+          std::min<std::size_t>(static_cast<std::size_t>(step), r.covered.size() - 1);
       values[e] = 100.0 * r.covered[at] / static_cast<double>(r.coverable);
     }
     std::vector<double> sorted = values;
@@ -158,16 +160,15 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
   for (const auto& [key, c] : cells) keys.push_back(key);
   const auto groupArea = [&](const GroupKey& k) {
     const GroupData& c = cells.at(k);
-    return c.sizes_w.empty() ? 0L
-                             : static_cast<long>(*c.sizes_w.begin()) * *c.sizes_h.begin();
+    return c.sizes_w.empty() ? 0L : static_cast<long>(*c.sizes_w.begin()) * *c.sizes_h.begin();
   };
   std::stable_sort(keys.begin(), keys.end(), [&](const GroupKey& a, const GroupKey& b) {
-    const auto ra = std::make_tuple(rank(meta.map_sets, std::get<0>(a)), groupArea(a),
-                                    std::get<1>(a), rank(meta.planners, std::get<2>(a)),
-                                    std::get<2>(a));
-    const auto rb = std::make_tuple(rank(meta.map_sets, std::get<0>(b)), groupArea(b),
-                                    std::get<1>(b), rank(meta.planners, std::get<2>(b)),
-                                    std::get<2>(b));
+    const auto ra =
+        std::make_tuple(rank(meta.map_sets, std::get<0>(a)), groupArea(a), std::get<1>(a),
+                        rank(meta.planners, std::get<2>(a)), std::get<2>(a));
+    const auto rb =
+        std::make_tuple(rank(meta.map_sets, std::get<0>(b)), groupArea(b), std::get<1>(b),
+                        rank(meta.planners, std::get<2>(b)), std::get<2>(b));
     return ra < rb;
   });
 
@@ -344,19 +345,18 @@ std::string reportCsv(const Report& r) {
   };
   for (const GroupStats& g : r.rows) {
     const bool cmp = !g.baseline.empty();
-    out << g.map_set << ',' << g.map_group << ',' << g.width << ',' << g.height << ','
-        << g.planner << ',' << g.planned << ',' << g.episodes << ',' << g.failed << ',' << g.maps
-        << ',' << num(g.mu) << ',' << num(g.sigma) << ',' << num(g.mu_interval.se) << ','
-        << num(g.mu_interval.lo) << ',' << num(g.mu_interval.hi) << ',' << num(g.steps_to[0])
-        << ',' << num(g.steps_to[1]) << ',' << num(g.steps_to[2]) << ',' << num(g.decisions)
-        << ',' << num(g.wall_ms) << ',' << g.baseline << ',' << (cmp ? std::to_string(g.pairs) : "")
-        << ',' << (cmp ? num(g.improvement.s) : "") << ',' << (cmp ? num(g.improvement.se) : "")
-        << ',' << (cmp ? num(g.improvement.lo) : "") << ',' << (cmp ? num(g.improvement.hi) : "")
-        << ',' << (cmp ? num(g.difference.mean) : "") << ','
-        << (cmp ? num(g.difference.lo) : "") << ',' << (cmp ? num(g.difference.hi) : "") << ','
-        << (cmp ? num(g.wilcoxon.w_plus) : "") << ','
-        << (cmp ? std::to_string(g.wilcoxon.n) : "") << ',' << (cmp ? num(g.wilcoxon.p) : "")
-        << ',' << (cmp ? (g.wilcoxon.exact ? "1" : "0") : "") << ',' << num(r.level) << '\n';
+    out << g.map_set << ',' << g.map_group << ',' << g.width << ',' << g.height << ',' << g.planner
+        << ',' << g.planned << ',' << g.episodes << ',' << g.failed << ',' << g.maps << ','
+        << num(g.mu) << ',' << num(g.sigma) << ',' << num(g.mu_interval.se) << ','
+        << num(g.mu_interval.lo) << ',' << num(g.mu_interval.hi) << ',' << num(g.steps_to[0]) << ','
+        << num(g.steps_to[1]) << ',' << num(g.steps_to[2]) << ',' << num(g.decisions) << ','
+        << num(g.wall_ms) << ',' << g.baseline << ',' << (cmp ? std::to_string(g.pairs) : "") << ','
+        << (cmp ? num(g.improvement.s) : "") << ',' << (cmp ? num(g.improvement.se) : "") << ','
+        << (cmp ? num(g.improvement.lo) : "") << ',' << (cmp ? num(g.improvement.hi) : "") << ','
+        << (cmp ? num(g.difference.mean) : "") << ',' << (cmp ? num(g.difference.lo) : "") << ','
+        << (cmp ? num(g.difference.hi) : "") << ',' << (cmp ? num(g.wilcoxon.w_plus) : "") << ','
+        << (cmp ? std::to_string(g.wilcoxon.n) : "") << ',' << (cmp ? num(g.wilcoxon.p) : "") << ','
+        << (cmp ? (g.wilcoxon.exact ? "1" : "0") : "") << ',' << num(r.level) << '\n';
   }
   return out.str();
 }
@@ -399,12 +399,9 @@ std::string reportJson(const Report& r) {
       c["s_interval"] = {number(g.improvement.lo), number(g.improvement.hi)};
       c["difference_mean"] = number(g.difference.mean);
       c["difference_interval"] = {number(g.difference.lo), number(g.difference.hi)};
-      c["wilcoxon"] = {{"w_plus", g.wilcoxon.w_plus},
-                       {"n", g.wilcoxon.n},
-                       {"zeros", g.wilcoxon.zeros},
-                       {"z", number(g.wilcoxon.z)},
-                       {"p", number(g.wilcoxon.p)},
-                       {"exact", g.wilcoxon.exact}};
+      c["wilcoxon"] = {{"w_plus", g.wilcoxon.w_plus}, {"n", g.wilcoxon.n},
+                       {"zeros", g.wilcoxon.zeros},   {"z", number(g.wilcoxon.z)},
+                       {"p", number(g.wilcoxon.p)},   {"exact", g.wilcoxon.exact}};
       row["comparison"] = c;
     }
     rows.push_back(row);
@@ -521,10 +518,10 @@ WrittenReport writeReport(const Report& report, const std::filesystem::path& dir
         "tables are written";
     return written;
   }
-  const int rc = runProcess({python, script.string(), "--summary", (dir / "summary.csv").string(),
-                             "--bands", (dir / "coverage_bands.csv").string(), "--out",
-                             dir.string()},
-                            false);
+  const int rc =
+      runProcess({python, script.string(), "--summary", (dir / "summary.csv").string(), "--bands",
+                  (dir / "coverage_bands.csv").string(), "--out", dir.string()},
+                 false);
   if (rc != 0) {
     written.plot_message = "plots failed: " + python + " " + script.string() + " exited with " +
                            std::to_string(rc) + "; the tables are written";

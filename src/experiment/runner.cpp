@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <exception>
 #include <map>
@@ -17,6 +18,9 @@
 #include "progress.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/store.hpp"
+#include "scout/core/random.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout::experiment {
@@ -38,6 +42,7 @@ double since(Clock::time_point t0) {
 
 StoreMeta metaOf(const ExperimentConfig& config) {
   StoreMeta meta;
+  meta.behaviour = plannerBehaviour(config);
   meta.config_name = config.name;
   meta.config_text = config.source_text;
   for (const PlannerSpec& p : config.planners) {
@@ -62,6 +67,7 @@ StoreMeta unionMeta(const StoreMeta& stored, const StoreMeta& fresh) {
     }
   }
   for (const auto& [label, baseline] : stored.baselines) out.baselines.emplace(label, baseline);
+  for (const auto& [label, hash] : stored.behaviour) out.behaviour.emplace(label, hash);
   return out;
 }
 
@@ -81,6 +87,22 @@ std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b,
     return path;
   }
   return path + ": " + a.dump() + " -> " + b.dump();
+}
+
+// Behaviour entries are "PARAMS:PROBE" (two hashes): a probe that changed
+// while the planner's parameters did not means another build.
+void checkBehaviour(const StoreMeta& stored, const StoreMeta& fresh, const RunOptions& options) {
+  if (options.allow_other_build) return;
+  for (const auto& [label, value] : fresh.behaviour) {
+    const auto it = stored.behaviour.find(label);
+    if (it == stored.behaviour.end() || it->second == value) continue;
+    const std::string& old = it->second;
+    if (old.substr(0, old.find(':')) != value.substr(0, value.find(':'))) continue;
+    throw Error(options.db.string() + " was made by a build whose planner " + label +
+                " behaves differently from this one (probe episode " + old + " then, " + value +
+                " now): its results would not match what this build computes. Use a new "
+                "database, or --allow-other-build to mix them anyway.");
+  }
 }
 
 // Checks the config's jobs against the database's job list; returns the jobs
@@ -105,16 +127,15 @@ std::vector<Job> reconcile(const ResultStore& store, const std::vector<Job>& job
       }
     }
   }
-  const std::size_t removed = std::count_if(stored.begin(), stored.end(), [&](const auto& kv) {
-    return in_config.count(kv.first) == 0;
-  });
+  const std::size_t removed = std::count_if(
+      stored.begin(), stored.end(), [&](const auto& kv) { return in_config.count(kv.first) == 0; });
   const std::string db = options.db.string();
   if (changed > 0) {
-    throw Error(db + " was made by a config whose jobs differ from this one: " +
-                std::to_string(changed) + " job(s) have other parameters under the same name, " +
-                "e.g. " + example +
-                ". Results made with other parameters cannot be mixed; use a new database "
-                "(or give the changed planner / map set a new name and run with --extend).");
+    throw Error(
+        db + " was made by a config whose jobs differ from this one: " + std::to_string(changed) +
+        " job(s) have other parameters under the same name, " + "e.g. " + example +
+        ". Results made with other parameters cannot be mixed; use a new database "
+        "(or give the changed planner / map set a new name and run with --extend).");
   }
   if ((!added.empty() || removed > 0) && !options.extend) {
     throw Error(db + " was made by a config with another job list: this config adds " +
@@ -144,6 +165,35 @@ struct MapCache {
 
 }  // namespace
 
+std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config) {
+  RandomRectanglesParams probe;
+  probe.width = probe.height = 24;
+  probe.density_min = probe.density_max = 0.25;
+  probe.max_obstacle_size = 4;
+  const OccupancyGrid map = generateRandomRectangles(probe, 1);
+  const std::optional<Cell> start = drawStartCell(map, deriveSeed(1, kStartSalt));
+  EpisodeParams params;
+  params.sensor = config.world.sensor;
+  params.connectivity = config.world.connectivity;
+  params.mode = config.world.mode;
+  params.seed = 1;
+  std::map<std::string, std::string> out;
+  for (const PlannerSpec& p : config.planners) {
+    const auto planner = makePlanner(p.config, config.world.sensor);
+    const EpisodeRecord r = runEpisode(map, *start, *planner, params);
+    std::uint64_t hash = fnv1a64(std::to_string(r.steps) + "/" + std::to_string(r.decisions));
+    for (const Cell c : r.trajectory) {
+      hash = fnv1a64(std::to_string(c.x) + "," + std::to_string(c.y) + ";", hash);
+    }
+    const std::uint64_t settings = fnv1a64(plannerParamsJson(p) + worldParamsJson(config.world));
+    char text[40];
+    std::snprintf(text, sizeof text, "%016llx:%016llx", static_cast<unsigned long long>(settings),
+                  static_cast<unsigned long long>(hash));
+    out[p.label] = text;
+  }
+  return out;
+}
+
 RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& options) {
   options.validate();
   const std::vector<Job> jobs = expandJobs(config);
@@ -162,10 +212,12 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
     if (!options.dry_run) store->initialize(jobs, meta);
   } else {
     store->requireInitialized();
+    const StoreMeta stored = store->storeMeta();
+    checkBehaviour(stored, meta, options);
     const std::vector<Job> added = reconcile(*store, jobs, options);
     summary.jobs_added = added.size();
     if (!added.empty() && !options.dry_run) {
-      store->addJobs(added, unionMeta(store->storeMeta(), meta));
+      store->addJobs(added, unionMeta(stored, meta));
     }
   }
 
@@ -186,8 +238,9 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
     if (options.shard_count > 1) {
       *log << " in shard " << options.shard_index << "/" << options.shard_count;
     }
-    *log << " on " << std::min<std::size_t>(static_cast<std::size_t>(options.jobs),
-                                            std::max<std::size_t>(todo.size(), 1))
+    *log << " on "
+         << std::min<std::size_t>(static_cast<std::size_t>(options.jobs),
+                                  std::max<std::size_t>(todo.size(), 1))
          << " thread(s) into " << options.db.string() << '\n';
   }
   if (options.dry_run || todo.empty()) return summary;
@@ -221,7 +274,8 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         if (done.start) {
           const auto planner =
               makePlanner(config.planners[job.planner_index].config, config.world.sensor);
-          done.record = runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
+          done.record =
+              runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {
           done.record.failure = "the map has no free cell to start from";
         }
@@ -294,8 +348,8 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
     std::snprintf(line, sizeof line,
                   "scout experiment: ran %zu episodes in %.2f s (%.1f episodes/s on %d "
                   "thread(s)), %zu failed; writing results took %.3f s (%.2f %% of the run)\n",
-                  summary.ran, summary.wall_s, summary.episodesPerSecond(), workers,
-                  summary.failed, summary.write_s,
+                  summary.ran, summary.wall_s, summary.episodesPerSecond(), workers, summary.failed,
+                  summary.write_s,
                   summary.wall_s > 0 ? 100 * summary.write_s / summary.wall_s : 0.0);
     *log << line << std::flush;
   }

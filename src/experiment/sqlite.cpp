@@ -57,8 +57,8 @@ Statement& Statement::bind(int i, std::string_view text) {
   return *this;
 }
 Statement& Statement::bindBlob(int i, std::string_view bytes) {
-  if (sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()),
-                        SQLITE_TRANSIENT) != SQLITE_OK) {
+  if (sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT) !=
+      SQLITE_OK) {
     db_.fail("bind");
   }
   return *this;

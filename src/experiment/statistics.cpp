@@ -50,8 +50,8 @@ double regularizedIncompleteBeta(double x, double a, double b) {
   if (!(a > 0) || !(b > 0)) throw ParameterError("incomplete beta a, b", "<= 0", "a, b > 0");
   if (!(x >= 0 && x <= 1)) throw ParameterError("incomplete beta x", std::to_string(x), "[0, 1]");
   if (x == 0 || x == 1) return x;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   if (x < (a + 1) / (a + b + 2)) return front * betaContinuedFraction(x, a, b) / a;
   return 1 - front * betaContinuedFraction(1 - x, b, a) / b;
@@ -120,11 +120,10 @@ MeanInterval meanInterval(std::span<const double> values, double level) {
   return out;
 }
 
-Improvement pairedImprovement(std::span<const double> b, std::span<const double> v,
-                              double level) {
+Improvement pairedImprovement(std::span<const double> b, std::span<const double> v, double level) {
   if (b.size() != v.size()) {
-    throw ParameterError("paired samples", std::to_string(b.size()) + " and " +
-                                               std::to_string(v.size()),
+    throw ParameterError("paired samples",
+                         std::to_string(b.size()) + " and " + std::to_string(v.size()),
                          "the same number of maps");
   }
   Improvement out;

@@ -111,11 +111,11 @@ CREATE VIEW IF NOT EXISTS episodes AS
 
 // Every results column that a rerun of the job must reproduce.
 constexpr const char* kOutcomeColumns[] = {
-    "map_set",     "map_group",   "map_index",   "planner",      "episode",   "map_seed",
-    "episode_seed", "width",      "height",      "start_x",      "start_y",   "success",
-    "failure",     "steps",       "decisions",   "replans",      "fallbacks", "exhaustive",
-    "expansions",  "reachable",   "coverable",   "steps_to_90",  "steps_to_95",
-    "steps_to_99", "steps_to_100", "coverage_curve"};
+    "map_set",      "map_group",     "map_index", "planner",     "episode",     "map_seed",
+    "episode_seed", "width",         "height",    "start_x",     "start_y",     "success",
+    "failure",      "steps",         "decisions", "replans",     "fallbacks",   "exhaustive",
+    "expansions",   "reachable",     "coverable", "steps_to_90", "steps_to_95", "steps_to_99",
+    "steps_to_100", "coverage_curve"};
 
 constexpr const char* kSelectResults =
     "SELECT job_key, map_set, map_group, map_index, planner, episode, map_seed, episode_seed, "
@@ -194,6 +194,7 @@ struct ResultStore::Impl {
     setMeta("config_text", meta.config_text);
     setMeta("planners", jsonList(meta.planners));
     setMeta("baselines", Json(meta.baselines).dump());
+    setMeta("behaviour", Json(meta.behaviour).dump());
     setMeta("map_sets", jsonList(meta.map_sets));
     setMeta("scout_version", "0.1.0");
     sql::Statement now(db, "SELECT strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
@@ -276,6 +277,8 @@ StoreMeta ResultStore::storeMeta() const {
     m.map_sets = Json::parse(meta("map_sets").value_or("[]")).get<std::vector<std::string>>();
     m.baselines =
         Json::parse(meta("baselines").value_or("{}")).get<std::map<std::string, std::string>>();
+    m.behaviour =
+        Json::parse(meta("behaviour").value_or("{}")).get<std::map<std::string, std::string>>();
   } catch (const nlohmann::json::exception& e) {
     throw Error(path().string() + ": corrupt meta table: " + e.what());
   }
@@ -427,10 +430,13 @@ bool sameValue(sqlite3_value* a, sqlite3_value* b) {
       return sqlite3_value_double(a) == sqlite3_value_double(b);
     default: {
       const bool blob = type == SQLITE_BLOB;
-      const void* pa = blob ? sqlite3_value_blob(a) : static_cast<const void*>(sqlite3_value_text(a));
-      const void* pb = blob ? sqlite3_value_blob(b) : static_cast<const void*>(sqlite3_value_text(b));
+      const void* pa =
+          blob ? sqlite3_value_blob(a) : static_cast<const void*>(sqlite3_value_text(a));
+      const void* pb =
+          blob ? sqlite3_value_blob(b) : static_cast<const void*>(sqlite3_value_text(b));
       const int na = sqlite3_value_bytes(a);
-      return na == sqlite3_value_bytes(b) && (na == 0 || std::memcmp(pa, pb, static_cast<std::size_t>(na)) == 0);
+      return na == sqlite3_value_bytes(b) &&
+             (na == 0 || std::memcmp(pa, pb, static_cast<std::size_t>(na)) == 0);
     }
   }
 }
@@ -469,10 +475,20 @@ void ResultStore::copyTable(const ResultStore& from, const std::string& table,
 ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesystem::path>& inputs) {
   requireInitialized();
   const std::string ours = fingerprint();
+  const StoreMeta our_meta = storeMeta();
   std::vector<ResultStore> sources;
   for (const auto& in : inputs) {
     ResultStore& src = sources.emplace_back(in, Mode::ReadOnly);
     src.requireInitialized();
+    for (const auto& [label, hash] : src.storeMeta().behaviour) {
+      const auto it = our_meta.behaviour.find(label);
+      if (it != our_meta.behaviour.end() && it->second != hash) {
+        throw Error(in.string() + " was made by a build whose planner " + label +
+                    " behaves differently from the one that made " + path().string() +
+                    " (probe episode " + hash + " vs " + it->second +
+                    "): their results do not mix. Nothing was merged.");
+      }
+    }
     if (src.fingerprint() != ours) {
       throw Error(in.string() + " was made from another job list (fingerprint " +
                   src.fingerprint() + ") than " + path().string() + " (fingerprint " + ours +
@@ -512,8 +528,9 @@ ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesyste
       for (std::size_t c = 0; c < outcome.size(); ++c) {
         if (!sameValue(sqlite3_column_value(existing.raw(), static_cast<int>(c)),
                        sqlite3_column_value(read.raw(), static_cast<int>(c) + 1))) {
-          throw Error("conflicting results for job " + key + " (column " + outcome[c] + "): " +
-                      inputs[i].string() + " and the rows merged before it disagree; a job is "
+          throw Error("conflicting results for job " + key + " (column " + outcome[c] +
+                      "): " + inputs[i].string() +
+                      " and the rows merged before it disagree; a job is "
                       "deterministic, so one of them was made by another scout version or "
                       "build. Nothing was merged.");
         }
@@ -531,8 +548,8 @@ void ResultStore::initializeFrom(const std::filesystem::path& other) {
   src.requireInitialized();
   sql::Transaction t(impl_->db);
   impl_->db.exec(kSchema);
-  copyTable(src, "jobs", {"job_key", "map_set", "map_group", "map_index", "planner", "episode",
-                          "params"});
+  copyTable(src, "jobs",
+            {"job_key", "map_set", "map_group", "map_index", "planner", "episode", "params"});
   copyTable(src, "meta", {"key", "value"});
   t.commit();
 }

@@ -102,11 +102,16 @@ INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner,
                          });
 
 TEST(Episode, SameSeedSameStepsDifferentSeedUsuallyDifferent) {
-  RandomRectanglesParams p;
+  RandomRectanglesParams p;  // a sparse map: long frontiers, so sampling draws at random
+  p.density_min = p.density_max = 0.15;
   const OccupancyGrid truth = generateRandomRectangles(p, 3);
   const Cell start = *drawStartCell(truth, 3);
   const auto run = [&](std::uint64_t seed) {
-    auto planner = makePlanner(defaultPlannerConfig("cost-utility"), SensorModel{});
+    // At 1:1 the N - k randomly drawn far points often win, so the draw shows
+    // in the trajectory (at 1:15 the nearest k nearly always win).
+    PlannerConfig config = defaultPlannerConfig("cost-utility");
+    config.frontier.evaluator.weights.beta = 1;
+    auto planner = makePlanner(config, SensorModel{});
     EpisodeParams ep;
     ep.seed = seed;
     return runEpisode(truth, start, *planner, ep);

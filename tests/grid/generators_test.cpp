@@ -74,7 +74,10 @@ TEST(RandomRectangles, ZeroDensityIsEmpty) {
 // Pins the exact output of the specified draw order on std::mt19937_64, so a
 // change of algorithm or platform that alters maps is caught.
 TEST(RandomRectangles, PinnedOutput) {
-  RandomRectanglesParams p;
+  RandomRectanglesParams p;  // explicit, so that recalibrated defaults do not move the pin
+  p.density_min = 0.10;
+  p.density_max = 0.40;
+  p.max_obstacle_size = 8;
   const OccupancyGrid g = generateRandomRectangles(p, 1);
   EXPECT_EQ(countState(g, CellState::Occupied), 356u);
   EXPECT_EQ(fnv1a(g), 996320897454322297ULL);

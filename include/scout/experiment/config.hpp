@@ -8,9 +8,9 @@
 /// in which jobs run or on the number of threads):
 ///   generated map j of size W x H:  map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)
 ///   map file j of a list / folder:  map_seed = deriveSeed(base_seed, j)
-///   episode e on a map:             episode_seed = deriveSeed(deriveSeed(map_seed, kEpisodeSalt), e)
-///   start cell, per map:            drawStartCell(map, deriveSeed(map_seed, kStartSalt))
-///   start cell, per episode:        drawStartCell(map, deriveSeed(episode_seed, kStartSalt))
+///   episode e on a map:             episode_seed = deriveSeed(deriveSeed(map_seed, kEpisodeSalt),
+///   e) start cell, per map:            drawStartCell(map, deriveSeed(map_seed, kStartSalt)) start
+///   cell, per episode:        drawStartCell(map, deriveSeed(episode_seed, kStartSalt))
 /// The per-map start is the one `scout run --seed MAP_SEED` uses. The episode
 /// seed does not depend on the planner, so every planner sees the same maps,
 /// starts and sampling streams (paired comparisons). Map sets used for training

@@ -38,6 +38,10 @@ struct Job {
 /// their content into the params, so editing a map file changes its jobs.
 std::vector<Job> expandJobs(const ExperimentConfig& config);
 
+/// The canonical JSON of a planner and of a world, as in Job::params.
+std::string plannerParamsJson(const PlannerSpec& planner);
+std::string worldParamsJson(const WorldParams& world);
+
 /// Seeds (see config.hpp).
 std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index);
 std::uint64_t fileMapSeed(std::uint64_t base_seed, int index);

@@ -34,8 +34,8 @@ struct GroupStats {
   std::string map_set;
   std::string map_group;  ///< "WxH" or "files"
   std::string planner;
-  int width = 0;   ///< [cells]; 0 when the group's maps differ in size
-  int height = 0;  ///< [cells]
+  int width = 0;             ///< [cells]; 0 when the group's maps differ in size
+  int height = 0;            ///< [cells]
   std::size_t planned = 0;   ///< episodes in the job list
   std::size_t episodes = 0;  ///< episodes with a result
   std::size_t failed = 0;    ///< of which failed (not in mu)
@@ -45,14 +45,14 @@ struct GroupStats {
   MeanInterval mu_interval;  ///< mean, SE and t interval of mu over maps
   /// [steps] mean over maps of the per-map mean first step reaching 90 / 95 / 99 %.
   std::array<double, 3> steps_to{};
-  double decisions = 0;        ///< mean per episode
-  double wall_ms = 0;          ///< [ms] mean per episode
+  double decisions = 0;  ///< mean per episode
+  double wall_ms = 0;    ///< [ms] mean per episode
   // The comparison with the baseline (empty baseline: none).
   std::string baseline;
-  std::size_t pairs = 0;       ///< maps with a mean for both
-  Improvement improvement;     ///< S [%] and its interval
-  MeanInterval difference;     ///< per-map mu_b - mu_v [steps]
-  WilcoxonResult wilcoxon;     ///< on the per-map means, baseline minus variant
+  std::size_t pairs = 0;    ///< maps with a mean for both
+  Improvement improvement;  ///< S [%] and its interval
+  MeanInterval difference;  ///< per-map mu_b - mu_v [steps]
+  WilcoxonResult wilcoxon;  ///< on the per-map means, baseline minus variant
 };
 
 /// Coverage-vs-step band of a planner on a group: at each sampled step, the

@@ -12,10 +12,15 @@
 ///   - jobs the config adds (more episodes, maps, sizes, planners, map sets)
 ///     or no longer has:  refused unless `extend`, which adds the new jobs to
 ///     the list (and runs them); jobs only in the database stay there.
+/// The database also keeps, per planner, the hash of a probe episode (a fixed
+/// 24 x 24 map, the experiment's world): a build whose planner gives another
+/// probe episode would not reproduce the stored results, and is refused unless
+/// `allow_other_build`.
 
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <map>
 #include <string>
 
 #include "scout/experiment/config.hpp"
@@ -31,28 +36,29 @@ enum class ProgressStyle : std::uint8_t {
 
 struct RunOptions {
   std::filesystem::path db;
-  int jobs = 1;         ///< worker threads, 1 .. 256
-  int shard_index = 1;  ///< I of --shard I/K, 1 .. shard_count
-  int shard_count = 1;  ///< K
-  bool extend = false;  ///< allow adding jobs to a database made by another job list
-  bool dry_run = false; ///< check the config against the database, run nothing
+  int jobs = 1;          ///< worker threads, 1 .. 256
+  int shard_index = 1;   ///< I of --shard I/K, 1 .. shard_count
+  int shard_count = 1;   ///< K
+  bool extend = false;   ///< allow adding jobs to a database made by another job list
+  bool dry_run = false;  ///< check the config against the database, run nothing
+  bool allow_other_build = false;  ///< resume although the planners' probe episodes changed
   ProgressStyle progress = ProgressStyle::Auto;
-  std::ostream* log = nullptr;  ///< progress and summary lines (none when null)
+  std::ostream* log = nullptr;   ///< progress and summary lines (none when null)
   bool log_is_terminal = false;  ///< for ProgressStyle::Auto
   void validate() const;
 };
 
 /// What a run did, with timings.
 struct RunSummary {
-  std::size_t jobs_total = 0;     ///< jobs of the config
-  std::size_t jobs_added = 0;     ///< added to the database's job list (new db or --extend)
-  std::size_t already_done = 0;   ///< of the config's jobs, finished before this run
-  std::size_t in_shard = 0;       ///< unfinished jobs of this shard: what this run had to do
-  std::size_t ran = 0;            ///< episodes run and stored now
-  std::size_t failed = 0;         ///< of which failed (step cap, unreachable frontier)
-  double wall_s = 0;              ///< [s] from the first job to the last commit
-  double episode_s = 0;           ///< [s] summed wall time of the episodes run
-  double write_s = 0;             ///< [s] spent inserting and committing results
+  std::size_t jobs_total = 0;    ///< jobs of the config
+  std::size_t jobs_added = 0;    ///< added to the database's job list (new db or --extend)
+  std::size_t already_done = 0;  ///< of the config's jobs, finished before this run
+  std::size_t in_shard = 0;      ///< unfinished jobs of this shard: what this run had to do
+  std::size_t ran = 0;           ///< episodes run and stored now
+  std::size_t failed = 0;        ///< of which failed (step cap, unreachable frontier)
+  double wall_s = 0;             ///< [s] from the first job to the last commit
+  double episode_s = 0;          ///< [s] summed wall time of the episodes run
+  double write_s = 0;            ///< [s] spent inserting and committing results
   [[nodiscard]] double episodesPerSecond() const noexcept {
     return wall_s > 0 ? static_cast<double>(ran) / wall_s : 0;
   }
@@ -63,5 +69,8 @@ struct RunSummary {
 /// cannot run (an unreadable map file) and for database errors; results
 /// already committed stay.
 RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& options);
+
+/// label -> hash of the probe episode of each planner of the config.
+std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config);
 
 }  // namespace scout::experiment

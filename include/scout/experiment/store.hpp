@@ -3,7 +3,8 @@
 ///
 ///   meta(key PRIMARY KEY, value)     schema_version, fingerprint, config_name,
 ///                                    config_text, planners, baselines, map_sets,
-///                                    scout_version, created_at, updated_at
+///                                    behaviour, scout_version, created_at,
+///                                    updated_at
 ///   jobs(job_key PRIMARY KEY, map_set, map_group, map_index, planner, episode,
 ///        params)                     the planned job list; params is canonical JSON
 ///   results(job_key PRIMARY KEY REFERENCES jobs, ...)
@@ -61,13 +62,13 @@ struct ResultRow {
   std::int64_t fallbacks = 0;
   std::int64_t exhaustive = 0;
   std::int64_t expansions = 0;
-  std::int64_t reachable = 0;  ///< |R| [cells]
-  std::int64_t coverable = 0;  ///< |C| [cells]
+  std::int64_t reachable = 0;                            ///< |R| [cells]
+  std::int64_t coverable = 0;                            ///< |C| [cells]
   std::array<std::int64_t, 4> steps_to{-1, -1, -1, -1};  ///< 90/95/99/100 %, -1 never
-  std::vector<std::uint32_t> covered;  ///< explored cells of C after each step
-  double wall_time_s = 0;              ///< [s]
-  double decision_time_s = 0;          ///< [s]
-  std::string finished_at;             ///< UTC, ISO 8601
+  std::vector<std::uint32_t> covered;                    ///< explored cells of C after each step
+  double wall_time_s = 0;                                ///< [s]
+  double decision_time_s = 0;                            ///< [s]
+  std::string finished_at;                               ///< UTC, ISO 8601
 
   /// Equal in every column except the timings and finished_at.
   [[nodiscard]] bool sameOutcome(const ResultRow& other) const;
@@ -80,6 +81,9 @@ struct StoreMeta {
   std::vector<std::string> planners;             ///< labels, config order
   std::map<std::string, std::string> baselines;  ///< label -> baseline label
   std::vector<std::string> map_sets;             ///< names, config order
+  /// label -> hash of a probe episode of the planner (see runner.hpp): shows
+  /// whether a build still gives the stored results.
+  std::map<std::string, std::string> behaviour;
 };
 
 class ResultStore {

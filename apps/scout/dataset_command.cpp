@@ -1,0 +1,139 @@
+// `scout dataset`: H3 training data (states and oracle labels) from planner
+// runs on generated training maps; resumable, with a progress line per map.
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "map_options.hpp"
+#include "scout/core/error.hpp"
+#include "scout/experiment/paper.hpp"
+#include "scout/learn/dataset.hpp"
+
+namespace scout::cli {
+namespace {
+
+struct DatasetOptions {
+  MapOptions map;
+  int maps = learn::DatasetParams{}.maps;
+  int episodes = 1;
+  std::uint64_t base_seed = learn::kTrainingBaseSeed;
+  int d = 40;
+  int horizon = 1;
+  std::string objective = "gain";
+  double oracle_alpha = 1;
+  double oracle_beta = 12;
+  int oracle_n = 15;
+  int oracle_k = 12;
+  int oracle_samples = 1;
+  std::string planner = "paper";
+  int every = learn::DatasetParams{}.every;
+  int jobs = 0;
+  int radius = 3;
+  std::string out;
+  bool quiet = false;
+};
+
+void refuseEvaluationSeeds(std::uint64_t base) {
+  using namespace scout::experiment;
+  if (base == kParamsEvaluationSeed ||
+      (base >= kCalibrationSeed && base < kCalibrationSeed + 100)) {
+    throw ParameterError("--base-seed", std::to_string(base),
+                         "a seed no evaluation config uses (" +
+                             std::to_string(kParamsEvaluationSeed) + " and " +
+                             std::to_string(kCalibrationSeed) + " .. " +
+                             std::to_string(kCalibrationSeed + 99) + " are evaluation seeds)");
+  }
+}
+
+void run(const DatasetOptions& o) {
+  refuseEvaluationSeeds(o.base_seed);
+  learn::DatasetParams p;
+  p.generator = toGeneratorParams(o.map);
+  p.maps = o.maps;
+  p.episodes = o.episodes;
+  p.base_seed = o.base_seed;
+  p.d = o.d;
+  p.oracle.horizon = o.horizon;
+  p.oracle.objective = learn::parseOracleObjective(o.objective);
+  p.oracle.alpha = o.oracle_alpha;
+  p.oracle.beta = o.oracle_beta;
+  p.oracle.sampling = {o.oracle_n, o.oracle_k};
+  p.oracle.samples = o.oracle_samples;
+  p.oracle.sensor.radius = o.radius;
+  p.planner = defaultPlannerConfig(o.planner);
+  p.every = o.every;
+  p.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t samples = 0;
+  std::size_t fresh_maps = 0;
+  const auto progress = [&](const learn::DatasetMapReport& r, std::size_t done, std::size_t total) {
+    samples += r.samples;
+    ++fresh_maps;
+    if (o.quiet) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta =
+        elapsed / static_cast<double>(fresh_maps) * static_cast<double>(total - done);
+    std::cerr << "dataset: map " << done << "/" << total << " (j " << r.map << ", seed "
+              << r.map_seed << "): " << r.samples << " samples from " << r.recorded << " of "
+              << r.decisions << " decisions in " << r.seconds << " s; " << samples
+              << " new samples, " << static_cast<int>(elapsed) << " s elapsed, ETA "
+              << static_cast<int>(eta) << " s\n";
+  };
+  const learn::DatasetSummary s = learn::generateDataset(p, o.out, progress);
+  if (o.quiet) return;
+  if (s.already_complete) {
+    std::cout << "dataset: " << o.out << " is already complete (" << s.samples << " samples)\n";
+    return;
+  }
+  std::cout << "dataset: " << s.samples << " samples from " << o.maps << " maps ("
+            << s.maps_generated << " generated, " << s.maps_resumed << " resumed) in " << s.seconds
+            << " s; card " << o.out << "/card.json\n";
+}
+
+}  // namespace
+
+void addDatasetCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<DatasetOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "dataset", "Record H3 training data: candidate states and clairvoyant oracle labels");
+  addMapOptions(*cmd, o->map);
+  cmd->add_option("--maps", o->maps, "Training maps")->capture_default_str();
+  cmd->add_option("--episodes", o->episodes, "Episodes per map")->capture_default_str();
+  cmd->add_option("--base-seed", o->base_seed,
+                  "Base seed of the training maps (never an evaluation seed)")
+      ->capture_default_str();
+  cmd->add_option("--d", o->d, "State size d [cells]")->capture_default_str();
+  cmd->add_option("--T", o->horizon, "Oracle look-ahead T [decisions]")->capture_default_str();
+  cmd->add_option("--objective", o->objective,
+                  "Oracle reward: gain (H1) or full (alpha H1 - beta H2)")
+      ->capture_default_str();
+  cmd->add_option("--oracle-alpha", o->oracle_alpha, "alpha of the full objective")
+      ->capture_default_str();
+  cmd->add_option("--oracle-beta", o->oracle_beta, "beta of the full objective")
+      ->capture_default_str();
+  cmd->add_option("--oracle-N", o->oracle_n, "Frontier points per oracle node")
+      ->capture_default_str();
+  cmd->add_option("--oracle-k", o->oracle_k, "Of which the nearest k")->capture_default_str();
+  cmd->add_option("--oracle-samples", o->oracle_samples,
+                  "Sampling draws averaged per label (1: SPEC; more: less label noise)")
+      ->capture_default_str();
+  cmd->add_option("--planner", o->planner, "Planner whose decisions are recorded (gamma = 0)")
+      ->capture_default_str();
+  cmd->add_option("--every", o->every, "Record every n-th decision")->capture_default_str();
+  cmd->add_option("-j,--jobs", o->jobs, "Maps in parallel (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
+  cmd->add_option("--out", o->out, "Dataset folder (resumed if it holds an unfinished one)")
+      ->required();
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->callback([o, &exit_code] {
+    run(*o);
+    exit_code = 0;
+  });
+}
+
+}  // namespace scout::cli

@@ -1,0 +1,108 @@
+#pragma once
+/// H3 training data: states and oracle labels recorded at the decisions of
+/// planner runs on generated training maps.
+///
+/// Files in the dataset folder (all readable with numpy.load):
+///   states.npy   uint8 [n, 625]  numpy.packbits of each [2, 50, 50] state
+///                                (state.hpp); unpack with
+///                                numpy.unpackbits(s, axis=1).reshape(-1, 2, 50, 50)
+///   labels.npy   float32 [n]     the oracle's V_T (oracle.hpp)
+///   map_ids.npy  int32 [n]       index j of the training map (0 .. maps - 1)
+///   card.json    every parameter, the seeds, the map seeds, counts and
+///                label statistics
+/// While generating, each map is one shard under shards/ (written atomically,
+/// its .json last), so an interrupted run resumes where it stopped; when every
+/// map is done the shards are merged into the files above and removed.
+///
+/// Seeds. Training map j of size W x H has seed
+///   map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)
+/// (the rule of the experiment module, so a base seed names one set of maps
+/// everywhere); its start cell is drawStartCell(map, deriveSeed(map_seed, 0x5747));
+/// episode e runs with seed deriveSeed(deriveSeed(map_seed, 0x45504953), e); the
+/// oracle's subtree of candidate i at the q-th decision of that episode is
+/// rooted at deriveSeed(deriveSeed(deriveSeed(episode_seed, kOracleSalt), q), i).
+/// The default base seed kTrainingBaseSeed is used by no evaluation config.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scout/grid/map_generator.hpp"
+#include "scout/learn/oracle.hpp"
+#include "scout/planner/planner_registry.hpp"
+
+namespace scout::learn {
+
+/// Base seed of the default training maps (evaluation configs use 20240501,
+/// 77001 and up, and small example seeds).
+inline constexpr std::uint64_t kTrainingBaseSeed = 91000001;
+/// Salt of the oracle's seeds ("ORCL").
+inline constexpr std::uint64_t kOracleSalt = 0x4f52434c;
+
+struct DatasetParams {
+  /// Map generator; its width and height are the training map size.
+  MapGeneratorParams generator = RandomRectanglesParams{};
+  int maps = 240;    ///< training maps, 1 .. 1000000
+  int episodes = 1;  ///< episodes per map, 1 .. 10000
+  std::uint64_t base_seed = kTrainingBaseSeed;
+  int d = 40;           ///< state size [cells]
+  OracleParams oracle;  ///< T, objective, tree sampling, sensor and motion
+  /// The planner whose decisions are recorded (run with gamma = 0: no model).
+  PlannerConfig planner = defaultPlannerConfig("paper");
+  int every = 2;  ///< record decisions q with q % every == 0, 1 .. 1000000
+  int jobs = 1;   ///< maps generated in parallel, 1 .. 256 (data do not depend on it)
+  void validate() const;
+};
+
+/// One finished map.
+struct DatasetMapReport {
+  int map = 0;  ///< j
+  std::uint64_t map_seed = 0;
+  std::size_t samples = 0;
+  std::size_t decisions = 0;    ///< decisions made by the planner
+  std::size_t recorded = 0;     ///< decisions whose candidates were recorded
+  std::size_t unreachable = 0;  ///< candidates skipped: not reachable on the true map
+  double seconds = 0;
+  bool resumed = false;  ///< found done on disk
+};
+
+struct DatasetSummary {
+  std::size_t maps_generated = 0;
+  std::size_t maps_resumed = 0;
+  std::size_t samples = 0;
+  double seconds = 0;
+  bool already_complete = false;  ///< the folder held the finished dataset
+};
+
+/// Progress callback: the map just finished, maps done so far and in all.
+using DatasetProgress =
+    std::function<void(const DatasetMapReport& map, std::size_t done, std::size_t total)>;
+
+/// Generates (or resumes) the dataset in `dir`. Throws ParameterError for bad
+/// parameters, Error when `dir` holds a dataset made with other parameters.
+DatasetSummary generateDataset(const DatasetParams& params, const std::filesystem::path& dir,
+                               const DatasetProgress& progress = {});
+
+/// A finished dataset in memory.
+struct Dataset {
+  std::vector<std::uint8_t> states;   ///< n x kPackedStateBytes
+  std::vector<float> labels;          ///< n
+  std::vector<std::int32_t> map_ids;  ///< n
+  int d = 0;
+  int horizon = 0;
+  std::string objective;
+  std::string card_text;  ///< card.json as stored
+  std::string card_hash;  ///< FNV-1a 64 of card.json, 16 hex digits
+  [[nodiscard]] std::size_t size() const noexcept { return labels.size(); }
+};
+
+/// Reads a finished dataset. Throws ParseError naming the file for a missing
+/// or unfinished dataset, inconsistent array shapes or a bad card.
+Dataset loadDataset(const std::filesystem::path& dir);
+
+/// FNV-1a 64 of bytes as 16 hex digits.
+std::string fnv1aHex(const std::string& bytes);
+
+}  // namespace scout::learn

@@ -1,0 +1,484 @@
+#include "scout/learn/dataset.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/episode/episode.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/learn/npy.hpp"
+#include "scout/learn/state.hpp"
+
+namespace scout::learn {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr std::uint64_t kStartSalt = 0x5747;
+constexpr std::uint64_t kEpisodeSalt = 0x45504953;
+constexpr const char* kFormat = "scout-h3-dataset";
+constexpr int kFormatVersion = 1;
+
+std::pair<int, int> mapSize(const MapGeneratorParams& g) {
+  return std::visit([](const auto& p) { return std::pair<int, int>{p.width, p.height}; }, g);
+}
+
+std::uint64_t mapSeed(const DatasetParams& p, int j) {
+  const auto [w, h] = mapSize(p.generator);
+  return deriveSeed(deriveSeed(p.base_seed, 65536ULL * static_cast<std::uint64_t>(w) +
+                                                static_cast<std::uint64_t>(h)),
+                    static_cast<std::uint64_t>(j));
+}
+
+Json generatorJson(const MapGeneratorParams& params) {
+  Json j;
+  j["generator"] = mapGeneratorName(params);
+  const auto [w, h] = mapSize(params);
+  j["width"] = w;
+  j["height"] = h;
+  if (const auto* r = std::get_if<RandomRectanglesParams>(&params)) {
+    j["density_min"] = r->density_min;
+    j["density_max"] = r->density_max;
+    j["max_obstacle_size"] = r->max_obstacle_size;
+  } else if (const auto* o = std::get_if<RoomsParams>(&params)) {
+    j["min_room_size"] = o->min_room_size;
+    j["max_room_size"] = o->max_room_size;
+    j["door_width"] = o->door_width;
+  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
+    j["corridor_width"] = m->corridor_width;
+    j["wall_thickness"] = m->wall_thickness;
+    j["loop_fraction"] = m->loop_fraction;
+  }
+  return j;
+}
+
+// Everything the data depend on; a folder is resumed only when this matches.
+Json paramsJson(const DatasetParams& p) {
+  Json j;
+  j["format"] = kFormat;
+  j["format_version"] = kFormatVersion;
+  j["maps"] = generatorJson(p.generator);
+  j["maps"]["count"] = p.maps;
+  j["maps"]["base_seed"] = p.base_seed;
+  j["maps"]["seed_rule"] = "map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)";
+  j["maps"]["start_rule"] = "drawStartCell(map, deriveSeed(map_seed, 0x5747))";
+  j["episodes"] = p.episodes;
+  j["episode_seed_rule"] = "deriveSeed(deriveSeed(map_seed, 0x45504953), e)";
+  j["oracle_seed_rule"] =
+      "candidate i of decision q: deriveSeed(deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q), "
+      "i)";
+  j["state"] = {{"d", p.d},
+                {"side", kStateSide},
+                {"channels", {"temp_mask (1 = explored)", "map (1 = known occupied)"}},
+                {"out_of_grid", "explored and occupied"},
+                {"window", "point + (u - d/2, v - d/2), u, v in [0, d)"},
+                {"resize", kResizeMethod},
+                {"storage", "numpy.packbits over [2, 50, 50] in C order, 625 bytes per state"}};
+  const OracleParams& o = p.oracle;
+  j["oracle"] = {{"T", o.horizon},      {"objective", toString(o.objective)},
+                 {"alpha", o.alpha},    {"beta", o.beta},
+                 {"N", o.sampling.n},   {"k", o.sampling.k},
+                 {"samples", o.samples}};
+  j["world"] = {{"sensor", toString(o.sensor.shape)},
+                {"radius", o.sensor.radius},
+                {"occlusion", o.sensor.occlusion},
+                {"connectivity", static_cast<int>(o.connectivity)}};
+  const HeuristicWeights& w = p.planner.frontier.evaluator.weights;
+  j["planner"] = {{"name", p.planner.name},
+                  {"alpha", w.alpha},
+                  {"beta", w.beta},
+                  {"gamma", w.gamma},
+                  {"delta", w.delta},
+                  {"N", p.planner.frontier.sampling.n},
+                  {"k", p.planner.frontier.sampling.k}};
+  j["subsample"] = {{"every", p.every}, {"rule", "decisions q with q % every == 0"}};
+  return j;
+}
+
+void writeTextAtomically(const fs::path& path, const std::string& text) {
+  fs::path partial = path;
+  partial += ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw Error(partial.string() + ": write failed");
+  }
+  fs::rename(partial, path);
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path.string(), "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Json readJson(const fs::path& path) {
+  try {
+    return Json::parse(readText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(path.string(), std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::string shardName(int j) {
+  char name[32];
+  std::snprintf(name, sizeof name, "map_%06d", j);
+  return name;
+}
+
+// Records every candidate of the sampled decisions with its oracle label.
+class Recorder final : public EpisodeObserver {
+ public:
+  Recorder(const DatasetParams& params, Oracle& oracle, std::uint64_t episode_seed,
+           std::vector<std::uint8_t>& states, std::vector<float>& labels, DatasetMapReport& report)
+      : params_(params),
+        oracle_(oracle),
+        oracle_seed_(deriveSeed(episode_seed, kOracleSalt)),
+        states_(states),
+        labels_(labels),
+        report_(report) {}
+
+  void onDecision(const Decision& decision, const Belief& belief, Cell agent,
+                  std::int64_t) override {
+    const std::uint64_t q = decisions_++;
+    ++report_.decisions;
+    if (q % static_cast<std::uint64_t>(params_.every) != 0 || decision.candidates.empty()) return;
+    ++report_.recorded;
+    points_.clear();
+    for (const Candidate& c : decision.candidates) points_.push_back(c.point);
+    values_.resize(points_.size());
+    oracle_.labelAll(belief.mask(), agent, points_, deriveSeed(oracle_seed_, q), values_);
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      if (std::isnan(values_[i])) {
+        ++report_.unreachable;
+        continue;
+      }
+      extractState(belief, decision.candidates[i], params_.d, state_);
+      const std::size_t at = states_.size();
+      states_.resize(at + kPackedStateBytes);
+      packState(state_, std::span<std::uint8_t>(states_.data() + at, kPackedStateBytes));
+      labels_.push_back(static_cast<float>(values_[i]));
+    }
+  }
+
+ private:
+  const DatasetParams& params_;
+  Oracle& oracle_;
+  std::uint64_t oracle_seed_;
+  std::vector<std::uint8_t>& states_;
+  std::vector<float>& labels_;
+  DatasetMapReport& report_;
+  std::uint64_t decisions_ = 0;
+  std::vector<Cell> points_;
+  std::vector<double> values_;
+  std::vector<std::uint8_t> state_ = std::vector<std::uint8_t>(kStateValues);
+};
+
+DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& shards) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DatasetMapReport report;
+  report.map = j;
+  report.map_seed = mapSeed(p, j);
+  const OccupancyGrid truth = generateMap(p.generator, report.map_seed);
+  const std::optional<Cell> start = drawStartCell(truth, deriveSeed(report.map_seed, kStartSalt));
+  std::vector<std::uint8_t> states;
+  std::vector<float> labels;
+  Json episodes = Json::array();
+  if (start) {
+    OracleParams op = p.oracle;
+    op.threads = 1;  // maps run in parallel instead
+    Oracle oracle(truth, *start, op);
+    PlannerConfig config = p.planner;
+    config.frontier.evaluator.weights.gamma = 0;
+    config.frontier.evaluator.connectivity = op.connectivity;
+    for (int e = 0; e < p.episodes; ++e) {
+      auto planner = makePlanner(config, op.sensor);
+      EpisodeParams ep;
+      ep.sensor = op.sensor;
+      ep.connectivity = op.connectivity;
+      ep.seed =
+          deriveSeed(deriveSeed(report.map_seed, kEpisodeSalt), static_cast<std::uint64_t>(e));
+      Recorder recorder(p, oracle, ep.seed, states, labels, report);
+      const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
+      episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
+    }
+  }
+  report.samples = labels.size();
+  const std::string base = shardName(j);
+  writeNpy(shards / (base + ".states.npy"), NpyType::UInt8, {labels.size(), kPackedStateBytes},
+           states.data());
+  writeNpy(shards / (base + ".labels.npy"), NpyType::Float32, {labels.size()}, labels.data());
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Json info;
+  info["map"] = j;
+  info["map_seed"] = report.map_seed;
+  info["samples"] = report.samples;
+  info["decisions"] = report.decisions;
+  info["recorded_decisions"] = report.recorded;
+  info["unreachable_candidates"] = report.unreachable;
+  info["seconds"] = report.seconds;
+  info["episodes"] = episodes;
+  writeTextAtomically(shards / (base + ".json"), info.dump(1) + "\n");
+  return report;
+}
+
+DatasetMapReport readShardReport(const Json& info) {
+  DatasetMapReport r;
+  r.map = info.at("map").get<int>();
+  r.map_seed = info.at("map_seed").get<std::uint64_t>();
+  r.samples = info.at("samples").get<std::size_t>();
+  r.decisions = info.at("decisions").get<std::size_t>();
+  r.recorded = info.at("recorded_decisions").get<std::size_t>();
+  r.unreachable = info.at("unreachable_candidates").get<std::size_t>();
+  r.seconds = info.at("seconds").get<double>();
+  r.resumed = true;
+  return r;
+}
+
+Json labelStats(const std::vector<float>& all) {
+  Json j;
+  j["count"] = all.size();
+  if (all.empty()) return j;
+  double sum = 0;
+  double sq = 0;
+  for (const float v : all) {
+    sum += v;
+    sq += static_cast<double>(v) * v;
+  }
+  const double n = static_cast<double>(all.size());
+  const double mean = sum / n;
+  std::vector<float> sorted = all;
+  std::sort(sorted.begin(), sorted.end());
+  const auto quantile = [&sorted](double q) {
+    return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
+  };
+  j["mean"] = mean;
+  j["std"] = std::sqrt(std::max(0.0, sq / n - mean * mean));
+  j["min"] = sorted.front();
+  j["p10"] = quantile(0.1);
+  j["median"] = quantile(0.5);
+  j["p90"] = quantile(0.9);
+  j["max"] = sorted.back();
+  return j;
+}
+
+// Merges the shards into the final arrays and writes the card.
+void finalize(const DatasetParams& p, const fs::path& dir, const fs::path& shards,
+              const std::vector<DatasetMapReport>& reports, double seconds) {
+  NpyWriter states(dir / "states.npy", NpyType::UInt8, {kPackedStateBytes});
+  NpyWriter labels_out(dir / "labels.npy", NpyType::Float32, {});
+  NpyWriter ids(dir / "map_ids.npy", NpyType::Int32, {});
+  std::vector<float> all;
+  Json per_map = Json::array();
+  std::size_t decisions = 0, recorded = 0, unreachable = 0;
+  for (const DatasetMapReport& r : reports) {
+    const std::string base = shardName(r.map);
+    const NpyArray s = readNpy(shards / (base + ".states.npy"));
+    const NpyArray l = readNpy(shards / (base + ".labels.npy"));
+    if (s.rows() != r.samples || l.rows() != r.samples) {
+      throw ParseError((shards / base).string(), "shard arrays disagree with its .json");
+    }
+    states.append(s.bytes.data(), s.rows());
+    labels_out.append(l.bytes.data(), l.rows());
+    const std::vector<std::int32_t> map_ids(r.samples, r.map);
+    ids.append(map_ids.data(), map_ids.size());
+    const auto values = l.as<float>();
+    all.insert(all.end(), values.begin(), values.end());
+    per_map.push_back({{"map", r.map}, {"map_seed", r.map_seed}, {"samples", r.samples}});
+    decisions += r.decisions;
+    recorded += r.recorded;
+    unreachable += r.unreachable;
+  }
+  states.finish();
+  labels_out.finish();
+  ids.finish();
+  Json card = paramsJson(p);
+  card["status"] = "complete";
+  card["files"] = {{"states", "states.npy: uint8 [n, 625]"},
+                   {"labels", "labels.npy: float32 [n]"},
+                   {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
+  card["counts"] = {{"samples", all.size()},
+                    {"decisions", decisions},
+                    {"recorded_decisions", recorded},
+                    {"unreachable_candidates_skipped", unreachable}};
+  card["labels"] = labelStats(all);
+  card["maps_detail"] = per_map;
+  card["generation_seconds"] = seconds;
+  writeTextAtomically(dir / "card.json", card.dump(1) + "\n");
+  fs::remove_all(shards);
+  fs::remove(dir / "params.json");
+}
+
+}  // namespace
+
+void DatasetParams::validate() const {
+  requireInRange("maps", maps, 1, 1000000);
+  requireInRange("episodes", episodes, 1, 10000);
+  validateStateSize(d);
+  oracle.validate();
+  planner.validate();
+  if (planner.name == "nearest") {
+    throw ParameterError("planner", planner.name,
+                         "a frontier planner (paper, cost-utility, max-gain)");
+  }
+  requireInRange("every", every, 1, 1000000);
+  requireInRange("jobs", jobs, 1, 256);
+  std::visit([](const auto& g) { g.validate(); }, generator);
+}
+
+std::string fnv1aHex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
+                               const DatasetProgress& progress) {
+  params.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  DatasetSummary summary;
+  const Json wanted = paramsJson(params);
+  const fs::path card_path = dir / "card.json";
+  if (fs::exists(card_path)) {
+    Json card = readJson(card_path);
+    Json stored = card;
+    for (const char* key :
+         {"status", "files", "counts", "labels", "maps_detail", "generation_seconds"}) {
+      stored.erase(key);
+    }
+    if (stored != wanted) {
+      throw Error(dir.string() + " holds a finished dataset made with other parameters (" +
+                  card_path.string() + "); use another --out folder");
+    }
+    summary.already_complete = true;
+    summary.samples = card["counts"]["samples"].get<std::size_t>();
+    return summary;
+  }
+  const fs::path shards = dir / "shards";
+  fs::create_directories(shards);
+  const fs::path params_path = dir / "params.json";
+  if (fs::exists(params_path)) {
+    if (readJson(params_path) != wanted) {
+      throw Error(dir.string() + " holds an unfinished dataset made with other parameters (" +
+                  params_path.string() + "); use another --out folder or delete it");
+    }
+  } else {
+    writeTextAtomically(params_path, wanted.dump(1) + "\n");
+  }
+
+  std::vector<DatasetMapReport> reports(static_cast<std::size_t>(params.maps));
+  std::vector<int> todo;
+  for (int j = 0; j < params.maps; ++j) {
+    const fs::path info = shards / (shardName(j) + ".json");
+    if (fs::exists(info)) {
+      reports[static_cast<std::size_t>(j)] = readShardReport(readJson(info));
+      ++summary.maps_resumed;
+    } else {
+      todo.push_back(j);
+    }
+  }
+  std::mutex mutex;
+  std::size_t done = summary.maps_resumed;
+  const auto total = static_cast<std::size_t>(params.maps);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::atomic<bool> stop{false};
+  const auto work = [&] {
+    try {
+      for (std::size_t t = next++; t < todo.size() && !stop; t = next++) {
+        const DatasetMapReport r = generateShard(params, todo[t], shards);
+        const std::lock_guard lock(mutex);
+        reports[static_cast<std::size_t>(r.map)] = r;
+        ++done;
+        if (progress) progress(r, done, total);
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+  };
+  const std::size_t workers = std::min(todo.size(), static_cast<std::size_t>(params.jobs));
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> threads;
+    for (std::size_t w = 0; w < workers; ++w) threads.emplace_back(work);
+    for (std::thread& t : threads) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  summary.maps_generated = todo.size();
+  double seconds = 0;
+  for (const DatasetMapReport& r : reports) {
+    summary.samples += r.samples;
+    seconds += r.seconds;
+  }
+  finalize(params, dir, shards, reports, seconds);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+Dataset loadDataset(const fs::path& dir) {
+  const fs::path card_path = dir / "card.json";
+  if (!fs::exists(card_path)) {
+    throw ParseError(card_path.string(),
+                     fs::exists(dir / "params.json")
+                         ? "the dataset is unfinished: rerun `scout dataset` to complete it"
+                         : "no dataset card: expected a folder written by `scout dataset`");
+  }
+  Dataset data;
+  data.card_text = readText(card_path);
+  data.card_hash = fnv1aHex(data.card_text);
+  Json card;
+  try {
+    card = Json::parse(data.card_text);
+    if (card.at("format").get<std::string>() != kFormat)
+      throw ParseError(card_path.string(), "not a scout H3 dataset card");
+    data.d = card.at("state").at("d").get<int>();
+    data.horizon = card.at("oracle").at("T").get<int>();
+    data.objective = card.at("oracle").at("objective").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(card_path.string(), std::string("bad dataset card: ") + e.what());
+  }
+  const NpyArray states = readNpy(dir / "states.npy");
+  const NpyArray labels = readNpy(dir / "labels.npy");
+  const NpyArray ids = readNpy(dir / "map_ids.npy");
+  if (states.type != NpyType::UInt8 || states.shape.size() != 2 ||
+      states.shape[1] != kPackedStateBytes) {
+    throw ParseError((dir / "states.npy").string(), "expected uint8 [n, 625]");
+  }
+  if (labels.type != NpyType::Float32 || labels.shape.size() != 1 ||
+      labels.rows() != states.rows()) {
+    throw ParseError((dir / "labels.npy").string(), "expected float32 [n] with n = states rows");
+  }
+  if (ids.type != NpyType::Int32 || ids.shape.size() != 1 || ids.rows() != states.rows()) {
+    throw ParseError((dir / "map_ids.npy").string(), "expected int32 [n] with n = states rows");
+  }
+  data.states = states.bytes;
+  const auto l = labels.as<float>();
+  data.labels.assign(l.begin(), l.end());
+  const auto m = ids.as<std::int32_t>();
+  data.map_ids.assign(m.begin(), m.end());
+  return data;
+}
+
+}  // namespace scout::learn

@@ -1,0 +1,36 @@
+// The parts of the model and training interfaces that need no libtorch, so
+// they exist (and validate) in builds without it.
+#include "scout/core/error.hpp"
+#include "scout/learn/model.hpp"
+#include "scout/learn/train.hpp"
+
+namespace scout::learn {
+
+std::filesystem::path modelCardPath(const std::filesystem::path& model) {
+  std::filesystem::path card = model;
+  card.replace_extension(".card.json");
+  return card;
+}
+
+void NetworkArch::validate() const {
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    requireInRange("channels " + std::to_string(i + 1), channels[i], 1, 256);
+  }
+  requireInRange("hidden", hidden, 1, 4096);
+}
+
+void TrainParams::validate() const {
+  arch.validate();
+  requireInRange("epochs", epochs, 1, 10000);
+  requireInRange("patience", patience, 1, 10000);
+  requireInRange("batch", batch, 1, 65536);
+  if (!(learning_rate > 0 && learning_rate <= 1)) {
+    throw ParameterError("learning rate", formatNumber(learning_rate), "a value in (0, 1]");
+  }
+  if (!(val_fraction > 0 && val_fraction <= 0.9)) {
+    throw ParameterError("validation fraction", formatNumber(val_fraction), "a value in (0, 0.9]");
+  }
+  requireInRange("threads", threads, 1, 256);
+}
+
+}  // namespace scout::learn

@@ -1,0 +1,109 @@
+#include "scout/learn/state.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "scout/core/error.hpp"
+
+namespace scout::learn {
+
+void validateStateSize(int d) { requireInRange("d (state size)", d, kMinStateSize, kMaxStateSize); }
+
+namespace {
+
+void checkSize(std::size_t got, std::size_t expected, const char* what) {
+  if (got != expected) {
+    throw ParameterError(what, std::to_string(got), std::to_string(expected) + " values");
+  }
+}
+
+// Writes the two resized channels through `put(index, value)`. The d x d
+// window is built first (temp_mask needs the candidate's newly explored cells
+// stamped in), then sampled by the resize rule.
+template <typename Put>
+void cutState(const Belief& belief, const Candidate& candidate, int d, const Put& put) {
+  validateStateSize(d);
+  const Mask& mask = belief.mask();
+  const Grid<CellState>& known = belief.map();
+  const int w = mask.width();
+  const int h = mask.height();
+  const int x0 = candidate.point.x - d / 2;
+  const int y0 = candidate.point.y - d / 2;
+  const auto side = static_cast<std::size_t>(d);
+  // Only the window's used rows and columns matter, but d <= 512 keeps the
+  // whole window small enough that building it is simpler than being clever.
+  thread_local std::vector<std::uint8_t> temp;
+  thread_local std::vector<std::uint8_t> occupied;
+  temp.assign(side * side, 1);
+  occupied.assign(side * side, 1);
+  for (int v = 0; v < d; ++v) {
+    const int y = y0 + v;
+    if (y < 0 || y >= h) continue;
+    for (int u = 0; u < d; ++u) {
+      const int x = x0 + u;
+      if (x < 0 || x >= w) continue;
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      const std::size_t j = static_cast<std::size_t>(v) * side + static_cast<std::size_t>(u);
+      temp[j] = mask[i];
+      occupied[j] = known[i] == CellState::Occupied;
+    }
+  }
+  for (const std::uint32_t i : candidate.newly_explored) {
+    const int x = static_cast<int>(i % static_cast<std::uint32_t>(w)) - x0;
+    const int y = static_cast<int>(i / static_cast<std::uint32_t>(w)) - y0;
+    if (x >= 0 && y >= 0 && x < d && y < d) {
+      temp[static_cast<std::size_t>(y) * side + static_cast<std::size_t>(x)] = 1;
+    }
+  }
+  constexpr std::size_t plane = static_cast<std::size_t>(kStateSide) * kStateSide;
+  for (int oy = 0; oy < kStateSide; ++oy) {
+    const std::size_t row = static_cast<std::size_t>(resizeSource(oy, d)) * side;
+    for (int ox = 0; ox < kStateSide; ++ox) {
+      const std::size_t j = row + static_cast<std::size_t>(resizeSource(ox, d));
+      const std::size_t o =
+          static_cast<std::size_t>(oy) * kStateSide + static_cast<std::size_t>(ox);
+      put(o, temp[j]);
+      put(plane + o, occupied[j]);
+    }
+  }
+}
+
+}  // namespace
+
+void extractState(const Belief& belief, const Candidate& candidate, int d,
+                  std::span<std::uint8_t> out) {
+  checkSize(out.size(), kStateValues, "state buffer");
+  cutState(belief, candidate, d, [out](std::size_t i, std::uint8_t v) { out[i] = v; });
+}
+
+void extractState(const Belief& belief, const Candidate& candidate, int d, std::span<float> out) {
+  checkSize(out.size(), kStateValues, "state buffer");
+  cutState(belief, candidate, d,
+           [out](std::size_t i, std::uint8_t v) { out[i] = static_cast<float>(v); });
+}
+
+void packState(std::span<const std::uint8_t> state, std::span<std::uint8_t> packed) {
+  checkSize(state.size(), kStateValues, "state");
+  checkSize(packed.size(), kPackedStateBytes, "packed state");
+  for (std::size_t b = 0; b < kPackedStateBytes; ++b) {
+    std::uint8_t byte = 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      byte = static_cast<std::uint8_t>(byte | ((state[8 * b + k] != 0) << (7 - k)));
+    }
+    packed[b] = byte;
+  }
+}
+
+void unpackState(std::span<const std::uint8_t> packed, std::span<float> state) {
+  checkSize(packed.size(), kPackedStateBytes, "packed state");
+  checkSize(state.size(), kStateValues, "state");
+  for (std::size_t b = 0; b < kPackedStateBytes; ++b) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      state[8 * b + k] = static_cast<float>((packed[b] >> (7 - k)) & 1U);
+    }
+  }
+}
+
+}  // namespace scout::learn

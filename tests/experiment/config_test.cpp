@@ -1,0 +1,236 @@
+#include "scout/experiment/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "experiment_test_support.hpp"
+#include "scout/core/error.hpp"
+#include "scout/experiment/jobs.hpp"
+#include "scout/experiment/paper.hpp"
+
+namespace scout::experiment {
+namespace {
+
+using testing::TempFolder;
+namespace fs = std::filesystem;
+
+constexpr const char* kValid = R"(name = "t"
+episodes = 2
+baseline = "cu"
+[world]
+radius = 3
+connectivity = 4
+[[map_sets]]
+name = "rect"
+generator = "rectangles"
+sizes = [30, [40, 20]]
+count = 2
+base_seed = 5
+density_min = 0.1
+density_max = 0.3
+max_obstacle_size = 6
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+beta = 15
+[[planners]]
+name = "p"
+planner = "paper"
+alpha = 1
+beta = 12
+delta = 20
+N = 10
+k = 8
+)";
+
+// Replaces the first occurrence of `from` in kValid.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = kValid;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  return text;
+}
+
+// The ParseError of parsing `text`, as "line: message".
+std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
+  try {
+    parseExperimentConfig(text, "exp.toml", ".");
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), "exp.toml");
+    return {e.line(), e.what()};
+  }
+  ADD_FAILURE() << "no ParseError for:\n" << text;
+  return {0, ""};
+}
+
+TEST(ConfigTest, ParsesEveryKey) {
+  const ExperimentConfig c = parseExperimentConfig(kValid, "exp.toml", ".");
+  EXPECT_EQ(c.name, "t");
+  EXPECT_EQ(c.episodes, 2);
+  ASSERT_EQ(c.map_sets.size(), 1u);
+  const MapSetSpec& set = c.map_sets[0];
+  ASSERT_EQ(set.sizes.size(), 2u);
+  EXPECT_EQ(set.sizes[0], (MapSize{30, 30}));
+  EXPECT_EQ(set.sizes[1], (MapSize{40, 20}));
+  const auto& rect = std::get<RandomRectanglesParams>(*set.generator);
+  EXPECT_DOUBLE_EQ(rect.density_min, 0.1);
+  EXPECT_DOUBLE_EQ(rect.density_max, 0.3);
+  EXPECT_EQ(rect.max_obstacle_size, 6);
+  ASSERT_EQ(c.planners.size(), 2u);
+  EXPECT_EQ(c.planners[0].baseline, "");  // the default baseline is not its own
+  EXPECT_EQ(c.planners[1].baseline, "cu");
+  const FrontierPlannerParams& f = c.planners[1].config.frontier;
+  EXPECT_EQ(f.sampling.n, 10);
+  EXPECT_EQ(f.sampling.k, 8);
+  EXPECT_DOUBLE_EQ(f.evaluator.weights.beta, 12);
+  EXPECT_DOUBLE_EQ(f.evaluator.weights.delta, 20);
+  EXPECT_EQ(expandJobs(c).size(), 2u * 2u * 2u * 2u);  // sizes x maps x planners x episodes
+}
+
+TEST(ConfigTest, UnknownKeyNamesKeyAndLine) {
+  const auto [line, what] = parseFailure(edited("max_obstacle_size = 6", "max_obstacle_sise = 6"));
+  EXPECT_EQ(line, 15u);
+  EXPECT_NE(what.find("exp.toml:15"), std::string::npos) << what;
+  EXPECT_NE(what.find("unknown key map_sets[0].max_obstacle_sise"), std::string::npos) << what;
+  EXPECT_NE(what.find("max_obstacle_size"), std::string::npos) << what;  // the known keys
+
+  const auto [top_line, top] = parseFailure(std::string("episodez = 3\n") + kValid);
+  EXPECT_EQ(top_line, 1u);
+  EXPECT_NE(top.find("unknown key episodez"), std::string::npos) << top;
+
+  const auto [world_line, world] = parseFailure(edited("radius = 3", "radius = 3\nnoise = 0.1"));
+  EXPECT_EQ(world_line, 6u);
+  EXPECT_NE(world.find("world.noise"), std::string::npos) << world;
+}
+
+TEST(ConfigTest, WrongTypeNamesKeyLineAndExpectedType) {
+  const auto [line, what] = parseFailure(edited("count = 2", "count = \"two\""));
+  EXPECT_EQ(line, 11u);
+  EXPECT_NE(what.find("map_sets[0].count: expected an integer, got string"), std::string::npos)
+      << what;
+
+  const auto [beta_line, beta] = parseFailure(edited("beta = 12", "beta = \"12\""));
+  EXPECT_EQ(beta_line, 24u);
+  EXPECT_NE(beta.find("planners[1].beta: expected a number, got string"), std::string::npos)
+      << beta;
+
+  const auto [flag_line, flag] = parseFailure(edited("radius = 3", "radius = 3\nocclusion = 1"));
+  EXPECT_EQ(flag_line, 6u);
+  EXPECT_NE(flag.find("world.occlusion: expected a boolean"), std::string::npos) << flag;
+
+  const auto [sizes_line, sizes] =
+      parseFailure(edited("sizes = [30, [40, 20]]", "sizes = [30, \"big\"]"));
+  EXPECT_EQ(sizes_line, 10u);
+  EXPECT_NE(sizes.find("map_sets[0].sizes"), std::string::npos) << sizes;
+}
+
+TEST(ConfigTest, BadValuesNameTheKey) {
+  const auto [line, what] = parseFailure(edited("density_max = 0.3", "density_max = 0.95"));
+  EXPECT_EQ(line, 14u);
+  EXPECT_NE(what.find("map_sets[0].density_max"), std::string::npos) << what;
+
+  const auto [k_line, k] = parseFailure(edited("k = 8", "k = 11"));
+  EXPECT_EQ(k_line, 27u);
+  EXPECT_NE(k.find("planners[1].k"), std::string::npos) << k;
+
+  const auto [g_line, g] =
+      parseFailure(edited("generator = \"rectangles\"", "generator = \"caves\""));
+  EXPECT_EQ(g_line, 9u);
+  EXPECT_NE(g.find("map_sets[0].generator"), std::string::npos) << g;
+
+  const auto [c_line, c] = parseFailure(edited("connectivity = 4", "connectivity = 6"));
+  EXPECT_EQ(c_line, 6u);
+  EXPECT_NE(c.find("world.connectivity: expected 4 or 8"), std::string::npos) << c;
+
+  const auto [gamma_line, gamma] = parseFailure(edited("delta = 20", "delta = 20\ngamma = 1"));
+  EXPECT_EQ(gamma_line, 26u);
+  EXPECT_NE(gamma.find("planners[1].gamma"), std::string::npos) << gamma;
+}
+
+TEST(ConfigTest, MissingAndInconsistentKeys) {
+  const auto [seed_line, seed] = parseFailure(edited("base_seed = 5\n", ""));
+  EXPECT_EQ(seed_line, 7u);  // the [[map_sets]] header
+  EXPECT_NE(seed.find("missing key map_sets[0].base_seed"), std::string::npos) << seed;
+
+  const auto [b_line, b] = parseFailure(edited("baseline = \"cu\"", "baseline = \"cu2\""));
+  EXPECT_EQ(b_line, 3u);
+  EXPECT_NE(b.find("no planner is named \"cu2\""), std::string::npos) << b;
+
+  const auto [dup_line, dup] = parseFailure(edited("name = \"p\"", "name = \"cu\""));
+  EXPECT_EQ(dup_line, 21u);
+  EXPECT_NE(dup.find("used twice"), std::string::npos) << dup;
+
+  const auto [label_line, label] = parseFailure(edited("name = \"p\"", "name = \"a/b\""));
+  EXPECT_EQ(label_line, 21u);
+  EXPECT_NE(label.find("planners[1].name"), std::string::npos) << label;
+
+  const auto [syntax_line, syntax] = parseFailure(edited("count = 2", "count = = 2"));
+  EXPECT_EQ(syntax_line, 11u);
+  EXPECT_NE(syntax.find("TOML syntax"), std::string::npos) << syntax;
+}
+
+TEST(ConfigTest, FileSetsResolveRelativeToTheConfig) {
+  TempFolder dir;
+  fs::create_directories(dir / "maps");
+  testing::writeFile(dir / "maps" / "b.map",
+                     "type octile\nheight 3\nwidth 4\nmap\n....\n.@..\n....\n");
+  testing::writeFile(dir / "maps" / "a.map", "type octile\nheight 2\nwidth 3\nmap\n...\n...\n");
+  testing::writeFile(dir / "maps" / "notes.txt", "not a map");
+  testing::writeFile(dir / "exp.toml",
+                     "[[map_sets]]\nname = \"files\"\nfolder = \"maps\"\nbase_seed = 1\n"
+                     "[[planners]]\nname = \"n\"\nplanner = \"nearest\"\n");
+  const ExperimentConfig c = loadExperimentConfig(dir / "exp.toml");
+  ASSERT_EQ(c.map_sets[0].files.size(), 2u);
+  EXPECT_EQ(c.map_sets[0].files[0].filename(), "a.map");
+  const std::vector<Job> jobs = expandJobs(c);
+  ASSERT_EQ(jobs.size(), 2u * 10u);
+  EXPECT_EQ(jobs[0].key, "files/files/0/n/0");
+  EXPECT_EQ(jobs[0].map_seed, fileMapSeed(1, 0));
+  // Editing a map file changes its jobs.
+  testing::writeFile(dir / "maps" / "a.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n");
+  EXPECT_NE(expandJobs(loadExperimentConfig(dir / "exp.toml"))[0].params, jobs[0].params);
+
+  testing::writeFile(dir / "bad.toml",
+                     "[[map_sets]]\nname = \"files\"\nfiles = [\"maps/zzz.map\"]\nbase_seed = 1\n"
+                     "[[planners]]\nname = \"n\"\nplanner = \"nearest\"\n");
+  try {
+    loadExperimentConfig(dir / "bad.toml");
+    FAIL() << "no error for a missing map file";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_NE(std::string(e.what()).find("no such map file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConfigTest, TomlRoundTripKeepsTheJobs) {
+  const ExperimentConfig c = parseExperimentConfig(kValid, "exp.toml", ".");
+  const ExperimentConfig back = parseExperimentConfig(configToToml(c), "back.toml", ".");
+  const std::vector<Job> a = expandJobs(c);
+  const std::vector<Job> b = expandJobs(back);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].key, b[i].key);
+    EXPECT_EQ(a[i].params, b[i].params);
+  }
+  EXPECT_EQ(back.planners[1].baseline, "cu");
+}
+
+std::string fingerprintOf(const ExperimentConfig& c) {
+  std::vector<std::pair<std::string, std::string>> kp;
+  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
+  return jobListFingerprint(kp);
+}
+
+TEST(ConfigTest, ShippedConfigsParse) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
+  const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");
+  EXPECT_FALSE(expandJobs(example).empty());
+  const ExperimentConfig sizes = loadExperimentConfig(dir / "paper_map_sizes.toml");
+  EXPECT_EQ(expandJobs(sizes).size(), 4u * 20u * 2u * 10u);
+  // configs/paper_params.toml is the experiment `scout reproduce params` runs.
+  const ExperimentConfig params = loadExperimentConfig(dir / "paper_params.toml");
+  EXPECT_EQ(fingerprintOf(params), fingerprintOf(paramsExperimentConfig({})));
+}
+
+}  // namespace
+}  // namespace scout::experiment

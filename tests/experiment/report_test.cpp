@@ -1,0 +1,183 @@
+#include "scout/experiment/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "experiment_test_support.hpp"
+#include "scout/experiment/paper.hpp"
+
+namespace scout::experiment {
+namespace {
+
+using testing::TempFolder;
+namespace fs = std::filesystem;
+
+// A hand-made database: planners b (the baseline) and v on three 10 x 10 maps,
+// three planned episodes each. Steps:
+//   b: map 0 {100, 100}, map 1 {190, 210}, map 2 {300, 300}   (episode 2 not run)
+//   v: map 0 {90, 90},   map 1 {180, 200}, map 2 {260, 280, failed}
+// Per-map means b = 100, 200, 300 and v = 90, 190, 270.
+void makeFixture(const fs::path& db) {
+  std::vector<Job> jobs;
+  for (const char* planner : {"b", "v"}) {
+    for (int map = 0; map < 3; ++map) {
+      for (int e = 0; e < 3; ++e) {
+        Job j;
+        j.map_set = "s";
+        j.map_group = "10x10";
+        j.map_index = map;
+        j.planner = planner;
+        j.episode = e;
+        j.key = "s/10x10/" + std::to_string(map) + "/" + planner + "/" + std::to_string(e);
+        j.params = "{}";
+        jobs.push_back(j);
+      }
+    }
+  }
+  ResultStore store(db, ResultStore::Mode::Create);
+  StoreMeta meta;
+  meta.config_name = "fixture";
+  meta.planners = {"b", "v"};
+  meta.map_sets = {"s"};
+  meta.baselines = {{"v", "b"}};
+  store.initialize(jobs, meta);
+  const auto put = [&](const std::string& planner, int map, int e, std::int64_t steps,
+                       bool success = true) {
+    const Job* job = nullptr;
+    for (const Job& j : jobs) {
+      if (j.planner == planner && j.map_index == map && j.episode == e) job = &j;
+    }
+    EpisodeRecord r;
+    r.success = success;
+    r.failure = success ? "" : "step cap of 5000 reached";
+    r.steps = steps;
+    r.coverable = 50;
+    r.covered.assign(static_cast<std::size_t>(steps) + 1, 10);
+    r.covered.back() = success ? 50 : 40;
+    r.steps_to = {steps / 2, steps - 10, steps - 1, success ? steps : -1};
+    store.insert(*job, 10, 10, Cell{0, 0}, r);
+  };
+  put("b", 0, 0, 100);
+  put("b", 0, 1, 100);
+  put("b", 1, 0, 190);
+  put("b", 1, 1, 210);
+  put("b", 2, 0, 300);
+  put("b", 2, 1, 300);
+  put("v", 0, 0, 90);
+  put("v", 0, 1, 90);
+  put("v", 1, 0, 180);
+  put("v", 1, 1, 200);
+  put("v", 2, 0, 260);
+  put("v", 2, 1, 280);
+  put("v", 2, 2, 5000, false);
+}
+
+TEST(ReportTest, MuSigmaSAndIntervalsByHand) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  const Report report = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly));
+  EXPECT_EQ(report.jobs, 18u);
+  EXPECT_EQ(report.results, 13u);
+  ASSERT_EQ(report.rows.size(), 2u);
+  const GroupStats& b = report.rows[0];
+  const GroupStats& v = report.rows[1];
+  EXPECT_EQ(b.planner, "b");
+  EXPECT_EQ(b.planned, 9u);
+  EXPECT_EQ(b.episodes, 6u);
+  EXPECT_EQ(b.failed, 0u);
+  EXPECT_EQ(b.maps, 3u);
+  EXPECT_NEAR(b.mu, 200, 1e-12);
+  EXPECT_NEAR(b.sigma, (100.0 * 100 + 200 * 200 + 300 * 300) / 3 - 200 * 200, 1e-9);  // 6666.67
+  // SE over maps: sample sd of {100, 200, 300} is 100.
+  EXPECT_NEAR(b.mu_interval.se, 100 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(b.mu_interval.lo, 200 - 4.302652730 * 100 / std::sqrt(3.0), 1e-6);
+  EXPECT_TRUE(b.baseline.empty());
+  // Steps to 90 %: per-map means of steps/2 = 50, 100, 150.
+  EXPECT_NEAR(b.steps_to[0], 100, 1e-12);
+
+  EXPECT_EQ(v.failed, 1u);  // reported ...
+  EXPECT_EQ(v.episodes, 7u);
+  EXPECT_NEAR(v.mu, 550.0 / 3, 1e-9);  // ... and not averaged in
+  EXPECT_NEAR(v.sigma, (90.0 * 90 + 190 * 190 + 270 * 270) / 3 - (550.0 / 3) * (550.0 / 3), 1e-9);
+  EXPECT_EQ(v.baseline, "b");
+  EXPECT_EQ(v.pairs, 3u);
+  EXPECT_NEAR(v.improvement.s, 25.0 / 3, 1e-12);
+  EXPECT_NEAR(v.improvement.lo, 0.8694284, 1e-6);
+  EXPECT_NEAR(v.improvement.hi, 15.7972382, 1e-6);
+  EXPECT_NEAR(v.difference.mean, 50.0 / 3, 1e-12);
+  // Differences 10, 10, 30: tied ranks 1.5, 1.5, 3, all positive: p = 2 / 8.
+  EXPECT_TRUE(v.wilcoxon.exact);
+  EXPECT_EQ(v.wilcoxon.w_plus, 6);
+  EXPECT_NEAR(v.wilcoxon.p, 0.25, 1e-15);
+
+  // A baseline override.
+  const Report swapped = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly),
+                                     ReportOptions{0.95, "v"});
+  EXPECT_EQ(swapped.rows[0].baseline, "v");
+  EXPECT_NEAR(swapped.rows[0].improvement.s, (550.0 / 3 - 200) / (550.0 / 3) * 100, 1e-9);
+  EXPECT_TRUE(swapped.rows[1].baseline.empty());
+}
+
+TEST(ReportTest, BandsFollowTheCurves) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  const Report report = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly));
+  ASSERT_EQ(report.bands.size(), 2u);
+  const CoverageBand& b = report.bands[0];
+  EXPECT_EQ(b.steps.front(), 0);
+  EXPECT_EQ(b.steps.back(), 300);
+  EXPECT_NEAR(b.mean.front(), 20, 1e-12);  // 10 of 50 cells
+  EXPECT_NEAR(b.mean.back(), 100, 1e-12);  // every episode finished
+  EXPECT_LE(b.steps.size(), 200u);
+}
+
+TEST(ReportTest, WritesTablesAndExplainsMissingMatplotlib) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  const Report report = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly));
+  const std::string md = reportMarkdown(report);
+  EXPECT_NE(md.find("| s | 10x10 | v | 3 | 7 of 9 (!) | 1 (!) | 183.3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| b (3 maps) | 8.33 | [0.87, 15.80] | 0.2500 |"), std::string::npos) << md;
+  PlotOptions plots;
+  plots.python = "/nonexistent/python3";
+  const WrittenReport written = writeReport(report, dir / "out", plots);
+  EXPECT_FALSE(written.plotted);
+  EXPECT_NE(written.plot_message.find("matplotlib"), std::string::npos) << written.plot_message;
+  for (const char* name : {"report.md", "summary.csv", "summary.json", "coverage_bands.csv"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
+  }
+  std::ifstream json(dir / "out" / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(json);
+  EXPECT_EQ(j["rows"][1]["comparison"]["baseline"], "b");
+  EXPECT_NEAR(j["rows"][1]["comparison"]["s"].get<double>(), 25.0 / 3, 1e-9);
+}
+
+TEST(PaperTest, ParamsExperimentIsThePapersDesign) {
+  const ExperimentConfig c = paramsExperimentConfig({});
+  ASSERT_EQ(c.planners.size(), 7u);
+  EXPECT_EQ(c.planners[0].label, "3:1");
+  EXPECT_EQ(c.planners[6].label, "1:20");
+  EXPECT_EQ(c.map_sets[0].count, 28);
+  EXPECT_EQ(c.episodes, 10);
+  EXPECT_EQ(c.world.sensor.radius, 3);
+  EXPECT_EQ(c.world.connectivity, Connectivity::Four);
+  for (const PlannerSpec& p : c.planners) {
+    EXPECT_EQ(p.config.frontier.sampling.n, 15);
+    EXPECT_EQ(p.config.frontier.sampling.k, 12);
+    EXPECT_EQ(p.config.frontier.evaluator.weights.delta, 0);
+    EXPECT_EQ(p.config.frontier.evaluator.weights.gamma, 0);
+  }
+  EXPECT_EQ(expandJobs(c).size(), 28u * 10u * 7u);
+  ReproductionRow row;
+  row.paper = kPaperParamsGamma0[4];
+  row.mu = 691 * 1.049;
+  row.sigma = 5080 * 0.71;
+  EXPECT_TRUE(row.withinTolerance());
+  row.mu = 691 * 1.051;
+  EXPECT_FALSE(row.withinTolerance());
+}
+
+}  // namespace
+}  // namespace scout::experiment

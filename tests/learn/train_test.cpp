@@ -1,0 +1,149 @@
+#include "scout/learn/train.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "scout/core/error.hpp"
+#include "scout/learn/state.hpp"
+
+namespace scout::learn {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "scout_train_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A tiny dataset from the real pipeline: 20 x 20 maps, d = 16, T = 1.
+const fs::path& tinyDataset() {
+  static const fs::path dir = [] {
+    const fs::path d = tempDir("data") / "tiny";
+    DatasetParams p;
+    RandomRectanglesParams g;
+    g.width = g.height = 20;
+    g.max_obstacle_size = 4;
+    p.generator = g;
+    p.maps = 12;
+    p.d = 16;
+    p.every = 1;
+    p.jobs = 2;
+    generateDataset(p, d);
+    return d;
+  }();
+  return dir;
+}
+
+TrainParams tinyTraining() {
+  TrainParams t;
+  t.arch.channels = {4, 8, 8};
+  t.arch.hidden = 16;
+  t.epochs = 12;
+  t.patience = 4;
+  t.batch = 32;
+  t.learning_rate = 3e-3;
+  t.val_fraction = 0.25;
+  t.seed = 3;
+  return t;
+}
+
+// Real states from the pipeline, relabelled with a function of the state (the
+// unexplored pixels of temp_mask in the central 20 x 20 block, divided by 10):
+// the trainer must learn it far better than predicting the mean. (The oracle's
+// own labels are much noisier from a local window; see the next test.)
+TEST(Train, LearnsFarBetterThanPredictingTheMean) {
+  Dataset data = loadDataset(tinyDataset());
+  std::vector<float> state(kStateValues);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    unpackState(std::span<const std::uint8_t>(data.states.data() + i * kPackedStateBytes,
+                                              kPackedStateBytes),
+                state);
+    int unexplored = 0;
+    for (int y = 15; y < 35; ++y)
+      for (int x = 15; x < 35; ++x)
+        unexplored += state[static_cast<std::size_t>(y * kStateSide + x)] == 0;
+    data.labels[i] = static_cast<float>(unexplored) / 10.0F;
+  }
+  const fs::path out = tempDir("synthetic") / "tiny.pt";
+  TrainParams t = tinyTraining();
+  t.epochs = 15;
+  const TrainResult r = trainModel(data, tinyDataset(), t, out);
+  EXPECT_LT(r.val_mse, 0.2 * r.val_mse_of_mean)
+      << "val MSE " << r.val_mse << ", predicting the mean " << r.val_mse_of_mean;
+}
+
+TEST(Train, OracleLabelsBeatTheMeanAndTheCardMatches) {
+  const Dataset data = loadDataset(tinyDataset());
+  const fs::path out = tempDir("model") / "tiny.pt";
+  int epochs = 0;
+  const TrainResult r =
+      trainModel(data, tinyDataset(), tinyTraining(), out, [&](const EpochReport&) { ++epochs; });
+  EXPECT_EQ(epochs, r.epochs_run);
+  EXPECT_EQ(r.val_maps, 3U);
+  EXPECT_GT(r.val_samples, 0U);
+  EXPECT_LT(r.val_mse, r.val_mse_of_mean)
+      << "val MSE " << r.val_mse << ", predicting the mean " << r.val_mse_of_mean;
+
+  // The card says what the model is, and the loader agrees with the trainer.
+  std::ifstream in(modelCardPath(out));
+  const auto card = nlohmann::json::parse(in);
+  EXPECT_EQ(card["format"], "scout-cnn");
+  EXPECT_EQ(card["d"], 16);
+  EXPECT_EQ(card["T"], 1);
+  EXPECT_EQ(card["data"]["card_hash"], data.card_hash);
+  EXPECT_DOUBLE_EQ(card["metrics"]["val_mse"].get<double>(), r.val_mse);
+  auto model = loadModel(out, {16, 1});
+  EXPECT_EQ(model->kind(), "scout-cnn");
+  EXPECT_THROW(loadModel(out, {40, 1}), Error);
+
+  // Its validation MSE, recomputed through the inference path.
+  const std::set<int> val(card["data"]["val_map_ids"].begin(), card["data"]["val_map_ids"].end());
+  std::vector<float> state(kStateValues);
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    if (!val.count(data.map_ids[i])) continue;
+    unpackState(std::span<const std::uint8_t>(data.states.data() + i * kPackedStateBytes,
+                                              kPackedStateBytes),
+                state);
+    double y = 0;
+    model->predictStates(state, std::span<double>(&y, 1));
+    sum += (y - data.labels[i]) * (y - data.labels[i]);
+    ++n;
+  }
+  EXPECT_NEAR(sum / static_cast<double>(n), r.val_mse, 1e-3 * r.val_mse);
+}
+
+TEST(Train, IsDeterministicForASeed) {
+  const Dataset data = loadDataset(tinyDataset());
+  TrainParams t = tinyTraining();
+  t.epochs = 2;
+  const fs::path dir = tempDir("determinism");
+  const TrainResult a = trainModel(data, tinyDataset(), t, dir / "a.pt");
+  const TrainResult b = trainModel(data, tinyDataset(), t, dir / "b.pt");
+  EXPECT_EQ(a.val_mse, b.val_mse);
+  EXPECT_EQ(a.train_mse, b.train_mse);
+  t.seed = 4;
+  const TrainResult c = trainModel(data, tinyDataset(), t, dir / "c.pt");
+  EXPECT_NE(a.val_mse, c.val_mse);
+}
+
+TEST(Train, RejectsBadParameters) {
+  TrainParams t;
+  t.epochs = 0;
+  EXPECT_THROW(t.validate(), ParameterError);
+  t = TrainParams{};
+  t.val_fraction = 1;
+  EXPECT_THROW(t.validate(), ParameterError);
+  t = TrainParams{};
+  t.arch.channels[1] = 0;
+  EXPECT_THROW(t.validate(), ParameterError);
+}
+
+}  // namespace
+}  // namespace scout::learn
