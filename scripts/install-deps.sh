@@ -9,6 +9,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
   libtorch-dev
+  # Debian's libtorch calls BLAS through the libblas.so.3 alternative; without
+  # OpenBLAS that is the reference BLAS, and H3's linear layers run 12x slower.
+  libopenblas0-openmp
   python3-matplotlib
 )
 
