@@ -145,9 +145,10 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
 }
 
 struct CalibrateCli {
-  std::string density_min = "0.10,0.15";
-  std::string density_max = "0.40,0.45";
-  std::string max_size = "8,10";
+  // Around the calibrated defaults (configs/README.md has the wider search).
+  std::string density_min = "0.10,0.20,0.30";
+  std::string density_max = "0.45";
+  std::string max_size = "7";
   int maps = 28;
   int blocks = 4;
   int episodes = 10;
@@ -178,7 +179,8 @@ void calibrateCommand(const CalibrateCli& o) {
   runExperiment(config, options);
   const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
   const Report report = buildReport(store);
-  const std::vector<CalibrationResult> results = evaluateCalibration(report, calibration);
+  const std::vector<CalibrationResult> results =
+      evaluateCalibration(report, store.results(), calibration);
   std::printf(
       "Calibration: %d block(s) of %d maps x %d episodes per candidate, %s starts, base seeds "
       "%llu .. %llu (the evaluation uses %llu). Pooled over blocks: mu / sigma and the "
@@ -186,32 +188,32 @@ void calibrateCommand(const CalibrateCli& o) {
       o.blocks, o.maps, o.episodes, o.start.c_str(), static_cast<unsigned long long>(o.seed),
       static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(o.blocks) - 1),
       static_cast<unsigned long long>(kParamsEvaluationSeed));
-  std::printf("| candidate | score | blocks passing |");
+  std::printf("| candidate | score | blocks passing | pass rate |");
   for (const PaperParamsRow& p : kPaperParamsGamma0) {
     std::printf(" %s |", weightLabel(p.alpha, p.beta).c_str());
   }
-  std::printf("\n|---|---:|---:|");
+  std::printf("\n|---|---:|---:|---:|");
   for (std::size_t i = 0; i < kPaperParamsGamma0.size(); ++i) std::printf("---|");
   std::printf("\n");
   const CalibrationResult* best = nullptr;
   for (const CalibrationResult& r : results) {
-    std::printf("| %s | %.2f | %d of %d |", r.candidate.c_str(), r.score, r.blocks_passing,
-                o.blocks);
+    std::printf("| %s | %.2f | %d of %d | %.1f %% |", r.candidate.c_str(), r.score,
+                r.blocks_passing, o.blocks, 100 * r.pass_rate);
     for (const ReproductionRow& row : r.pooled) {
       std::printf(" %.0f (%+.1f %%) / %.0f (%+.0f %%) |", row.mu, 100 * row.muError(), row.sigma,
                   100 * row.sigmaError());
     }
     std::printf("\n");
-    if (best == nullptr || r.blocks_passing > best->blocks_passing ||
-        (r.blocks_passing == best->blocks_passing && r.score < best->score)) {
+    if (best == nullptr || r.score < best->score) {
       best = &r;
     }
   }
   std::printf(
       "\nscore: the worst pooled |difference| as a fraction of its tolerance (5 %% for mu, "
-      "30 %% for sigma), <= 1 when every pooled row is within. Best (most blocks passing, then "
-      "lowest score): %s.\n",
-      best->candidate.c_str());
+      "30 %% for sigma), <= 1 when every pooled row is within. pass rate: the share of 2000 "
+      "random draws of %d of the candidate's maps on which every row is within tolerance. "
+      "Best (lowest score): %s.\n",
+      o.maps, best->candidate.c_str());
 }
 
 }  // namespace

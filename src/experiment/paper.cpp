@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/experiment/statistics.hpp"
 
 namespace scout::experiment {
 
@@ -177,8 +180,77 @@ ExperimentConfig calibrationConfig(const Calibration& calibration) {
   return config;
 }
 
+namespace {
+
+// Per-map mean steps (successful episodes) of every planner of the params
+// table, for the maps of one candidate (all blocks) that have all of them.
+std::vector<std::array<double, kPaperParamsGamma0.size()>> candidateMaps(
+    const std::vector<ResultRow>& rows, const Calibration& calibration,
+    const std::string& candidate) {
+  std::map<std::string, int> block_of;
+  for (int b = 1; b <= calibration.blocks; ++b) {
+    block_of[calibrationBlockName(calibration, candidate, b)] = b;
+  }
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < kPaperParamsGamma0.size(); ++i) {
+    column[weightLabel(kPaperParamsGamma0[i].alpha, kPaperParamsGamma0[i].beta)] = i;
+  }
+  // (block, map) -> per planner: sum and count of steps.
+  std::map<std::pair<int, int>, std::array<std::pair<double, int>, kPaperParamsGamma0.size()>> sums;
+  for (const ResultRow& r : rows) {
+    const auto b = block_of.find(r.map_set);
+    const auto c = column.find(r.planner);
+    if (b == block_of.end() || c == column.end() || !r.success) continue;
+    auto& cell = sums[{b->second, r.map_index}][c->second];
+    cell.first += static_cast<double>(r.steps);
+    ++cell.second;
+  }
+  std::vector<std::array<double, kPaperParamsGamma0.size()>> out;
+  for (const auto& [key, cells] : sums) {
+    std::array<double, kPaperParamsGamma0.size()> means{};
+    bool complete = true;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      complete = complete && cells[i].second > 0;
+      means[i] = cells[i].second > 0 ? cells[i].first / cells[i].second : 0;
+    }
+    if (complete) out.push_back(means);
+  }
+  return out;
+}
+
+double passRate(const std::vector<std::array<double, kPaperParamsGamma0.size()>>& maps, int n,
+                int draws) {
+  if (static_cast<int>(maps.size()) < n || n < 1) return 0;
+  Rng rng(kCalibrationSeed);
+  std::vector<std::size_t> order(maps.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  int passing = 0;
+  for (int d = 0; d < draws; ++d) {
+    // A partial Fisher-Yates shuffle draws n maps without replacement.
+    for (int i = 0; i < n; ++i) {
+      const std::size_t j =
+          static_cast<std::size_t>(i) + rng.index(order.size() - static_cast<std::size_t>(i));
+      std::swap(order[static_cast<std::size_t>(i)], order[j]);
+    }
+    bool pass = true;
+    for (std::size_t row = 0; row < kPaperParamsGamma0.size() && pass; ++row) {
+      std::vector<double> m;
+      for (int i = 0; i < n; ++i) m.push_back(maps[order[static_cast<std::size_t>(i)]][row]);
+      const PaperMoments moments = paperMoments(m);
+      const PaperParamsRow& paper = kPaperParamsGamma0[row];
+      pass = std::fabs(moments.mu - paper.mu) <= kMuTolerance * paper.mu &&
+             std::fabs(moments.sigma - paper.sigma) <= kSigmaTolerance * paper.sigma;
+    }
+    passing += pass;
+  }
+  return static_cast<double>(passing) / draws;
+}
+
+}  // namespace
+
 std::vector<CalibrationResult> evaluateCalibration(const Report& report,
-                                                   const Calibration& calibration) {
+                                                   const std::vector<ResultRow>& rows,
+                                                   const Calibration& calibration, int draws) {
   std::vector<CalibrationResult> out;
   for (const CalibrationCandidate& c : calibration.candidates) {
     CalibrationResult result;
@@ -186,9 +258,9 @@ std::vector<CalibrationResult> evaluateCalibration(const Report& report,
     std::vector<std::vector<ReproductionRow>> blocks;
     for (int b = 1; b <= calibration.blocks; ++b) {
       blocks.push_back(compareWithPaper(report, calibrationBlockName(calibration, c.name, b)));
-      const auto& rows = blocks.back();
+      const std::vector<ReproductionRow>& block = blocks.back();
       result.blocks_passing += std::all_of(
-          rows.begin(), rows.end(), [](const ReproductionRow& r) { return r.withinTolerance(); });
+          block.begin(), block.end(), [](const ReproductionRow& r) { return r.withinTolerance(); });
     }
     // Pooled over blocks: mu and sigma of all maps, from each block's n, mu
     // and sigma (sigma_b + mu_b^2 is the block's mean of squared map means).
@@ -215,6 +287,7 @@ std::vector<CalibrationResult> evaluateCalibration(const Report& report,
     }
     const auto [mu_error, sigma_error] = worstErrors(result.pooled);
     result.score = std::max(mu_error / kMuTolerance, sigma_error / kSigmaTolerance);
+    result.pass_rate = passRate(candidateMaps(rows, calibration, c.name), calibration.maps, draws);
     out.push_back(result);
   }
   return out;

@@ -17,8 +17,8 @@
 
 #include "progress.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/store.hpp"
 #include "scout/core/random.hpp"
+#include "scout/experiment/store.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"

@@ -60,6 +60,26 @@ std::int64_t queryInteger(const fs::path& db, const std::string& sql) {
   return value;
 }
 
+// Rows in the results table, -1 before the table exists.
+std::int64_t rowCount(const fs::path& db) {
+  if (!fs::exists(db)) return -1;
+  sqlite3* handle = nullptr;
+  if (sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(handle);
+    return -1;
+  }
+  sqlite3_busy_timeout(handle, 1000);
+  sqlite3_stmt* stmt = nullptr;
+  std::int64_t value = -1;
+  if (sqlite3_prepare_v2(handle, "SELECT count(*) FROM results", -1, &stmt, nullptr) == SQLITE_OK &&
+      sqlite3_step(stmt) == SQLITE_ROW) {
+    value = sqlite3_column_int64(stmt, 0);
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(handle);
+  return value;
+}
+
 std::string integrity(const fs::path& db) {
   sqlite3* handle = nullptr;
   sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr);
@@ -93,27 +113,46 @@ TEST(KillTest, SigkillAtRandomMomentsThenResumeEqualsAnUninterruptedRun) {
   const std::int64_t total = queryInteger(reference, "SELECT count(*) FROM results");
   ASSERT_EQ(total, 300);
 
-  // Kill moments: some during start-up and schema creation, most mid-run.
+  // Kill moments: during start-up, as soon as the database file appears
+  // (schema and job list being written), and then mid-run, once the rows
+  // reach a random count (so the kill lands mid-run however fast the machine
+  // is), a few milliseconds later.
   Rng rng(20240501);
   int interrupted = 0;
-  for (int attempt = 0; attempt < 6; ++attempt) {
-    const int delay_ms = attempt == 0 ? 2 : static_cast<int>(rng.uniformInt(5, 250));
+  int partial = 0;
+  std::int64_t rows_before = 0;
+  for (int attempt = 0; attempt < 7; ++attempt) {
+    const std::int64_t target = attempt < 2 ? -1 : rng.uniformInt(1, total - 20);
     const pid_t pid =
         spawnScout({"experiment", "run", cfg, "--db", killed.string(), "--jobs", "2", "-q"});
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (std::chrono::steady_clock::now() < deadline && waitpid(pid, nullptr, WNOHANG) == 0) {
+      if (attempt == 0) break;
+      if (attempt == 1 && fs::exists(killed)) break;
+      if (attempt >= 2 && rowCount(killed) >= target) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(attempt == 0 ? 2 : rng.uniformInt(0, 15)));
     kill(pid, SIGKILL);
     const int status = waitFor(pid);
     interrupted += WIFSIGNALED(status) ? 1 : 0;
     if (!fs::exists(killed)) continue;
-    EXPECT_EQ(integrity(killed), "ok") << "after a kill at " << delay_ms << " ms";
-    const std::int64_t tables =
-        queryInteger(killed, "SELECT count(*) FROM sqlite_master WHERE name = 'results'");
-    if (tables == 1) {
-      EXPECT_EQ(queryInteger(killed, "SELECT count(*) FROM results"),
-                queryInteger(killed, "SELECT count(DISTINCT job_key) FROM results"));
-    }
+    EXPECT_EQ(integrity(killed), "ok") << "after kill " << attempt;
+    const std::int64_t rows = rowCount(killed);
+    if (rows < 0) continue;  // killed before the schema was committed
+    EXPECT_EQ(rows, queryInteger(killed, "SELECT count(DISTINCT job_key) FROM results"));
+    EXPECT_GE(rows, rows_before) << "a kill lost committed rows";
+    // Every stored row is complete: its curve has at least a byte per step.
+    EXPECT_EQ(queryInteger(killed,
+                           "SELECT count(*) FROM results WHERE length(coverage_curve) < steps + 1"),
+              0);
+    partial += rows > 0 && rows < total;
+    rows_before = rows;
   }
-  EXPECT_GE(interrupted, 3) << "the runs finished before they could be killed";
+  RecordProperty("kills_that_left_a_partial_run", partial);
+  EXPECT_GE(partial, 3) << "too few kills landed mid-run";
+  EXPECT_GE(interrupted, 5) << "the runs finished before they could be killed";
   ASSERT_EQ(
       waitFor(spawnScout({"experiment", "run", cfg, "--db", killed.string(), "--jobs", "1", "-q"})),
       0);

@@ -1,7 +1,6 @@
 #include "scout/experiment/runner.hpp"
 
 #include <gtest/gtest.h>
-
 #include <sqlite3.h>
 
 #include <set>

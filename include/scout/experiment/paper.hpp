@@ -111,8 +111,15 @@ struct CalibrationResult {
   /// Worst |error| of mu and sigma over the pooled rows, each as a fraction of
   /// its tolerance; the larger one (<= 1: every pooled row within).
   double score = 0;
+  /// Fraction of random draws of `maps` of the candidate's maps (without
+  /// replacement, over all blocks) on which every row is within tolerance:
+  /// how likely one experiment of the paper's size is to pass.
+  double pass_rate = 0;
 };
+/// `rows` are the results the report was made from (for the resampling).
 std::vector<CalibrationResult> evaluateCalibration(const Report& report,
-                                                   const Calibration& calibration);
+                                                   const std::vector<ResultRow>& rows,
+                                                   const Calibration& calibration,
+                                                   int draws = 2000);
 
 }  // namespace scout::experiment

@@ -36,11 +36,11 @@ enum class ProgressStyle : std::uint8_t {
 
 struct RunOptions {
   std::filesystem::path db;
-  int jobs = 1;          ///< worker threads, 1 .. 256
-  int shard_index = 1;   ///< I of --shard I/K, 1 .. shard_count
-  int shard_count = 1;   ///< K
-  bool extend = false;   ///< allow adding jobs to a database made by another job list
-  bool dry_run = false;  ///< check the config against the database, run nothing
+  int jobs = 1;                    ///< worker threads, 1 .. 256
+  int shard_index = 1;             ///< I of --shard I/K, 1 .. shard_count
+  int shard_count = 1;             ///< K
+  bool extend = false;             ///< allow adding jobs to a database made by another job list
+  bool dry_run = false;            ///< check the config against the database, run nothing
   bool allow_other_build = false;  ///< resume although the planners' probe episodes changed
   ProgressStyle progress = ProgressStyle::Auto;
   std::ostream* log = nullptr;   ///< progress and summary lines (none when null)
