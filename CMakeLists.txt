@@ -106,10 +106,12 @@ add_library(scout_experiment
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io
-                      PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3 scout_learn
                               tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
+# Configs name H3 models relative to themselves or to the source tree.
 target_compile_definitions(scout_experiment PRIVATE
-  SCOUT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report.py")
+  SCOUT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report.py"
+  SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # --- scout::learn: the learned H3. scout_learn_core (oracle, states, datasets)
 # needs no libtorch; scout_learn (the CNN: training, inference) keeps every

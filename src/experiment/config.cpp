@@ -3,14 +3,40 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 
 #include "scout/core/error.hpp"
+#include "scout/experiment/jobs.hpp"
+#include "scout/learn/model.hpp"
 
 namespace scout::experiment {
+
+void checkModel(PlannerSpec& planner) {
+  if (planner.model.path.empty()) return;
+  const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
+  if (planner.model.d != 0 && planner.model.d != model->d()) {
+    throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
+                " has d = " + std::to_string(model->d()) + ", the planner asks for d = " +
+                std::to_string(planner.model.d));
+  }
+  planner.model.d = model->d();
+  std::ifstream in(planner.model.path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(bytes.str())));
+  planner.model.hash = hex;
+}
+
+std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner) {
+  if (planner.model.path.empty()) return nullptr;
+  return learn::loadModel(planner.model.path, {planner.model.d, 1});
+}
 
 const char* toString(StartPolicy policy) noexcept {
   return policy == StartPolicy::PerMap ? "per-map" : "per-episode";
@@ -93,11 +119,18 @@ void ExperimentConfig::validate() const {
         throw ParameterError("planner " + p.label + " connectivity", "differs from world",
                              "the world's connectivity");
       }
-      if (p.config.frontier.evaluator.weights.gamma != 0) {
+      if (p.config.frontier.evaluator.weights.gamma != 0 && p.model.path.empty()) {
         throw ParameterError("planner " + p.label + " gamma",
                              std::to_string(p.config.frontier.evaluator.weights.gamma),
-                             "0 (experiments do not load an H3 model yet)");
+                             "0 without an H3 model (give the planner a model)");
       }
+    } else if (!p.model.path.empty()) {
+      throw ParameterError("planner " + p.label + " model", p.model.path.string(),
+                           "none: the nearest-frontier planner has no H3");
+    }
+    if (!p.model.path.empty() && p.model.hash.empty()) {
+      throw ParameterError("planner " + p.label + " model", p.model.path.string(),
+                           "a model checked with checkModel() (its hash is unknown)");
     }
   }
   for (const PlannerSpec& p : planners) {
@@ -421,7 +454,28 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   return set;
 }
 
-PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
+// A relative model path is looked up beside the config, then in the source
+// tree, so configs in any folder can name the shipped "models/h3_d40_T1.pt".
+std::filesystem::path resolveModel(TableReader& r, const std::string& text,
+                                   const std::filesystem::path& base_dir) {
+  const std::filesystem::path path(text);
+  std::vector<std::filesystem::path> tried;
+  if (path.is_absolute()) {
+    tried.push_back(path);
+  } else {
+    tried.push_back(base_dir / path);
+    tried.push_back(std::filesystem::path(SCOUT_SOURCE_DIR) / path);
+  }
+  for (const std::filesystem::path& p : tried) {
+    if (std::filesystem::is_regular_file(p)) return p.lexically_normal();
+  }
+  std::string list;
+  for (const std::filesystem::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
+  r.fail("model", "no such model file (looked for " + list + ")");
+}
+
+PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
+                        const std::filesystem::path& base_dir) {
   PlannerSpec spec;
   spec.label = r.requiredString("name");
   try {
@@ -441,6 +495,15 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
   if (auto v = r.number("beta")) w.beta = *v;
   if (auto v = r.number("gamma")) w.gamma = *v;
   if (auto v = r.number("delta")) w.delta = *v;
+  if (auto model = r.string("model")) {
+    spec.model.path = resolveModel(r, *model, base_dir);
+    // The paper's H3 weight; an explicit gamma (also 0) wins.
+    if (!r.has("gamma")) w.gamma = 1;
+  }
+  spec.model.d = r.integerIn("d", 0, 1, 4096);
+  if (spec.model.d != 0 && spec.model.path.empty()) {
+    r.fail("d", "the H3 state size needs a model (model = \"path\")");
+  }
   f.sampling.n = r.integerIn("N", f.sampling.n, 1, 4096);
   f.sampling.k = r.integerIn("k", f.sampling.k, 0, 4096);
   f.evaluator.filter_mask = r.oneOf("filter_mask", "current", {"current", "temp"}) == "temp"
@@ -468,8 +531,24 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity) {
   } catch (const ParameterError& e) {
     r.rethrow(e, {});
   }
-  if (planner != "nearest" && w.gamma != 0) {
-    r.fail("gamma", "expected 0: experiments do not load an H3 model yet");
+  if (planner == "nearest" && !spec.model.path.empty()) {
+    r.fail("model", "the nearest-frontier planner has no H3, so no model");
+  }
+  if (planner != "nearest" && w.gamma != 0 && spec.model.path.empty()) {
+    r.fail("gamma", "expected 0 without an H3 model (add model = \"models/h3_d40_T1.pt\")");
+  }
+  if (!spec.model.path.empty()) {
+    const int wanted = spec.model.d;
+    try {
+      spec.model.d = 0;
+      checkModel(spec);
+    } catch (const Error& e) {
+      r.fail("model", e.what());
+    }
+    if (wanted != 0 && wanted != spec.model.d) {
+      r.fail("d", "expected the state size of the model " + spec.model.path.string() + " (d = " +
+                      std::to_string(spec.model.d) + "), got " + std::to_string(wanted));
+    }
   }
   return spec;
 }
@@ -524,7 +603,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   }
   for (std::size_t i = 0; i < planners->size(); ++i) {
     TableReader r(*planners->get(i)->as_table(), indexed("planners", i), source_name);
-    config.planners.push_back(readPlanner(r, config.world.connectivity));
+    config.planners.push_back(readPlanner(r, config.world.connectivity, base_dir));
     for (std::size_t j = 0; j < i; ++j) {
       if (config.planners[j].label == config.planners[i].label) {
         r.fail("name", "the planner name \"" + config.planners[i].label + "\" is used twice");
@@ -618,6 +697,10 @@ std::string configToToml(const ExperimentConfig& c) {
       t.insert("filter_thresholds", toml::array{e.filters.thresholds[0], e.filters.thresholds[1],
                                                 e.filters.thresholds[2]});
       t.insert("reference", p.config.frontier.reference);
+      if (!p.model.path.empty()) {
+        t.insert("model", std::filesystem::absolute(p.model.path).string());
+        t.insert("d", p.model.d);
+      }
     }
     if (!p.baseline.empty()) t.insert("baseline", p.baseline);
     planners.push_back(t);

@@ -179,7 +179,8 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   params.seed = 1;
   std::map<std::string, std::string> out;
   for (const PlannerSpec& p : config.planners) {
-    const auto planner = makePlanner(p.config, config.world.sensor);
+    const std::unique_ptr<FutureReturnModel> model = loadPlannerModel(p);
+    const auto planner = makePlanner(p.config, config.world.sensor, model.get());
     const EpisodeRecord r = runEpisode(map, *start, *planner, params);
     std::uint64_t hash = fnv1a64(std::to_string(r.steps) + "/" + std::to_string(r.decisions));
     for (const Cell c : r.trajectory) {
@@ -254,8 +255,15 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
   const int workers =
       static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(options.jobs), todo.size()));
   int active = workers;
+  // Each worker gets its own instance of every model (predict() writes into
+  // the instance's buffer), all loaded before the first job runs.
+  std::vector<std::vector<std::unique_ptr<FutureReturnModel>>> models(
+      static_cast<std::size_t>(workers));
+  for (auto& own : models) {
+    for (const PlannerSpec& p : config.planners) own.push_back(loadPlannerModel(p));
+  }
 
-  const auto work = [&] {
+  const auto work = [&](std::size_t worker) {
     MapCache cache;
     try {
       while (!stop.load()) {
@@ -273,7 +281,8 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         done.start = jobStart(config, job, cache.grid);
         if (done.start) {
           const auto planner =
-              makePlanner(config.planners[job.planner_index].config, config.world.sensor);
+              makePlanner(config.planners[job.planner_index].config, config.world.sensor,
+                          models[worker][job.planner_index].get());
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {
@@ -315,7 +324,7 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
       }
     }
   } joiner{threads, stop};
-  for (int w = 0; w < workers; ++w) threads.emplace_back(work);
+  for (int w = 0; w < workers; ++w) threads.emplace_back(work, static_cast<std::size_t>(w));
 
   std::deque<Finished> batch;
   while (true) {

@@ -18,12 +18,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator.hpp"
+#include "scout/heuristic/future_return.hpp"
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout::experiment {
@@ -75,12 +77,33 @@ struct MapSetSpec {
   void validate() const;
 };
 
+/// The learned H3 model of a planner (scout's or TorchScript, learn/model.hpp).
+struct ModelSpec {
+  std::filesystem::path path;  ///< the model file; empty = no model (then gamma must be 0)
+  /// State size d [cells] the model must have; 0 = whatever its card says.
+  /// checkModel() replaces it by the model's d.
+  int d = 0;
+  /// FNV-1a 64 of the model file's bytes, 16 hex digits (set by checkModel()).
+  /// It is in the job params, so a retrained model makes new jobs.
+  std::string hash;
+};
+
 /// A planner configuration under a label that names it in results and reports.
 struct PlannerSpec {
   std::string label;  ///< unique in the experiment; letters, digits and _ . : + -
   PlannerConfig config;
   std::string baseline;  ///< label of the planner S is computed against ("" = none)
+  ModelSpec model;
 };
+
+/// Loads the planner's model once to check it before any job runs (the file
+/// loads, its d equals model.d when that is given, a probe batch works) and
+/// fills model.d and model.hash. No-op without a model. Throws scout::Error
+/// naming the planner and the file.
+void checkModel(PlannerSpec& planner);
+/// A new instance of the planner's model, or null when it has none. Every
+/// thread needs its own: predict() writes into a buffer of the instance.
+std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner);
 
 struct ExperimentConfig {
   std::string name;
@@ -103,7 +126,9 @@ struct ExperimentConfig {
 };
 
 /// Parses a TOML experiment. `source_name` is used in messages and relative
-/// paths (map files) are resolved against `base_dir`. Throws ParseError.
+/// paths are resolved against `base_dir` (map files; a planner's `model` also
+/// against the source tree, so "models/h3_d40_T1.pt" works from any config
+/// folder). Every model is loaded and checked (checkModel). Throws ParseError.
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
                                        const std::filesystem::path& base_dir);
 /// Reads and parses a TOML experiment file; relative paths are resolved against
