@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -155,7 +156,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"--density-max 0.95", "density_max"},
                       BadRun{"--snapshots c150", "--snapshots"}, BadRun{"--gamma 1", "gamma"},
                       BadRun{"--sensor circle -r 1 --connectivity 8", "sensor radius r"},
-                      BadRun{"--map /nonexistent/map.png", "map"}));
+                      BadRun{"--map /nonexistent/map.png", "map"}),
+    [](const ::testing::TestParamInfo<BadRun>& param_info) {
+      std::string name;
+      for (const char* c = param_info.param.args; *c != 0; ++c) {
+        if (std::isalnum(static_cast<unsigned char>(*c))) name += *c;
+      }
+      return name + "_" + std::to_string(param_info.index);
+    });
 
 TEST_F(Cli, RunRefusesAStartInsideAnObstacle) {
   {
