@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/learn/dataset.hpp"
 
@@ -37,13 +38,13 @@ struct DatasetOptions {
 
 void refuseEvaluationSeeds(std::uint64_t base) {
   using namespace scout::experiment;
-  if (base == kParamsEvaluationSeed ||
+  if (base == kParamsEvaluationSeed || base == kMapSizesEvaluationSeed ||
       (base >= kCalibrationSeed && base < kCalibrationSeed + 100)) {
-    throw ParameterError("--base-seed", std::to_string(base),
-                         "a seed no evaluation config uses (" +
-                             std::to_string(kParamsEvaluationSeed) + " and " +
-                             std::to_string(kCalibrationSeed) + " .. " +
-                             std::to_string(kCalibrationSeed + 99) + " are evaluation seeds)");
+    throw ParameterError(
+        "--base-seed", std::to_string(base),
+        "a seed no evaluation config uses (" + std::to_string(kParamsEvaluationSeed) + ", " +
+            std::to_string(kMapSizesEvaluationSeed) + " and " + std::to_string(kCalibrationSeed) +
+            " .. " + std::to_string(kCalibrationSeed + 99) + " are evaluation seeds)");
   }
 }
 

@@ -1,20 +1,27 @@
 // `scout reproduce params | calibrate`: the paper's parameter-variation table
 // (gamma = 0) next to the published numbers, and the search for the
-// random-rectangles generator defaults that reproduce it.
+// random-rectangles generator defaults that reproduce it. `scout reproduce
+// gamma1 | state-size | horizon | delta | map-sizes`: the learned (H3)
+// experiments, building the H3 models they need under a cache folder.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "commands.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/experiment/runner.hpp"
+#include "scout/learn/dataset.hpp"
+#include "scout/learn/train.hpp"
 
 namespace scout::cli {
 namespace {
@@ -216,6 +223,306 @@ void calibrateCommand(const CalibrateCli& o) {
       o.maps, best->candidate.c_str());
 }
 
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Options shared by the learned targets.
+struct LearnedCli {
+  bool quick = false;
+  std::string db;
+  int jobs = defaultJobs();
+  std::string work = "build/reproduce-cache";
+  std::string model = SCOUT_DEFAULT_MODEL;
+  int maps = 0;
+  int episodes = 0;
+  std::string out;
+  bool quiet = false;
+};
+
+// How one H3 model of a sweep is made: a dataset from `scout dataset` and a
+// model from `scout train` with these settings (the library calls behind them).
+struct ModelRecipe {
+  int d = 40;
+  int horizon = 1;
+  int maps = 240;  ///< training maps (base seed learn::kTrainingBaseSeed)
+  int every = 2;   ///< record every n-th decision
+  int epochs = 12;
+  int patience = 3;
+  std::size_t max_samples = 150000;
+};
+
+// The recipe of models/h3_d40_T1.pt (scripts/make_model.sh) with another d.
+// Every d is trained here, d = 40 included: the shipped model's card may come
+// from maps of older generator defaults, and a sweep must differ only in d.
+ModelRecipe shippedRecipe(int d) {
+  ModelRecipe r;
+  r.d = d;
+  return r;
+}
+
+// Quick models: a tiny dataset (8 maps, about 4000 labels; 15 s at T = 3)
+// and four epochs, enough to exercise the pipeline, not to learn H3 well.
+ModelRecipe quickRecipe(int d, int horizon) {
+  ModelRecipe r;
+  r.d = d;
+  r.horizon = horizon;
+  r.maps = 8;
+  r.every = 4;
+  r.epochs = 4;
+  r.patience = 2;
+  r.max_samples = 0;
+  return r;
+}
+
+// The look-ahead sweep's datasets: the oracle at T = 3 labels about 157
+// candidates per second, so every T gets the same smaller design (60 maps,
+// every 4th decision, about 35 000 labels, a few minutes at T = 3).
+ModelRecipe horizonRecipe(int horizon) {
+  ModelRecipe r;
+  r.horizon = horizon;
+  r.maps = 60;
+  r.every = 4;
+  r.max_samples = 0;
+  return r;
+}
+
+struct BuiltModel {
+  std::filesystem::path path;
+  double val_mse = kNoValue;
+};
+
+double cardValMse(const std::filesystem::path& model) {
+  std::ifstream in(learn::modelCardPath(model));
+  if (!in) return kNoValue;
+  const nlohmann::json card = nlohmann::json::parse(in, nullptr, false);
+  if (card.is_discarded() || !card.contains("metrics")) return kNoValue;
+  return card["metrics"].value("val_mse", kNoValue);
+}
+
+std::string cardDataHash(const std::filesystem::path& model) {
+  std::ifstream in(learn::modelCardPath(model));
+  if (!in) return "";
+  const nlohmann::json card = nlohmann::json::parse(in, nullptr, false);
+  if (card.is_discarded() || !card.contains("data")) return "";
+  return card["data"].value("card_hash", "");
+}
+
+// Builds (or reuses) the dataset and the model of a recipe under `dir`:
+// the dataset resumes where it stopped, and a model whose card names the
+// dataset's card hash is kept.
+BuiltModel ensureModel(const std::filesystem::path& dir, const ModelRecipe& r, int jobs,
+                       bool quiet) {
+  const std::string tag = "d" + std::to_string(r.d) + "_T" + std::to_string(r.horizon);
+  const std::filesystem::path data = dir / ("data_" + tag);
+  const std::filesystem::path model = dir / ("h3_" + tag + ".pt");
+  std::filesystem::create_directories(dir);
+  learn::DatasetParams p;
+  p.maps = r.maps;
+  p.d = r.d;
+  p.oracle.horizon = r.horizon;
+  p.oracle.sensor.radius = 3;
+  p.every = r.every;
+  p.jobs = jobs;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto progress = [&](const learn::DatasetMapReport& m, std::size_t done, std::size_t total) {
+    if (!quiet) {
+      std::fprintf(stderr, "reproduce: dataset %s: map %zu/%zu, %zu samples, %.1f s\n", tag.c_str(),
+                   done, total, m.samples, secondsSince(t0));
+    }
+  };
+  const learn::DatasetSummary made = learn::generateDataset(p, data, progress);
+  const learn::Dataset dataset = learn::loadDataset(data);
+  if (!quiet && !made.already_complete) {
+    std::fprintf(stderr, "reproduce: dataset %s: %zu samples in %.1f s\n", tag.c_str(),
+                 dataset.size(), secondsSince(t0));
+  }
+  if (!std::filesystem::exists(model) || cardDataHash(model) != dataset.card_hash) {
+    learn::TrainParams t;
+    t.epochs = r.epochs;
+    t.patience = r.patience;
+    t.max_samples = r.max_samples;
+    t.seed = 1;
+    t.threads = 1;
+    const auto t1 = std::chrono::steady_clock::now();
+    const learn::TrainResult result = learn::trainModel(dataset, data, t, model);
+    if (!quiet) {
+      std::fprintf(stderr, "reproduce: model %s: val MSE %.4g (predicting the mean %.4g), %.1f s\n",
+                   tag.c_str(), result.val_mse, result.val_mse_of_mean, secondsSince(t1));
+    }
+  }
+  return {model, cardValMse(model)};
+}
+
+ParamsExperiment learnedMaps(const LearnedCli& o) {
+  ParamsExperiment e;
+  if (o.quick) {
+    // Every map of the full design, one episode each (as `params --quick`).
+    e.episodes = 1;
+  }
+  if (o.maps > 0) e.maps = o.maps;
+  if (o.episodes > 0) e.episodes = o.episodes;
+  return e;
+}
+
+// Runs the experiment, prints the table and writes the report when asked.
+void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::string& title,
+                const std::vector<LearnedRow>& rows, const std::string& map_set,
+                const std::string& out, const std::string& note,
+                std::chrono::steady_clock::time_point t0) {
+  const Database db(o.db);
+  const auto t1 = std::chrono::steady_clock::now();
+  const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
+  const double run_s = secondsSince(t1);
+  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
+  const Report report = buildReport(store);
+  std::cout << title << "\n\n" << learnedTable(report, map_set, rows);
+  std::printf(
+      "\nS: (mu_baseline - mu) / mu_baseline * 100 against the row's baseline, 95 %% interval "
+      "over maps (paired). %zu episodes in %.1f s on %d thread(s) (%zu already in the database); "
+      "%.1f s in all%s%s.\n",
+      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0), note.empty() ? "" : ". ",
+      note.c_str());
+  if (!out.empty()) {
+    const WrittenReport written = writeReport(report, out);
+    std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
+                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+  }
+}
+
+std::string quickNote(const LearnedCli& o, const std::string& what) {
+  return o.quick ? "--quick: " + what + "; NOT the paper's design" : "";
+}
+
+void gammaOneCommand(const LearnedCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ParamsExperiment e = learnedMaps(o);
+  const ExperimentConfig config = gammaOneConfig(e, o.model);
+  std::vector<LearnedRow> rows;
+  for (std::size_t i = 0; i < kPaperParamsGamma1.size(); ++i) {
+    const PaperParamsRow& p0 = kPaperParamsGamma0[i];
+    const PaperParamsRow& p1 = kPaperParamsGamma1[i];
+    const std::string label = weightLabel(p0.alpha, p0.beta);
+    rows.push_back({label + ", gamma 0", label, "50x50", p0.mu, p0.sigma});
+    rows.push_back({label + ", gamma 1", label + ":1", "50x50", p1.mu, p1.sigma,
+                    100 * (p0.mu - p1.mu) / p0.mu});
+  }
+  runLearned(o, config,
+             "Paper, table \"parameter variation\", gamma = 1 column (and gamma = 0 beside it): " +
+                 std::to_string(e.maps) + " maps of 50 x 50 x " + std::to_string(e.episodes) +
+                 " episodes, H3 from " + std::filesystem::path(o.model).filename().string() +
+                 " (d = " + std::to_string(config.planners[1].model.d) +
+                 "; the paper used d = 20 here), no H4.",
+             rows, e.map_set, o.out, quickNote(o, "28 maps x 1 episode"), t0);
+}
+
+void stateSizeCommand(const LearnedCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path dir = std::filesystem::path(o.work) / (o.quick ? "quick" : "full");
+  std::vector<SweepModel> models;
+  std::vector<LearnedRow> rows{{"gamma 0", "1:12", "50x50", kPaperParamsGamma0[4].mu}};
+  for (const PaperSweepPoint& p : kPaperStateSizes) {
+    const BuiltModel m = ensureModel(
+        dir, o.quick ? quickRecipe(p.value, 1) : shippedRecipe(p.value), o.jobs, o.quiet);
+    models.push_back({p.value, m.path});
+    rows.push_back({"d = " + std::to_string(p.value), "d" + std::to_string(p.value), "50x50", p.mu,
+                    kNoValue, 100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu,
+                    m.val_mse});
+  }
+  const ParamsExperiment e = learnedMaps(o);
+  runLearned(o, stateSizeConfig(e, models),
+             "Paper, state size d (1:12:1, T = 1): " + std::to_string(e.maps) +
+                 " maps of 50 x 50 x " + std::to_string(e.episodes) + " episodes; models in " +
+                 dir.string() + ".",
+             rows, e.map_set, o.out,
+             quickNote(o, "models from 8 training maps and 4 epochs, 28 maps x 1 episode"), t0);
+}
+
+void horizonCommand(const LearnedCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path dir = std::filesystem::path(o.work) / (o.quick ? "quick" : "full");
+  std::vector<SweepModel> models;
+  std::vector<LearnedRow> rows{{"gamma 0", "1:12", "50x50", kPaperParamsGamma0[4].mu}};
+  for (const PaperSweepPoint& p : kPaperHorizons) {
+    const BuiltModel m =
+        ensureModel(o.quick ? dir : dir / "horizon",
+                    o.quick ? quickRecipe(40, p.value) : horizonRecipe(p.value), o.jobs, o.quiet);
+    models.push_back({p.value, m.path});
+    rows.push_back({"T = " + std::to_string(p.value), "T" + std::to_string(p.value), "50x50", p.mu,
+                    kNoValue, 100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu,
+                    m.val_mse, p.mse});
+  }
+  const ParamsExperiment e = learnedMaps(o);
+  runLearned(o, horizonConfig(e, models),
+             "Paper, look-ahead T (1:12:1, d = 40): " + std::to_string(e.maps) +
+                 " maps of 50 x 50 x " + std::to_string(e.episodes) + " episodes; models in " +
+                 dir.string() +
+                 ". Our MSE is in label units (cells^2); the paper does not say its units.",
+             rows, e.map_set, o.out,
+             quickNote(o, "models from 8 training maps and 4 epochs, 28 maps x 1 episode"), t0);
+}
+
+void deltaCommand(const LearnedCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ParamsExperiment e = learnedMaps(o);
+  std::vector<LearnedRow> rows{{"gamma 0, delta 0", "1:12", "50x50", kPaperParamsGamma0[4].mu},
+                               {"delta = 0", "1:12:1", "50x50", kPaperStateSizes[2].mu}};
+  for (const PaperSweepPoint& p : kPaperDeltas) {
+    rows.push_back({"delta = " + std::to_string(p.value), "delta" + std::to_string(p.value),
+                    "50x50", p.mu, kNoValue,
+                    100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu});
+  }
+  runLearned(o, deltaConfig(e, o.model),
+             "Paper, H4 weight delta (1:12:1:delta, d = 40, T = 1): " + std::to_string(e.maps) +
+                 " maps of 50 x 50 x " + std::to_string(e.episodes) +
+                 " episodes (the delta = 0 paper value is the d = 40 row of the state-size table).",
+             rows, e.map_set, o.out, quickNote(o, "28 maps x 1 episode"), t0);
+}
+
+void mapSizesCommand(const LearnedCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MapSizesExperiment e;
+  if (o.quick) {
+    e.maps = 3;
+    e.episodes = 1;
+  }
+  if (o.maps > 0) e.maps = o.maps;
+  if (o.episodes > 0) e.episodes = o.episodes;
+  std::vector<LearnedRow> rows;
+  for (const PaperMapSizePoint& p : kPaperMapSizes) {
+    const std::string group = std::to_string(p.side) + "x" + std::to_string(p.side);
+    const std::string side = "L = " + std::to_string(p.side);
+    rows.push_back({side + ", baseline", "baseline-1:15", group});
+    rows.push_back({side + ", H3", "h3-1:12:1", group, kNoValue, kNoValue, p.s_h3});
+    rows.push_back({side + ", H3 + H4", "h3h4-1:12:1:20", group, kNoValue, kNoValue, p.s_h3_h4});
+  }
+  // The figure is the point of this experiment, so the report (with
+  // s_vs_size.png) is always written.
+  const std::string out =
+      !o.out.empty()
+          ? o.out
+          : (std::filesystem::path(o.work) / (o.quick ? "map-sizes-quick" : "map-sizes")).string();
+  runLearned(o, mapSizesConfig(e, o.model),
+             "Paper, map sizes (baseline 1:15, H3 1:12:1, H3 + H4 1:12:1:20): " +
+                 std::to_string(e.maps) + " maps per side x " + std::to_string(e.episodes) +
+                 " episodes, H3 from " + std::filesystem::path(o.model).filename().string() + ".",
+             rows, e.map_set, out, quickNote(o, "3 maps per side x 1 episode"), t0);
+}
+
+void addLearnedOptions(CLI::App& cmd, LearnedCli& o) {
+  cmd.add_flag("--quick", o.quick, "A small version for tests (under 3 minutes)");
+  cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
+  cmd.add_option("-j,--jobs", o.jobs, "Worker threads")->capture_default_str();
+  cmd.add_option("--work", o.work,
+                 "Cache folder: datasets and models it builds, the map-sizes report")
+      ->capture_default_str();
+  cmd.add_option("--model", o.model, "H3 model (d = 40, T = 1)")->capture_default_str();
+  cmd.add_option("--maps", o.maps, "Evaluation maps (per side for map-sizes)");
+  cmd.add_option("--episodes", o.episodes, "Episodes per map");
+  cmd.add_option("--out", o.out, "Also write the full report (tables, plots) here");
+  cmd.add_flag("-q,--quiet", o.quiet, "No progress");
+}
+
 }  // namespace
 
 void addReproduceCommand(CLI::App& app, int& exit_code) {
@@ -264,6 +571,23 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
     calibrateCommand(*c);
     exit_code = 0;
   });
+
+  const auto learned = [&](const char* name, const char* help, void (*command)(const LearnedCli&)) {
+    auto o = std::make_shared<LearnedCli>();
+    CLI::App* sub = cmd->add_subcommand(name, help);
+    addLearnedOptions(*sub, *o);
+    sub->callback([o, command, &exit_code] {
+      command(*o);
+      exit_code = 0;
+    });
+  };
+  learned("gamma1", "Parameter variation, gamma = 1 column (H3, shipped model)", gammaOneCommand);
+  learned("state-size", "H3 state size d = 20 / 30 / 40 (builds the models)", stateSizeCommand);
+  learned("horizon", "H3 look-ahead T = 1 / 2 / 3 with validation MSE (builds the models)",
+          horizonCommand);
+  learned("delta", "H4 weight delta = 10 .. 30 with H3", deltaCommand);
+  learned("map-sizes", "S for L = 50 / 75 / 100 / 150 with H3 and H3 + H4, table and plot",
+          mapSizesCommand);
 }
 
 }  // namespace scout::cli

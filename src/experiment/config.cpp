@@ -20,16 +20,15 @@ void checkModel(PlannerSpec& planner) {
   const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
   if (planner.model.d != 0 && planner.model.d != model->d()) {
     throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                " has d = " + std::to_string(model->d()) + ", the planner asks for d = " +
-                std::to_string(planner.model.d));
+                " has d = " + std::to_string(model->d()) +
+                ", the planner asks for d = " + std::to_string(planner.model.d));
   }
   planner.model.d = model->d();
   std::ifstream in(planner.model.path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(fnv1a64(bytes.str())));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.str())));
   planner.model.hash = hex;
 }
 
@@ -546,8 +545,8 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
       r.fail("model", e.what());
     }
     if (wanted != 0 && wanted != spec.model.d) {
-      r.fail("d", "expected the state size of the model " + spec.model.path.string() + " (d = " +
-                      std::to_string(spec.model.d) + "), got " + std::to_string(wanted));
+      r.fail("d", "expected the state size of the model " + spec.model.path.string() +
+                      " (d = " + std::to_string(spec.model.d) + "), got " + std::to_string(wanted));
     }
   }
   return spec;

@@ -103,9 +103,8 @@ Json plannerJson(const PlannerSpec& p) {
     // The file's name and content hash, not its folder: moving a checkout
     // keeps the jobs, retraining the model changes them.
     if (!p.model.path.empty()) {
-      j["h3_model"] = {{"file", p.model.path.filename().string()},
-                       {"d", p.model.d},
-                       {"fnv1a64", p.model.hash}};
+      j["h3_model"] = {
+          {"file", p.model.path.filename().string()}, {"d", p.model.d}, {"fnv1a64", p.model.hash}};
     }
   }
   return j;

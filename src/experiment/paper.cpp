@@ -18,19 +18,13 @@ std::string weightLabel(double alpha, double beta) {
   return buffer;
 }
 
-namespace {
-
-std::vector<PlannerSpec> paramsPlanners() {
-  std::vector<PlannerSpec> planners;
-  for (const PaperParamsRow& row : kPaperParamsGamma0) {
-    PlannerSpec p;
-    p.label = weightLabel(row.alpha, row.beta);
-    p.config = defaultPlannerConfig("cost-utility");
-    p.config.frontier.evaluator.weights = {row.alpha, row.beta, 0, 0};
-    p.config.frontier.sampling = {15, 12};
-    planners.push_back(p);
-  }
-  return planners;
+PlannerSpec costUtilityPlanner(double alpha, double beta) {
+  PlannerSpec p;
+  p.label = weightLabel(alpha, beta);
+  p.config = defaultPlannerConfig("cost-utility");
+  p.config.frontier.evaluator.weights = {alpha, beta, 0, 0};
+  p.config.frontier.sampling = {15, 12};
+  return p;
 }
 
 MapSetSpec squareMapSet(const std::string& name, RandomRectanglesParams generator, int maps,
@@ -54,6 +48,16 @@ WorldParams paperWorld(StartPolicy start) {
   w.mode = ExecutionMode::FollowPath;
   w.start = start;
   return w;
+}
+
+namespace {
+
+std::vector<PlannerSpec> paramsPlanners() {
+  std::vector<PlannerSpec> planners;
+  for (const PaperParamsRow& row : kPaperParamsGamma0) {
+    planners.push_back(costUtilityPlanner(row.alpha, row.beta));
+  }
+  return planners;
 }
 
 }  // namespace

@@ -16,3 +16,24 @@ if(TARGET scout)
   target_compile_definitions(scout_experiment_tests PRIVATE SCOUT_EXECUTABLE="$<TARGET_FILE:scout>")
   add_dependencies(scout_experiment_tests scout)
 endif()
+
+# Experiments with H3 models need libtorch for inference.
+if(SCOUT_WITH_TORCH)
+  target_sources(scout_experiment_tests PRIVATE learned_test.cpp)
+endif()
+
+# The quick variant of every learned `scout reproduce` target (each well under
+# 3 minutes; state-size and horizon build tiny datasets and models). The cache
+# is emptied first, so every run exercises dataset generation and training.
+if(TARGET scout AND SCOUT_WITH_TORCH)
+  set(cache ${CMAKE_CURRENT_BINARY_DIR}/reproduce-cache)
+  add_test(NAME scout_reproduce_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${cache})
+  set_tests_properties(scout_reproduce_quick_clean PROPERTIES FIXTURES_SETUP reproduce_cache)
+  foreach(target gamma1 state-size horizon delta map-sizes)
+    add_test(NAME scout_reproduce_quick_${target}
+             COMMAND scout reproduce ${target} --quick -q --work ${cache})
+    set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
+                         TIMEOUT 180 FIXTURES_REQUIRED reproduce_cache
+                         PASS_REGULAR_EXPRESSION "NOT the paper's design")
+  endforeach()
+endif()

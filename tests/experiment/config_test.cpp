@@ -225,8 +225,8 @@ TEST(ConfigTest, ShippedConfigsParse) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
   const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");
   EXPECT_FALSE(expandJobs(example).empty());
-  const ExperimentConfig sizes = loadExperimentConfig(dir / "paper_map_sizes.toml");
-  EXPECT_EQ(expandJobs(sizes).size(), 4u * 20u * 2u * 10u);
+  // paper_map_sizes.toml and the other learned configs load H3 models, so
+  // learned_test.cpp (built with libtorch only) checks them.
   // configs/paper_params.toml is the experiment `scout reproduce params` runs.
   const ExperimentConfig params = loadExperimentConfig(dir / "paper_params.toml");
   EXPECT_EQ(fingerprintOf(params), fingerprintOf(paramsExperimentConfig({})));

@@ -41,6 +41,15 @@ inline constexpr std::uint64_t kCalibrationSeed = 77001;
 /// "3:1", "1:12", ...
 std::string weightLabel(double alpha, double beta);
 
+/// The cost-utility planner alpha*H1 - beta*H2 of the params table (N = 15,
+/// k = 12, no H4), labelled weightLabel(alpha, beta).
+PlannerSpec costUtilityPlanner(double alpha, double beta);
+/// `maps` generated 50 x 50 maps of `generator` under `name`.
+MapSetSpec squareMapSet(const std::string& name, RandomRectanglesParams generator, int maps,
+                        std::uint64_t base_seed);
+/// The paper's world: square sensor r = 3, no occlusion, 4-connected, follow-path.
+WorldParams paperWorld(StartPolicy start);
+
 struct ParamsExperiment {
   int maps = 28;      ///< 50 x 50 maps
   int episodes = 10;  ///< per map

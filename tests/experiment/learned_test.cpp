@@ -1,0 +1,162 @@
+// Experiments with H3 models: the `model` key of a planner, its checks and
+// errors, the model hash in the job params, per-thread model instances
+// (results independent of --jobs) and the shipped paper_*.toml configs.
+#include "scout/experiment/learned.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "experiment_test_support.hpp"
+#include "scout/core/error.hpp"
+#include "scout/experiment/jobs.hpp"
+#include "scout/experiment/runner.hpp"
+
+namespace scout::experiment {
+namespace {
+
+using testing::TempFolder;
+using testing::writeFile;
+namespace fs = std::filesystem;
+
+const fs::path kModel = fs::path(SCOUT_SOURCE_DIR) / "models" / "h3_d40_T1.pt";
+
+std::string modelConfig(const std::string& planner_keys, int maps = 2) {
+  return "episodes = 1\nbaseline = \"cu\"\n"
+         "[[map_sets]]\nname = \"rect\"\ngenerator = \"rectangles\"\nsize = 24\ncount = " +
+         std::to_string(maps) +
+         "\nbase_seed = 7\n"
+         "[[planners]]\nname = \"cu\"\nplanner = \"cost-utility\"\n"
+         "[[planners]]\nname = \"h3\"\nplanner = \"paper\"\n" +
+         planner_keys;
+}
+
+std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
+  try {
+    parseExperimentConfig(text, "exp.toml", ".");
+  } catch (const ParseError& e) {
+    return {e.line(), e.what()};
+  }
+  ADD_FAILURE() << "no ParseError for:\n" << text;
+  return {0, ""};
+}
+
+std::string fingerprintOf(const ExperimentConfig& c) {
+  std::vector<std::pair<std::string, std::string>> kp;
+  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
+  return jobListFingerprint(kp);
+}
+
+TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
+  // Relative to the source tree (the config's folder has no models/).
+  const ExperimentConfig c =
+      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n"), "exp.toml", "/");
+  const PlannerSpec& p = c.planners[1];
+  EXPECT_EQ(p.config.frontier.evaluator.weights.gamma, 1);
+  EXPECT_EQ(p.model.d, 40);
+  EXPECT_EQ(p.model.hash.size(), 16u);
+  const nlohmann::json params = nlohmann::json::parse(expandJobs(c).back().params);
+  EXPECT_EQ(params["planner"]["h3_model"]["fnv1a64"], p.model.hash);
+  EXPECT_EQ(params["planner"]["h3_model"]["d"], 40);
+  // An explicit gamma wins; the TOML round trip keeps the jobs.
+  const ExperimentConfig half = parseExperimentConfig(
+      modelConfig("model = \"models/h3_d40_T1.pt\"\ngamma = 0.5\nd = 40\n"), "exp.toml", "/");
+  EXPECT_EQ(half.planners[1].config.frontier.evaluator.weights.gamma, 0.5);
+  const ExperimentConfig back = parseExperimentConfig(configToToml(half), "back.toml", "/");
+  EXPECT_EQ(fingerprintOf(back), fingerprintOf(half));
+}
+
+TEST(LearnedConfigTest, ModelErrorsNameTheKeyAndLine) {
+  // The second planner table is on lines 12 to 14; the keys under test follow.
+  const auto [missing_line, missing] = parseFailure(modelConfig("model = \"no/such.pt\"\n"));
+  EXPECT_EQ(missing_line, 15u);
+  EXPECT_NE(missing.find("planners[1].model: no such model file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("no/such.pt"), std::string::npos) << missing;
+
+  const auto [d_line, d] = parseFailure(modelConfig("model = \"models/h3_d40_T1.pt\"\nd = 20\n"));
+  EXPECT_EQ(d_line, 16u);
+  EXPECT_NE(d.find("planners[1].d: expected the state size of the model"), std::string::npos) << d;
+  EXPECT_NE(d.find("d = 40"), std::string::npos) << d;
+
+  const auto [gamma_line, gamma] = parseFailure(modelConfig("gamma = 1\n"));
+  EXPECT_EQ(gamma_line, 15u);
+  EXPECT_NE(gamma.find("planners[1].gamma: expected 0 without an H3 model"), std::string::npos)
+      << gamma;
+
+  const auto [alone_line, alone] = parseFailure(modelConfig("d = 40\n"));
+  EXPECT_EQ(alone_line, 15u);
+  EXPECT_NE(alone.find("planners[1].d"), std::string::npos) << alone;
+
+  TempFolder dir;
+  writeFile(dir / "broken.pt", "not a model");
+  const auto [broken_line, broken] =
+      parseFailure(modelConfig("model = \"" + (dir / "broken.pt").string() + "\"\n"));
+  EXPECT_EQ(broken_line, 15u);
+  EXPECT_NE(broken.find("planners[1].model: "), std::string::npos) << broken;
+}
+
+TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
+  TempFolder dir;
+  const ExperimentConfig c =
+      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n", 3), "exp.toml", "/");
+  std::vector<std::vector<ResultRow>> results;
+  for (const int jobs : {1, 2}) {
+    RunOptions o;
+    o.db = dir / ("j" + std::to_string(jobs) + ".sqlite");
+    o.jobs = jobs;
+    o.progress = ProgressStyle::None;
+    EXPECT_EQ(runExperiment(c, o).ran, 6u);
+    results.push_back(ResultStore(o.db, ResultStore::Mode::ReadOnly).results());
+    std::sort(results.back().begin(), results.back().end(),
+              [](const ResultRow& a, const ResultRow& b) { return a.job_key < b.job_key; });
+  }
+  ASSERT_EQ(results[0].size(), results[1].size());
+  for (std::size_t i = 0; i < results[0].size(); ++i) {
+    EXPECT_EQ(results[0][i].job_key, results[1][i].job_key);
+    EXPECT_EQ(results[0][i].steps, results[1][i].steps) << results[0][i].job_key;
+    EXPECT_EQ(results[0][i].decisions, results[1][i].decisions) << results[0][i].job_key;
+  }
+}
+
+TEST(LearnedConfigTest, ShippedLearnedConfigsAreTheReproduceJobs) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
+  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_gamma1.toml")),
+            fingerprintOf(gammaOneConfig({}, kModel)));
+  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_delta.toml")),
+            fingerprintOf(deltaConfig({}, kModel)));
+  const ExperimentConfig sizes = loadExperimentConfig(dir / "paper_map_sizes.toml");
+  EXPECT_EQ(fingerprintOf(sizes), fingerprintOf(mapSizesConfig({}, kModel)));
+  EXPECT_EQ(expandJobs(sizes).size(), 4u * 20u * 3u * 10u);
+}
+
+// The state-size and horizon configs name models that `scout reproduce
+// state-size | horizon` builds; checked where a full run left them.
+TEST(LearnedConfigTest, SweepConfigsAreTheReproduceJobsWhereTheModelsExist) {
+  const fs::path cache = fs::path(SCOUT_SOURCE_DIR) / "build" / "reproduce-cache" / "full";
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
+  std::vector<SweepModel> sizes;
+  std::vector<SweepModel> horizons;
+  for (const int d : {20, 30, 40}) {
+    sizes.push_back({d, cache / ("h3_d" + std::to_string(d) + "_T1.pt")});
+  }
+  for (const int t : {1, 2, 3}) {
+    horizons.push_back({t, cache / "horizon" / ("h3_d40_T" + std::to_string(t) + ".pt")});
+  }
+  const auto all_exist = [](const std::vector<SweepModel>& models) {
+    return std::all_of(models.begin(), models.end(),
+                       [](const SweepModel& m) { return fs::exists(m.path); });
+  };
+  if (!all_exist(sizes) && !all_exist(horizons)) GTEST_SKIP() << "no full reproduce cache";
+  if (all_exist(sizes)) {
+    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_state_size.toml")),
+              fingerprintOf(stateSizeConfig({}, sizes)));
+  }
+  if (all_exist(horizons)) {
+    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_horizon.toml")),
+              fingerprintOf(horizonConfig({}, horizons)));
+  }
+}
+
+}  // namespace
+}  // namespace scout::experiment
