@@ -16,6 +16,7 @@
 #include "episode_output.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
+#include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/learn/model.hpp"
@@ -159,25 +160,6 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedM
   return j;
 }
 
-nlohmann::ordered_json generatorJson(const MapGeneratorParams& params) {
-  nlohmann::ordered_json j;
-  j["generator"] = mapGeneratorName(params);
-  if (const auto* p = std::get_if<RandomRectanglesParams>(&params)) {
-    j["density_min"] = p->density_min;
-    j["density_max"] = p->density_max;
-    j["max_obstacle_size"] = p->max_obstacle_size;
-  } else if (const auto* r = std::get_if<RoomsParams>(&params)) {
-    j["min_room_size"] = r->min_room_size;
-    j["max_room_size"] = r->max_room_size;
-    j["door_width"] = r->door_width;
-  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
-    j["corridor_width"] = m->corridor_width;
-    j["wall_thickness"] = m->wall_thickness;
-    j["loop_fraction"] = m->loop_fraction;
-  }
-  return j;
-}
-
 void printSummary(const std::string& name, const EpisodeRecord& r) {
   std::cout << name << ": " << (r.success ? "coverage complete" : "FAILED: " + r.failure) << '\n'
             << "  steps " << r.steps << ", decisions " << r.decisions << ", replans " << r.replans
@@ -251,7 +233,7 @@ void run(const RunOptions& o, int& exit_code) {
   } else {
     const MapGeneratorParams params = toGeneratorParams(o.map);
     truth = generateMap(params, o.seed);
-    map_json = generatorJson(params);
+    map_json = mapGeneratorJson(params);
   }
   map_json["seed"] = o.seed;
   map_json["width"] = truth.width();
@@ -355,8 +337,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--beta", o->beta, "Weight of H2 (path length)");
   cmd->add_option("--gamma", o->gamma, "Weight of H3 (learned future return; needs a model)");
   cmd->add_option("--delta", o->delta, "Weight of H4 (pocket filters)");
-  cmd->add_option("--model", o->model,
-                  "H3 model (scout's or TorchScript); default for paper: the shipped model, gamma 1")
+  cmd->add_option(
+         "--model", o->model,
+         "H3 model (scout's or TorchScript); default for paper: the shipped model, gamma 1")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-model", o->no_model, "Do not load the shipped H3 model (paper: gamma 0)");
   cmd->add_option("--state-size", o->state_size,

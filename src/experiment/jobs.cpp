@@ -8,6 +8,7 @@
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
 
@@ -52,25 +53,6 @@ std::string fileHash(const std::filesystem::path& path) {
 }
 
 using Json = nlohmann::ordered_json;
-
-Json generatorJson(const MapGeneratorParams& params) {
-  Json j;
-  j["generator"] = mapGeneratorName(params);
-  if (const auto* p = std::get_if<RandomRectanglesParams>(&params)) {
-    j["density_min"] = p->density_min;
-    j["density_max"] = p->density_max;
-    j["max_obstacle_size"] = p->max_obstacle_size;
-  } else if (const auto* r = std::get_if<RoomsParams>(&params)) {
-    j["min_room_size"] = r->min_room_size;
-    j["max_room_size"] = r->max_room_size;
-    j["door_width"] = r->door_width;
-  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
-    j["corridor_width"] = m->corridor_width;
-    j["wall_thickness"] = m->wall_thickness;
-    j["loop_fraction"] = m->loop_fraction;
-  }
-  return j;
-}
 
 Json worldJson(const WorldParams& w) {
   Json j;
@@ -140,7 +122,7 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
         for (int j = 0; j < set.count; ++j) {
           MapEntry m{group, j, size, generatedMapSeed(set.base_seed, size, j), Json{}};
           m.json["set"] = set.name;
-          m.json.update(generatorJson(*set.generator));
+          m.json.update(mapGeneratorJson(*set.generator));
           m.json["width"] = size.width;
           m.json["height"] = size.height;
           m.json["index"] = j;

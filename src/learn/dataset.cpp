@@ -15,6 +15,7 @@
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
 #include "scout/episode/episode.hpp"
+#include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/npy.hpp"
 #include "scout/learn/state.hpp"
@@ -42,25 +43,15 @@ std::uint64_t mapSeed(const DatasetParams& p, int j) {
                     static_cast<std::uint64_t>(j));
 }
 
+// The generator and the map size (one size per dataset), in the key order the
+// dataset cards have always used.
 Json generatorJson(const MapGeneratorParams& params) {
   Json j;
   j["generator"] = mapGeneratorName(params);
   const auto [w, h] = mapSize(params);
   j["width"] = w;
   j["height"] = h;
-  if (const auto* r = std::get_if<RandomRectanglesParams>(&params)) {
-    j["density_min"] = r->density_min;
-    j["density_max"] = r->density_max;
-    j["max_obstacle_size"] = r->max_obstacle_size;
-  } else if (const auto* o = std::get_if<RoomsParams>(&params)) {
-    j["min_room_size"] = o->min_room_size;
-    j["max_room_size"] = o->max_room_size;
-    j["door_width"] = o->door_width;
-  } else if (const auto* m = std::get_if<MazeParams>(&params)) {
-    j["corridor_width"] = m->corridor_width;
-    j["wall_thickness"] = m->wall_thickness;
-    j["loop_fraction"] = m->loop_fraction;
-  }
+  j.update(mapGeneratorJson(params));
   return j;
 }
 
