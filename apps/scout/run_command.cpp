@@ -240,7 +240,7 @@ void run(const RunOptions& o, int& exit_code) {
   map_json["height"] = truth.height();
   std::optional<Cell> start = parseCellOption("--start", o.start);
   const bool start_given = start.has_value();
-  if (!start) start = drawStartCell(truth, deriveSeed(o.seed, 0x5747));
+  if (!start) start = drawStartCell(truth, deriveSeed(o.seed, kStartCellSalt));
   if (!start) throw Error("the map has no free cell to start from");
 
   EpisodeParams ep;

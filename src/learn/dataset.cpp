@@ -27,7 +27,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr std::uint64_t kStartSalt = 0x5747;
 constexpr std::uint64_t kEpisodeSalt = 0x45504953;
 constexpr const char* kFormat = "scout-h3-dataset";
 constexpr int kFormatVersion = 1;
@@ -185,7 +184,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
   report.map = j;
   report.map_seed = mapSeed(p, j);
   const OccupancyGrid truth = generateMap(p.generator, report.map_seed);
-  const std::optional<Cell> start = drawStartCell(truth, deriveSeed(report.map_seed, kStartSalt));
+  const std::optional<Cell> start =
+      drawStartCell(truth, deriveSeed(report.map_seed, kStartCellSalt));
   std::vector<std::uint8_t> states;
   std::vector<float> labels;
   Json episodes = Json::array();

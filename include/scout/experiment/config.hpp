@@ -25,13 +25,14 @@
 
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator.hpp"
+#include "scout/grid/start_cell.hpp"
 #include "scout/heuristic/future_return.hpp"
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout::experiment {
 
 /// Salt of the start-cell seed; the same one `scout run` uses.
-inline constexpr std::uint64_t kStartSalt = 0x5747;
+inline constexpr std::uint64_t kStartSalt = kStartCellSalt;
 /// Salt of the per-map stream of episode seeds ("EPIS").
 inline constexpr std::uint64_t kEpisodeSalt = 0x45504953;
 
