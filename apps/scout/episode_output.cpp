@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "scout/core/error.hpp"
 #include "scout/episode/replay.hpp"
 #include "scout/frontier/frontier.hpp"
+#include "scout/io/atomic_file.hpp"
 #include "scout/viz/episode_frame.hpp"
 
 namespace scout::cli {
@@ -92,16 +92,6 @@ viz::Image render(const EpisodeOutput& out, const EpisodeReplay& replay, bool ov
   return viz::upscale(viz::renderBelief(replay.belief().map(), replay.agent(), frame), scale);
 }
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary);
-    file << text;
-    if (!file) throw Error("cannot write " + path.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 std::string trajectoryCsv(const EpisodeOutput& out) {
   std::ostringstream csv;
   csv << "step,x,y,explored,covered\n";
@@ -159,7 +149,7 @@ std::vector<std::filesystem::path> writeEpisodeFiles(const std::filesystem::path
   std::vector<std::filesystem::path> written;
 
   const auto csv = dir / "trajectory.csv";
-  writeText(csv, trajectoryCsv(out));
+  io::writeFileAtomically(csv, trajectoryCsv(out));
   written.push_back(csv);
 
   const int scale = pictures.scale > 0 ? pictures.scale : automaticScale(out.truth, 480);
@@ -204,7 +194,7 @@ std::vector<std::filesystem::path> writeEpisodeFiles(const std::filesystem::path
   nlohmann::ordered_json summary = parameters;
   summary["result"] = recordToJson(out.record);
   const auto json = dir / "summary.json";
-  writeText(json, summary.dump(2) + "\n");
+  io::writeFileAtomically(json, summary.dump(2) + "\n");
   written.push_back(json);
   return written;
 }

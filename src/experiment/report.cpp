@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "scout/core/error.hpp"
+#include "scout/io/atomic_file.hpp"
 
 extern char** environ;
 
@@ -425,16 +425,6 @@ std::string bandsCsv(const Report& r) {
 
 namespace {
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary);
-    file << text;
-    if (!file) throw Error("cannot write " + path.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 // Runs argv[0] (searched in PATH) and returns its exit status, or -1 when it
 // cannot be started. `quiet` sends its output to /dev/null.
 int runProcess(const std::vector<std::string>& args, bool quiet) {
@@ -493,7 +483,7 @@ WrittenReport writeReport(const Report& report, const std::filesystem::path& dir
   WrittenReport written;
   const auto put = [&](const std::string& name, const std::string& text) {
     const auto path = dir / name;
-    writeText(path, text);
+    io::writeFileAtomically(path, text);
     written.files.push_back(path);
   };
   put("report.md", reportMarkdown(report));

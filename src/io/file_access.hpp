@@ -1,6 +1,7 @@
 #pragma once
 /// Private helpers shared by every map reader and writer: whole-file reads with
-/// a clear error for a missing file, and atomic writes. Defined in map_file.cpp.
+/// a clear error for a missing file (atomic writes: scout/io/atomic_file.hpp).
+/// Defined in map_file.cpp.
 
 #include <filesystem>
 #include <string>
@@ -8,17 +9,13 @@
 
 #include "scout/core/error.hpp"
 #include "scout/grid/grid.hpp"
+#include "scout/io/atomic_file.hpp"
 
 namespace scout::io::detail {
 
 /// The whole content of a file. Throws ParseError naming the file when it is
 /// missing, not a regular file, unreadable, or larger than any map can be.
 [[nodiscard]] std::string readFileBytes(const std::filesystem::path& path);
-
-/// Writes `bytes` to a temporary file in the folder of `path`, then renames it
-/// onto `path`, so readers never see a partial file. Throws scout::Error naming
-/// the file on failure, after removing the temporary file.
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 /// The file's extension in lower case, with its dot (".png"), for format dispatch.
 [[nodiscard]] std::string lowerExtension(const std::filesystem::path& path);

@@ -450,9 +450,9 @@ void writeGreyImage(const std::filesystem::path& path, const Grid<std::uint8_t>&
   detail::requireWritable(pixels);
   const std::string extension = detail::lowerExtension(path);
   if (extension == ".pgm") {
-    detail::writeFileAtomically(path, encodePgm(pixels));
+    writeFileAtomically(path, encodePgm(pixels));
   } else if (extension == ".png") {
-    detail::writeFileAtomically(path, encodePng(pixels));
+    writeFileAtomically(path, encodePng(pixels));
   } else {
     throw ParameterError("extension of " + path.string(), "'" + path.extension().string() + "'",
                          ".pgm or .png");

@@ -67,8 +67,18 @@ std::string readFileBytes(const fs::path& path) {
   return bytes;
 }
 
+std::string lowerExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+}  // namespace detail
+
 void writeFileAtomically(const fs::path& path, std::string_view bytes) {
-  const fs::path temporary = temporaryPathFor(path);
+  using detail::throwWriteError;
+  const fs::path temporary = detail::temporaryPathFor(path);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throwWriteError(path, temporary, "cannot create " + temporary.string());
@@ -80,15 +90,6 @@ void writeFileAtomically(const fs::path& path, std::string_view bytes) {
   fs::rename(temporary, path, error);
   if (error) throwWriteError(path, temporary, "rename failed: " + error.message());
 }
-
-std::string lowerExtension(const fs::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-}  // namespace detail
 
 namespace {
 

@@ -141,7 +141,7 @@ void writeMovingAiMap(const std::filesystem::path& path, const Grid<CellState>& 
     }
     text += '\n';
   }
-  detail::writeFileAtomically(path, text);
+  writeFileAtomically(path, text);
 }
 
 }  // namespace scout::io

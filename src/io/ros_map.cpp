@@ -237,7 +237,7 @@ void writeRosMap(const fs::path& yaml_path, const Grid<CellState>& cells, const 
   image_path.replace_extension(".pgm");
   // Image first: a YAML must never name an image that is not there yet.
   writeGreyImage(image_path, toGreyLevels(cells));
-  detail::writeFileAtomically(yaml_path, rosYamlText(image_path.filename().string(), ros));
+  writeFileAtomically(yaml_path, rosYamlText(image_path.filename().string(), ros));
 }
 
 }  // namespace scout::io
