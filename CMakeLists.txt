@@ -116,7 +116,8 @@ target_compile_definitions(scout_experiment PRIVATE
 
 # --- scout::learn: the learned H3. scout_learn_core (oracle, states, datasets)
 # needs no libtorch; scout_learn (the CNN: training, inference) keeps every
-# libtorch header inside its own two translation units. ---------------------------
+# libtorch header inside its own two translation units (pooled_cnn.cpp, the
+# planner's forward pass of the pooled network, includes none). ---------------------------
 option(SCOUT_WITH_TORCH "Build H3 training and inference with libtorch" ON)
 add_library(scout_learn_core
   src/learn/state.cpp
@@ -130,7 +131,8 @@ target_link_libraries(scout_learn_core PUBLIC scout_core
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> nlohmann_json::nlohmann_json Threads::Threads)
 if(SCOUT_WITH_TORCH)
   find_package(Torch REQUIRED)
-  add_library(scout_learn src/learn/torch_model.cpp src/learn/torch_train.cpp src/learn/model_card.cpp)
+  add_library(scout_learn src/learn/torch_model.cpp src/learn/torch_train.cpp src/learn/model_card.cpp
+                          src/learn/pooled_cnn.cpp)
   # libtorch's headers are imported as system headers (its warnings are not ours).
   target_link_libraries(scout_learn PUBLIC scout_learn_core
                         PRIVATE $<BUILD_INTERFACE:scout_warnings> torch nlohmann_json::nlohmann_json)

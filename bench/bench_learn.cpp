@@ -9,6 +9,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/model.hpp"
 #include "scout/learn/oracle.hpp"
+#include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
 
 namespace {
@@ -68,6 +69,66 @@ BENCHMARK(BM_OracleLabels)
     ->Args({3, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// H3 alone on the decisions of a paper-planner episode (50 x 50, shipped
+// model, one libtorch thread), per decision of about 15 candidates:
+// arg 0: LearnedModel::predict, the planner's path (for the pooled network:
+// the direct pooled cut and scout's own forward pass); arg 1: the 50 x 50
+// cut and libtorch's forward pass (the reference); arg 2: the fast pooled cut
+// only. Each recorded decision has a belief of its own, so the cutter rebuilds
+// its padded copy every time (in an episode it follows the explored log).
+void BM_H3PerDecision(benchmark::State& state) {
+  if (!std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
+    state.SkipWithError("no shipped model (make model)");
+    return;
+  }
+  auto model = learn::loadModel(SCOUT_DEFAULT_MODEL, {40, 1});
+  const OccupancyGrid truth = generateRandomRectangles(RandomRectanglesParams{}, 11);
+  const Cell start = *drawStartCell(truth, 11);
+  auto planner = makePlanner(defaultPlannerConfig("paper"), SensorModel{});
+  struct Recorded {
+    Belief belief;
+    std::vector<Candidate> candidates;
+  };
+  struct AllDecisions final : EpisodeObserver {
+    void onDecision(const Decision& d, const Belief& b, Cell, std::int64_t) override {
+      if (!d.candidates.empty()) decisions.push_back({b, d.candidates});
+    }
+    std::vector<Recorded> decisions;
+  } recorder;
+  runEpisode(truth, start, *planner, EpisodeParams{}, &recorder);
+  const auto mode = state.range(0);
+  learn::PooledStateCutter cutter(40);
+  std::vector<double> out;
+  std::vector<float> states;
+  std::size_t next = 0;
+  std::int64_t candidates = 0;
+  for (auto _ : state) {
+    const Recorded& r = recorder.decisions[next++ % recorder.decisions.size()];
+    const std::size_t n = r.candidates.size();
+    out.resize(n);
+    if (mode == 0) {
+      model->predict(r.belief, r.candidates, out);
+    } else if (mode == 1) {
+      states.resize(n * learn::kStateValues);
+      for (std::size_t i = 0; i < n; ++i) {
+        learn::extractState(r.belief, r.candidates[i], 40,
+                            std::span<float>(states.data() + i * learn::kStateValues,
+                                             learn::kStateValues));
+      }
+      model->predictStates(states, out);
+    } else {
+      states.resize(n * learn::kPooledValues);
+      cutter.cut(r.belief, r.candidates, states);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(states.data());
+    candidates += static_cast<std::int64_t>(n);
+  }
+  state.counters["candidates/decision"] =
+      static_cast<double>(candidates) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_H3PerDecision)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // Whole episodes of the paper planner, 50 x 50, with H3 (gamma = 1, the
 // shipped model, one libtorch thread) or without (arg 0).

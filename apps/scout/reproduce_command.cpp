@@ -300,17 +300,22 @@ double cardValMse(const std::filesystem::path& model) {
   return card["metrics"].value("val_mse", kNoValue);
 }
 
-std::string cardDataHash(const std::filesystem::path& model) {
+// Whether the model's card names this dataset and today's default network
+// layout (a model from before a layout change is rebuilt, not reused).
+bool modelIsCurrent(const std::filesystem::path& model, const std::string& data_card_hash) {
   std::ifstream in(learn::modelCardPath(model));
-  if (!in) return "";
+  if (!in) return false;
   const nlohmann::json card = nlohmann::json::parse(in, nullptr, false);
-  if (card.is_discarded() || !card.contains("data")) return "";
-  return card["data"].value("card_hash", "");
+  if (card.is_discarded() || !card.contains("data") || !card.contains("architecture")) {
+    return false;
+  }
+  return card["data"].value("card_hash", "") == data_card_hash &&
+         card["architecture"].value("name", "") == learn::NetworkArch{}.name;
 }
 
 // Builds (or reuses) the dataset and the model of a recipe under `dir`:
 // the dataset resumes where it stopped, and a model whose card names the
-// dataset's card hash is kept.
+// dataset's card hash and the default layout is kept.
 BuiltModel ensureModel(const std::filesystem::path& dir, const ModelRecipe& r, int jobs,
                        bool quiet) {
   const std::string tag = "d" + std::to_string(r.d) + "_T" + std::to_string(r.horizon);
@@ -337,7 +342,7 @@ BuiltModel ensureModel(const std::filesystem::path& dir, const ModelRecipe& r, i
     std::fprintf(stderr, "reproduce: dataset %s: %zu samples in %.1f s\n", tag.c_str(),
                  dataset.size(), secondsSince(t0));
   }
-  if (!std::filesystem::exists(model) || cardDataHash(model) != dataset.card_hash) {
+  if (!std::filesystem::exists(model) || !modelIsCurrent(model, dataset.card_hash)) {
     learn::TrainParams t;
     t.epochs = r.epochs;
     t.patience = r.patience;

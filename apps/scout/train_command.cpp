@@ -15,16 +15,14 @@ struct TrainOptions {
   std::string data;
   std::string out;
   learn::TrainParams params;
-  std::vector<int> channels{8, 16, 16};
+  std::vector<int> channels;  // empty: the layout's default
   bool quiet = false;
 };
 
 void run(TrainOptions& o) {
-  if (o.channels.size() != 3) {
-    throw ParameterError("--channels", std::to_string(o.channels.size()) + " numbers",
-                         "3 numbers (one per convolution)");
-  }
-  for (std::size_t i = 0; i < 3; ++i) o.params.arch.channels[i] = o.channels[i];
+  o.params.arch.channels = o.channels.empty()
+                              ? learn::NetworkArch::defaultChannels(o.params.arch.name)
+                              : o.channels;
   o.params.validate();
   const learn::Dataset data = learn::loadDataset(o.data);
   if (!o.quiet) {
@@ -70,9 +68,12 @@ void addTrainCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--max-samples", p.max_samples, "Use at most this many training samples (0: all)")
       ->capture_default_str();
-  cmd->add_option("--channels", o->channels, "Channels of the three convolutions")
-      ->expected(3)
+  cmd->add_option("--arch", p.arch.name,
+                  "Network layout: scout-cnn-v2 (pooled, fast) or scout-cnn-v1 (strided)")
       ->capture_default_str();
+  cmd->add_option("--channels", o->channels,
+                  "Channels per convolution (v2: 1 number, default 8; v1: 3, default 8 16 16)")
+      ->expected(1, 3);
   cmd->add_option("--hidden", p.arch.hidden, "Width of the hidden layer")->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
   cmd->callback([o, &exit_code] {

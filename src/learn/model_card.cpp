@@ -12,7 +12,21 @@ std::filesystem::path modelCardPath(const std::filesystem::path& model) {
   return card;
 }
 
+std::vector<int> NetworkArch::defaultChannels(const std::string& name) {
+  if (name == kStridedCnn) return {8, 16, 16};
+  return {8};
+}
+
 void NetworkArch::validate() const {
+  if (name != kPooledCnn && name != kStridedCnn) {
+    throw ParameterError("architecture", name,
+                         std::string(kPooledCnn) + " or " + std::string(kStridedCnn));
+  }
+  const std::size_t convolutions = name == kPooledCnn ? 1 : 3;
+  if (channels.size() != convolutions) {
+    throw ParameterError("channels", std::to_string(channels.size()) + " numbers",
+                         std::to_string(convolutions) + " (one per convolution of " + name + ")");
+  }
   for (std::size_t i = 0; i < channels.size(); ++i) {
     requireInRange("channels " + std::to_string(i + 1), channels[i], 1, 256);
   }

@@ -9,19 +9,33 @@
 
 namespace scout::learn {
 
+// Both layouts of model.hpp. Modules are registered under the same names in
+// both ("conv1", "fc1", ...), so a saved file of one layout does not load as
+// the other: the card's architecture decides which one is built.
 class NetImpl : public torch::nn::Module {
  public:
-  explicit NetImpl(const NetworkArch& arch)
-      : conv1_(torch::nn::Conv2dOptions(kStateChannels, arch.channels[0], 5).stride(2).padding(2)),
-        conv2_(
-            torch::nn::Conv2dOptions(arch.channels[0], arch.channels[1], 3).stride(2).padding(1)),
-        conv3_(
-            torch::nn::Conv2dOptions(arch.channels[1], arch.channels[2], 3).stride(2).padding(1)),
-        fc1_(arch.channels[2] * kSpatial * kSpatial, arch.hidden),
-        fc2_(arch.hidden, 1) {
+  explicit NetImpl(const NetworkArch& arch) : pooled_(arch.name == kPooledCnn) {
+    arch.validate();
+    const int last = arch.channels.back();
+    if (pooled_) {
+      conv1_ = torch::nn::Conv2d(
+          torch::nn::Conv2dOptions(kStateChannels, arch.channels[0], 3).stride(2).padding(1));
+    } else {
+      conv1_ = torch::nn::Conv2d(
+          torch::nn::Conv2dOptions(kStateChannels, arch.channels[0], 5).stride(2).padding(2));
+      conv2_ = torch::nn::Conv2d(
+          torch::nn::Conv2dOptions(arch.channels[0], arch.channels[1], 3).stride(2).padding(1));
+      conv3_ = torch::nn::Conv2d(
+          torch::nn::Conv2dOptions(arch.channels[1], arch.channels[2], 3).stride(2).padding(1));
+    }
+    const int spatial = pooled_ ? kPooledSpatial : kStridedSpatial;
+    fc1_ = torch::nn::Linear(last * spatial * spatial, arch.hidden);
+    fc2_ = torch::nn::Linear(arch.hidden, 1);
     register_module("conv1", conv1_);
-    register_module("conv2", conv2_);
-    register_module("conv3", conv3_);
+    if (!pooled_) {
+      register_module("conv2", conv2_);
+      register_module("conv3", conv3_);
+    }
     register_module("fc1", fc1_);
     register_module("fc2", fc2_);
     mean_ = register_buffer("label_mean", torch::zeros({1}));
@@ -30,9 +44,14 @@ class NetImpl : public torch::nn::Module {
 
   /// Normalised output [B] (what the loss sees during training).
   torch::Tensor raw(torch::Tensor x) {
-    x = torch::relu(conv1_(x));
-    x = torch::relu(conv2_(x));
-    x = torch::relu(conv3_(x));
+    if (pooled_) {
+      x = torch::avg_pool2d(x, kPoolFactor);
+      x = torch::relu(conv1_(x));
+    } else {
+      x = torch::relu(conv1_(x));
+      x = torch::relu(conv2_(x));
+      x = torch::relu(conv3_(x));
+    }
     x = torch::relu(fc1_(x.flatten(1)));
     return fc2_(x).squeeze(1);
   }
@@ -45,15 +64,25 @@ class NetImpl : public torch::nn::Module {
     std_.fill_(std);
   }
 
-  /// 50 -> 25 -> 13 -> 7 through the three stride-2 convolutions.
-  static constexpr int kSpatial = 7;
+  [[nodiscard]] bool pooled() const noexcept { return pooled_; }
+  [[nodiscard]] const torch::nn::Conv2d& conv1() const { return conv1_; }
+  [[nodiscard]] const torch::nn::Linear& fc1() const { return fc1_; }
+  [[nodiscard]] const torch::nn::Linear& fc2() const { return fc2_; }
+  [[nodiscard]] float labelMean() const { return mean_.item<float>(); }
+  [[nodiscard]] float labelStd() const { return std_.item<float>(); }
+
+  /// kPooledCnn: 50 -> 10 through the pool, -> 5 through the convolution.
+  static constexpr int kPooledSpatial = kPooledSide / 2;
+  /// kStridedCnn: 50 -> 25 -> 13 -> 7 through the three convolutions.
+  static constexpr int kStridedSpatial = 7;
 
  private:
-  torch::nn::Conv2d conv1_;
-  torch::nn::Conv2d conv2_;
-  torch::nn::Conv2d conv3_;
-  torch::nn::Linear fc1_;
-  torch::nn::Linear fc2_;
+  bool pooled_;
+  torch::nn::Conv2d conv1_{nullptr};
+  torch::nn::Conv2d conv2_{nullptr};
+  torch::nn::Conv2d conv3_{nullptr};
+  torch::nn::Linear fc1_{nullptr};
+  torch::nn::Linear fc2_{nullptr};
   torch::Tensor mean_;
   torch::Tensor std_;
 };
@@ -61,8 +90,14 @@ TORCH_MODULE(Net);
 
 inline constexpr const char* kScoutCnnFormat = "scout-cnn";
 inline constexpr const char* kTorchScriptFormat = "torchscript";
-inline constexpr const char* kArchitectureText =
-    "conv 5x5 stride 2 pad 2 + ReLU, conv 3x3/2 pad 1 + ReLU, conv 3x3/2 pad 1 + ReLU, "
-    "flatten [c3 x 7 x 7], linear + ReLU, linear -> 1; output * label_std + label_mean";
+/// The card's architecture.layers text of a layout.
+inline const char* architectureText(const std::string& name) {
+  if (name == kPooledCnn) {
+    return "avg pool 5x5 (fixed) to [2 x 10 x 10], conv 3x3/2 pad 1 + ReLU, flatten [c1 x 5 x 5], "
+           "linear + ReLU, linear -> 1; output * label_std + label_mean";
+  }
+  return "conv 5x5 stride 2 pad 2 + ReLU, conv 3x3/2 pad 1 + ReLU, conv 3x3/2 pad 1 + ReLU, "
+         "flatten [c3 x 7 x 7], linear + ReLU, linear -> 1; output * label_std + label_mean";
+}
 
 }  // namespace scout::learn

@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "network.hpp"
+#include "pooled_cnn.hpp"
 #include "scout/core/error.hpp"
 #include "scout/learn/model.hpp"
 #include "scout/learn/state.hpp"
@@ -23,6 +25,9 @@ struct LearnedModel::Impl {
   int d = 0;
   Net net{nullptr};
   torch::jit::script::Module script;
+  /// The planner's forward pass of a kPooledCnn model (empty otherwise).
+  std::optional<PooledCnn> fast;
+  std::optional<PooledStateCutter> cutter;
 
   torch::Tensor run(const torch::Tensor& x) {
     if (kind == kScoutCnnFormat) return net->forward(x);
@@ -46,15 +51,39 @@ NetworkArch archFromCard(const Json& card, const std::string& file) {
   NetworkArch arch;
   try {
     const Json& a = card.at("architecture");
-    const auto channels = a.at("channels").get<std::vector<int>>();
-    if (channels.size() != 3) throw ParseError(file, "architecture.channels: expected 3 numbers");
-    for (std::size_t i = 0; i < 3; ++i) arch.channels[i] = channels[i];
+    // Cards written before there were two layouts have no name: they are v1.
+    arch.name = a.value("name", std::string(kStridedCnn));
+    arch.channels = a.at("channels").get<std::vector<int>>();
     arch.hidden = a.at("hidden").get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(file, std::string("architecture: ") + e.what());
   }
-  arch.validate();
+  try {
+    arch.validate();
+  } catch (const ParameterError& e) {
+    throw ParseError(file, std::string("architecture: ") + e.what());
+  }
   return arch;
+}
+
+std::vector<float> values(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return {c.data_ptr<float>(), c.data_ptr<float>() + c.numel()};
+}
+
+PooledCnn pooledCnnOf(Net& net, const NetworkArch& arch) {
+  PooledCnn::Weights w;
+  w.channels = arch.channels[0];
+  w.hidden = arch.hidden;
+  w.conv_weight = values(net->conv1()->weight);
+  w.conv_bias = values(net->conv1()->bias);
+  w.fc1_weight = values(net->fc1()->weight);
+  w.fc1_bias = values(net->fc1()->bias);
+  w.fc2_weight = values(net->fc2()->weight);
+  w.fc2_bias = values(net->fc2()->bias).at(0);
+  w.label_mean = net->labelMean();
+  w.label_std = net->labelStd();
+  return PooledCnn(w);
 }
 
 }  // namespace
@@ -109,6 +138,12 @@ void LearnedModel::predict(const Belief& belief, std::span<const Candidate> cand
     throw ParameterError("h3 size", std::to_string(h3.size()),
                          std::to_string(candidates.size()) + " (one per candidate)");
   }
+  if (impl_->fast) {
+    buffer_.resize(candidates.size() * kPooledValues);
+    impl_->cutter->cut(belief, candidates, buffer_);
+    impl_->fast->forward(buffer_, h3);
+    return;
+  }
   buffer_.resize(candidates.size() * kStateValues);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     extractState(belief, candidates[i], impl_->d,
@@ -158,9 +193,14 @@ std::unique_ptr<LearnedModel> loadModel(const fs::path& path, const ModelLoadOpt
   torch::set_num_threads(options.threads);
   try {
     if (impl->kind == kScoutCnnFormat) {
-      impl->net = Net(archFromCard(card, card_path.string()));
+      const NetworkArch arch = archFromCard(card, card_path.string());
+      impl->net = Net(arch);
       torch::load(impl->net, file);
       impl->net->eval();
+      if (arch.name == kPooledCnn) {
+        impl->fast.emplace(pooledCnnOf(impl->net, arch));
+        impl->cutter.emplace(impl->d);
+      }
     } else {
       impl->script = torch::jit::load(file);
       impl->script.eval();

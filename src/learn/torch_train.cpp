@@ -211,8 +211,8 @@ TrainResult trainModel(const Dataset& data, const fs::path& dataset_dir, const T
                    {"out_of_grid", "explored and occupied"},
                    {"resize", kResizeMethod}};
   card["output"] = "H3, the predicted V_T, in label units [cells for objective gain]";
-  card["architecture"] = {{"name", "scout-cnn-v1"},
-                          {"layers", kArchitectureText},
+  card["architecture"] = {{"name", params.arch.name},
+                          {"layers", architectureText(params.arch.name)},
                           {"channels", params.arch.channels},
                           {"hidden", params.arch.hidden},
                           {"parameters", parameter_count}};

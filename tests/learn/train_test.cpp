@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "scout/core/error.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/learn/model.hpp"
+#include "scout/planner/planner_registry.hpp"
 #include "scout/learn/state.hpp"
 
 namespace scout::learn {
@@ -41,7 +46,7 @@ const fs::path& tinyDataset() {
 
 TrainParams tinyTraining() {
   TrainParams t;
-  t.arch.channels = {4, 8, 8};
+  t.arch.channels = {4};
   t.arch.hidden = 16;
   t.epochs = 12;
   t.patience = 4;
@@ -141,8 +146,73 @@ TEST(Train, RejectsBadParameters) {
   t.val_fraction = 1;
   EXPECT_THROW(t.validate(), ParameterError);
   t = TrainParams{};
-  t.arch.channels[1] = 0;
+  t.arch.channels[0] = 0;
   EXPECT_THROW(t.validate(), ParameterError);
+  t = TrainParams{};
+  t.arch.channels = {8, 16, 16};  // three convolutions are the strided layout's
+  EXPECT_THROW(t.validate(), ParameterError);
+  t.arch.name = kStridedCnn;
+  EXPECT_NO_THROW(t.validate());
+  t.arch.name = "scout-cnn-v9";
+  EXPECT_THROW(t.validate(), ParameterError);
+}
+
+// The pooled layout's own forward pass (what the planner runs) gives
+// libtorch's outputs on the states of real decisions, for a trained model.
+TEST(Train, PooledForwardPassMatchesLibtorch) {
+  const Dataset data = loadDataset(tinyDataset());
+  TrainParams t = tinyTraining();
+  t.epochs = 2;
+  const fs::path out = tempDir("fast") / "tiny.pt";
+  trainModel(data, tinyDataset(), t, out);
+  auto model = loadModel(out, {16, 1});
+  const OccupancyGrid truth = generateRandomRectangles(RandomRectanglesParams{}, 5);
+  PlannerConfig config = defaultPlannerConfig("paper");
+  config.frontier.evaluator.weights.gamma = 1;
+  auto planner = makePlanner(config, SensorModel{}, model.get());
+  Rng rng(2);
+  Belief belief(truth.width(), truth.height());
+  Cell at = *drawStartCell(truth, 5);
+  std::size_t compared = 0;
+  for (int decision = 0; decision < 20; ++decision) {
+    belief.scan(truth, at, Footprint(SensorModel{}));
+    const Decision d = planner->decide(PlanningContext{belief, at, rng});
+    if (d.candidates.empty()) break;
+    std::vector<float> states(d.candidates.size() * kStateValues);
+    for (std::size_t i = 0; i < d.candidates.size(); ++i) {
+      extractState(belief, d.candidates[i], 16,
+                   std::span<float>(states.data() + i * kStateValues, kStateValues));
+    }
+    std::vector<double> reference(d.candidates.size());
+    model->predictStates(states, reference);
+    for (std::size_t i = 0; i < d.candidates.size(); ++i) {
+      EXPECT_NEAR(d.candidates[i].h3, reference[i], 1e-4 * (1 + std::abs(reference[i])));
+      ++compared;
+    }
+    at = d.candidates[d.chosen].point;
+  }
+  EXPECT_GT(compared, 50U);
+}
+
+// The strided layout (scout-cnn-v1) still trains, and loads into libtorch.
+TEST(Train, StridedLayoutTrainsAndLoads) {
+  const Dataset data = loadDataset(tinyDataset());
+  TrainParams t = tinyTraining();
+  t.arch.name = kStridedCnn;
+  t.arch.channels = {4, 8, 8};
+  t.epochs = 2;
+  const fs::path out = tempDir("strided") / "tiny.pt";
+  const TrainResult r = trainModel(data, tinyDataset(), t, out);
+  std::ifstream in(modelCardPath(out));
+  const auto card = nlohmann::json::parse(in);
+  EXPECT_EQ(card["architecture"]["name"], kStridedCnn);
+  EXPECT_EQ(card["architecture"]["channels"], nlohmann::json({4, 8, 8}));
+  auto model = loadModel(out, {16, 1});
+  std::vector<float> state(kStateValues, 0.0F);
+  double y = 0;
+  model->predictStates(state, std::span<double>(&y, 1));
+  EXPECT_TRUE(std::isfinite(y));
+  EXPECT_GT(r.parameters, 0U);
 }
 
 }  // namespace

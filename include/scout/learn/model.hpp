@@ -18,7 +18,6 @@
 /// it to `threads` (1 by default: a decision's batch is small, and parallel
 /// experiments run one planner per core).
 
-#include <array>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -32,13 +31,29 @@ namespace scout::learn {
 /// The card beside a model file: "dir/model.pt" -> "dir/model.card.json".
 std::filesystem::path modelCardPath(const std::filesystem::path& model);
 
-/// scout's CNN: three strided convolutions (5x5/2, 3x3/2, 3x3/2, ReLU) taking
-/// [2, 50, 50] to [c3, 7, 7], one hidden fully connected layer (ReLU), one
-/// output; the output is de-normalised (times the training labels' std, plus
-/// their mean) inside the network, so it is in label units.
+/// scout's CNN, in one of two layouts (the card's architecture.name):
+///  - "scout-cnn-v2" (kPooledCnn, the default): a fixed 5 x 5 average pool
+///    takes [2, 50, 50] to [2, 10, 10]; one convolution 3x3 stride 2 pad 1
+///    (ReLU) to [c, 5, 5]; one hidden fully connected layer (ReLU); one output.
+///    About 6 600 parameters and 10 000 multiply-adds per candidate, so a
+///    decision's batch costs microseconds. The planner runs it with scout's own
+///    forward pass (pooled_cnn.hpp, checked against libtorch's).
+///  - "scout-cnn-v1" (kStridedCnn): three strided convolutions (5x5/2, 3x3/2,
+///    3x3/2, ReLU) to [c3, 7, 7], then the same two fully connected layers.
+///    About 580 000 multiply-adds per candidate; it runs in libtorch.
+/// Either way the output is de-normalised (times the training labels' std,
+/// plus their mean) inside the network, so it is in label units.
+inline constexpr const char* kPooledCnn = "scout-cnn-v2";
+inline constexpr const char* kStridedCnn = "scout-cnn-v1";
+
 struct NetworkArch {
-  std::array<int, 3> channels{8, 16, 16};  ///< per convolution, 1 .. 256
-  int hidden = 32;                         ///< fully connected width, 1 .. 4096
+  std::string name = kPooledCnn;  ///< kPooledCnn or kStridedCnn
+  /// Per convolution, each 1 .. 256: one number for kPooledCnn, three for
+  /// kStridedCnn.
+  std::vector<int> channels{8};
+  int hidden = 32;  ///< fully connected width, 1 .. 4096
+  /// The default channels of a layout: {8} or {8, 16, 16}.
+  static std::vector<int> defaultChannels(const std::string& name);
   void validate() const;
 };
 
@@ -60,7 +75,9 @@ class LearnedModel final : public FutureReturnModel {
   [[nodiscard]] std::string name() const override;
   void predict(const Belief& belief, std::span<const Candidate> candidates,
                std::span<double> h3) override;
-  /// Evaluates ready-made states: out.size() states of kStateValues floats each.
+  /// Evaluates ready-made states: out.size() states of kStateValues floats each,
+  /// always in libtorch (for a kPooledCnn model this is the reference that
+  /// predict's own forward pass is tested against).
   void predictStates(std::span<const float> states, std::span<double> out);
 
   [[nodiscard]] int d() const noexcept;
