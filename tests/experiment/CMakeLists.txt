@@ -36,4 +36,11 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
                          TIMEOUT 180 FIXTURES_REQUIRED reproduce_cache
                          PASS_REGULAR_EXPRESSION "NOT the paper's design")
   endforeach()
+  set_tests_properties(scout_reproduce_quick_state-size PROPERTIES
+                       FIXTURES_SETUP reproduce_state_size)
+  add_test(NAME scout_reproduce_rebuilds_stale_model
+           COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rebuilds_stale_model.cmake)
+  set_tests_properties(scout_reproduce_rebuilds_stale_model PROPERTIES
+                       TIMEOUT 180 FIXTURES_REQUIRED "reproduce_cache;reproduce_state_size")
 endif()
