@@ -1,8 +1,8 @@
 #include "pooled_cnn.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include "scout/core/error.hpp"
@@ -43,11 +43,12 @@ PooledCnn::PooledCnn(const Weights& w)
   conv_bias_ = w.conv_bias;
   fc1_weight_.resize(features * h);
   for (std::size_t j = 0; j < h; ++j) {
-    for (std::size_t f = 0; f < features; ++f) fc1_weight_[f * h + j] = w.fc1_weight[j * features + f];
+    for (std::size_t f = 0; f < features; ++f)
+      fc1_weight_[f * h + j] = w.fc1_weight[j * features + f];
   }
   fc1_bias_ = w.fc1_bias;
   fc2_weight_ = w.fc2_weight;
-  position_sums_.resize(c);
+  position_sums_.resize(kSide * c);
   conv_.resize(static_cast<std::size_t>(kPositions) * c);
   hidden_values_.resize(h);
 }
@@ -59,11 +60,12 @@ namespace {
 // not: with them fixed, the compiler keeps the accumulators in registers.
 // Either way the sums run in the same order, so the results are identical.
 template <std::size_t C, std::size_t H>
-[[gnu::always_inline]] inline float forwardOne(const float* __restrict x, std::size_t c_runtime, std::size_t h_runtime,
-                 const float* __restrict conv_weight, const float* __restrict conv_bias,
-                 const float* __restrict fc1_weight, const float* __restrict fc1_bias,
-                 const float* __restrict fc2_weight, float fc2_bias, float* __restrict position_sums,
-                 float* __restrict conv, float* __restrict hidden) {
+[[gnu::always_inline]] inline float forwardOne(
+    const float* __restrict x, std::size_t c_runtime, std::size_t h_runtime,
+    const float* __restrict conv_weight, const float* __restrict conv_bias,
+    const float* __restrict fc1_weight, const float* __restrict fc1_bias,
+    const float* __restrict fc2_weight, float fc2_bias, float* __restrict position_sums,
+    float* __restrict conv, float* __restrict hidden) {
   constexpr int kIn = kPooledSide;
   constexpr int kSide = PooledCnn::kSide;
   constexpr std::size_t kPositions = PooledCnn::kPositions;
@@ -100,21 +102,30 @@ template <std::size_t C, std::size_t H>
     }
     return source;
   }();
-  // Convolution + ReLU: conv[p][o], each position's sums in a local.
+  // Convolution + ReLU: conv[p][o]. The five positions of an output row are
+  // summed side by side, so that five independent chains of additions hide
+  // each other's latency.
   const auto convolve = [&](float* __restrict acc) {
-    for (std::size_t p = 0; p < kPositions; ++p) {
-      for (std::size_t o = 0; o < c; ++o) acc[o] = conv_bias[o];
-      const std::uint16_t* source = kPatchSource.data() + p * kTaps;
-      for (std::size_t t = 0; t < kTaps; ++t) {
-        const float a = padded[source[t]];
-        const float* __restrict wt = conv_weight + t * c;
-        for (std::size_t o = 0; o < c; ++o) acc[o] += a * wt[o];
+    for (int oy = 0; oy < kSide; ++oy) {
+      const std::size_t row = static_cast<std::size_t>(oy) * kSide;
+      for (std::size_t q = 0; q < kSide; ++q) {
+        for (std::size_t o = 0; o < c; ++o) acc[q * c + o] = conv_bias[o];
       }
-      for (std::size_t o = 0; o < c; ++o) conv[p * c + o] = std::max(acc[o], 0.0F);
+      for (std::size_t t = 0; t < kTaps; ++t) {
+        const float* __restrict wt = conv_weight + t * c;
+        for (std::size_t q = 0; q < kSide; ++q) {
+          const float a = padded[kPatchSource[(row + q) * kTaps + t]];
+          for (std::size_t o = 0; o < c; ++o) acc[q * c + o] += a * wt[o];
+        }
+      }
+      for (std::size_t q = 0; q < kSide; ++q) {
+        for (std::size_t o = 0; o < c; ++o)
+          conv[(row + q) * c + o] = std::max(acc[q * c + o], 0.0F);
+      }
     }
   };
   if constexpr (C != 0) {
-    std::array<float, C> acc;
+    std::array<float, kSide * C> acc;  // locals the compiler can keep in registers
     convolve(acc.data());
   } else {
     convolve(position_sums);
@@ -124,7 +135,6 @@ template <std::size_t C, std::size_t H>
     for (std::size_t j = 0; j < h; ++j) sums[j] = fc1_bias[j];
     for (std::size_t o = 0; o < c; ++o) {
       for (std::size_t p = 0; p < kPositions; ++p) {
-        // (Skipping the ReLU's zeros would cost more in mispredicted branches.)
         const float a = conv[p * c + o];
         const float* __restrict wt = fc1_weight + (o * kPositions + p) * h;
         for (std::size_t j = 0; j < h; ++j) sums[j] += a * wt[j];
@@ -152,23 +162,23 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 void PooledCnn::forward(std::span<const float> pooled, std::span<double> out) {
   if (pooled.size() != out.size() * kPooledValues) {
-    throw ParameterError("pooled states size", std::to_string(pooled.size()),
-                         std::to_string(out.size()) + " x " + std::to_string(kPooledValues) +
-                             " floats");
+    throw ParameterError(
+        "pooled states size", std::to_string(pooled.size()),
+        std::to_string(out.size()) + " x " + std::to_string(kPooledValues) + " floats");
   }
   const auto c = static_cast<std::size_t>(channels_);
   const auto h = static_cast<std::size_t>(hidden_);
   const bool fixed = c == kDefaultChannels && h == kDefaultHidden;
   for (std::size_t b = 0; b < out.size(); ++b) {
     const float* x = pooled.data() + b * kPooledValues;
-    const float y =
-        fixed ? forwardOne<kDefaultChannels, kDefaultHidden>(
-                    x, c, h, conv_weight_.data(), conv_bias_.data(), fc1_weight_.data(),
-                    fc1_bias_.data(), fc2_weight_.data(), fc2_bias_, position_sums_.data(),
-                    conv_.data(), hidden_values_.data())
-              : forwardOne<0, 0>(x, c, h, conv_weight_.data(), conv_bias_.data(),
-                                 fc1_weight_.data(), fc1_bias_.data(), fc2_weight_.data(),
-                                 fc2_bias_, position_sums_.data(), conv_.data(), hidden_values_.data());
+    const float y = fixed ? forwardOne<kDefaultChannels, kDefaultHidden>(
+                                x, c, h, conv_weight_.data(), conv_bias_.data(), fc1_weight_.data(),
+                                fc1_bias_.data(), fc2_weight_.data(), fc2_bias_,
+                                position_sums_.data(), conv_.data(), hidden_values_.data())
+                          : forwardOne<0, 0>(x, c, h, conv_weight_.data(), conv_bias_.data(),
+                                             fc1_weight_.data(), fc1_bias_.data(),
+                                             fc2_weight_.data(), fc2_bias_, position_sums_.data(),
+                                             conv_.data(), hidden_values_.data());
     out[b] = static_cast<double>(y * label_std_ + label_mean_);
   }
 }

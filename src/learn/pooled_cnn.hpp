@@ -59,8 +59,8 @@ class PooledCnn {
   float label_mean_;
   float label_std_;
   // Scratch for one state.
-  std::vector<float> position_sums_;  // [channels]: one position's sums
-  std::vector<float> conv_;     // [kPositions][channels]
+  std::vector<float> position_sums_;  // [kSide][channels]: one output row's sums
+  std::vector<float> conv_;           // [kPositions][channels]
   std::vector<float> hidden_values_;
 };
 

@@ -204,8 +204,7 @@ void PooledStateCutter::update(const Belief& belief) {
     const std::size_t y = i / static_cast<std::size_t>(w);
     return (y + static_cast<std::size_t>(margin_)) * stride + x + static_cast<std::size_t>(margin_);
   };
-  if (belief.identity() != identity_ || log.size() < log_position_ || w != width_ ||
-      h != height_) {
+  if (belief.identity() != identity_ || log.size() < log_position_ || w != width_ || h != height_) {
     width_ = w;
     height_ = h;
     codes_.assign(stride * static_cast<std::size_t>(h + 2 * margin_), kOutsideCode);
