@@ -27,7 +27,7 @@ demo: build
 	./scripts/demo.sh $(BUILD_DIR) $(DEMO_OUT)
 
 # The shipped H3 model (models/h3_d40_T1.pt): training data and training, about
-# 3 minutes on two cores.
+# 16 seconds on two cores.
 model: build
 	./scripts/make_model.sh $(BUILD_DIR)
 
