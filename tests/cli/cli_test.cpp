@@ -165,6 +165,20 @@ INSTANTIATE_TEST_SUITE_P(
       return name + "_" + std::to_string(param_info.index);
     });
 
+// The network layout and its channel list are checked before any data is read
+// or anything is written.
+TEST_F(Cli, TrainRefusesAnUnknownLayoutAndAWrongChannelCount) {
+  const std::string common = "train --data " + dir_.string() + " --out " + path("m.pt");
+  Result r = scout(common + " --arch scout-cnn-v9");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("architecture"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("scout-cnn-v2"), std::string::npos) << r.output;
+  r = scout(common + " --channels 8 16 16");  // three convolutions are the strided layout's
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("channels"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("m.pt")));
+}
+
 TEST_F(Cli, RunRefusesAStartInsideAnObstacle) {
   {
     std::ofstream f(path("walls.map"));
