@@ -229,13 +229,18 @@ void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> can
   checkSize(out.size(), candidates.size() * kPooledValues, "pooled states");
   update(belief);
   const Axis& axis = *axis_;
-  const auto d = static_cast<std::size_t>(span_);
+  const auto span = static_cast<std::size_t>(span_);
   const auto stride = static_cast<std::size_t>(width_ + 2 * margin_ + span_ - d_);
   const Mask& mask = belief.mask();
-  column_sums_.resize(d);
-  wide_sums_.resize(d);
+  column_sums_.resize(span);
+  wide_sums_.resize(span);
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Candidate& c = candidates[k];
+    if (!mask.contains(c.point)) {
+      throw ParameterError(
+          "candidate point", std::to_string(c.point.x) + "," + std::to_string(c.point.y),
+          "a cell of the " + std::to_string(width_) + " x " + std::to_string(height_) + " grid");
+    }
     // The window's top-left cell in the padded copy (the point is in the grid).
     const std::size_t x0 = static_cast<std::size_t>(c.point.x + margin_ - d_ / 2);
     const std::size_t y0 = static_cast<std::size_t>(c.point.y + margin_ - d_ / 2);
@@ -246,7 +251,7 @@ void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> can
       // (Plain restrict pointers: through a vector's operator[] the compiler
       // must assume a byte store may change the vector and cannot vectorize.)
       std::uint8_t* __restrict sums = column_sums_.data();
-      std::fill(sums, sums + d, std::uint8_t{0});
+      std::fill(sums, sums + span, std::uint8_t{0});
       for (int t = axis.block_first[static_cast<std::size_t>(by)];
            t < axis.block_first[static_cast<std::size_t>(by) + 1]; ++t) {
         const AxisTaps::Tap& row = axis.taps[static_cast<std::size_t>(t)];
@@ -255,7 +260,9 @@ void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> can
         // Added `count` times rather than multiplied: vectors have no byte
         // multiply.
         for (int repeat = 0; repeat < row.count; ++repeat) {
-          for (std::size_t u = 0; u < d; ++u) sums[u] = static_cast<std::uint8_t>(sums[u] + src[u]);
+          for (std::size_t u = 0; u < span; ++u) {
+            sums[u] = static_cast<std::uint8_t>(sums[u] + src[u]);
+          }
         }
       }
       // Then the columns of each block, as dense dot products over the
@@ -263,14 +270,15 @@ void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> can
       // each channel's block sum is <= 25, so neither byte overflows.
       // (16-bit signed lanes, the pattern vector multiply-add instructions take.)
       std::int16_t* __restrict wide = wide_sums_.data();
-      for (std::size_t u = 0; u < d; ++u) {
+      for (std::size_t u = 0; u < span; ++u) {
         wide[u] = static_cast<std::int16_t>((sums[u] & 0x0F) | ((sums[u] & 0xF0) << 4));
       }
       for (int bx = 0; bx < kPooledSide; ++bx) {
         const std::int16_t* __restrict weight =
-            axis.weights.data() + static_cast<std::size_t>(bx) * d;
+            axis.weights.data() + static_cast<std::size_t>(bx) * span;
         std::int32_t both = 0;
-        for (std::size_t u = 0; u < d; ++u) both += static_cast<std::int32_t>(weight[u]) * wide[u];
+        for (std::size_t u = 0; u < span; ++u)
+          both += static_cast<std::int32_t>(weight[u]) * wide[u];
         temp[static_cast<std::size_t>(by * kPooledSide + bx)] = static_cast<int>(both & 0xFF);
         occupied[static_cast<std::size_t>(by * kPooledSide + bx)] = static_cast<int>(both >> 8);
       }

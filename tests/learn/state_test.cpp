@@ -144,8 +144,8 @@ TEST(State, PooledStateCutterEqualsCutThenPool) {
           poolState(state, reference);
           for (std::size_t i = 0; i < kPooledValues; ++i) {
             ASSERT_EQ(fast[k * kPooledValues + i], reference[i])
-                << "d " << d << " point " << candidates[k].point.x << ","
-                << candidates[k].point.y << " value " << i;
+                << "d " << d << " point " << candidates[k].point.x << "," << candidates[k].point.y
+                << " value " << i;
           }
         }
       }
@@ -165,6 +165,9 @@ TEST(State, RejectsBadSizes) {
   PooledStateCutter cutter(10);
   EXPECT_THROW(cutter.cut(belief, std::span<const Candidate>(&c, 1), pooled), ParameterError);
   EXPECT_THROW(PooledStateCutter(1), ParameterError);
+  std::vector<float> one(kPooledValues);
+  c.point = {4, 0};  // outside the 4 x 4 grid
+  EXPECT_THROW(cutter.cut(belief, std::span<const Candidate>(&c, 1), one), ParameterError);
 }
 
 }  // namespace
