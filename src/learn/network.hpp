@@ -9,9 +9,10 @@
 
 namespace scout::learn {
 
-// Both layouts of model.hpp. Modules are registered under the same names in
-// both ("conv1", "fc1", ...), so a saved file of one layout does not load as
-// the other: the card's architecture decides which one is built.
+// Both layouts of model.hpp; the card's architecture decides which one is
+// built. A saved file of one layout does not load as the other: torch::load
+// refuses the missing submodules, and the pooled forward pass refuses weights
+// of another shape (a test checks both).
 class NetImpl : public torch::nn::Module {
  public:
   explicit NetImpl(const NetworkArch& arch) : pooled_(arch.name == kPooledCnn) {

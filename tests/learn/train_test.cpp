@@ -213,6 +213,25 @@ TEST(Train, StridedLayoutTrainsAndLoads) {
   model->predictStates(state, std::span<double>(&y, 1));
   EXPECT_TRUE(std::isfinite(y));
   EXPECT_GT(r.parameters, 0U);
+
+  // Weights of one layout under a card of the other are refused when loading.
+  TrainParams pooled = tinyTraining();
+  pooled.epochs = 1;
+  const fs::path pooled_out = tempDir("pooled") / "tiny.pt";
+  trainModel(data, tinyDataset(), pooled, pooled_out);
+  const fs::path mixed = tempDir("mixed");
+  fs::copy_file(out, mixed / "strided.pt");
+  fs::copy_file(modelCardPath(pooled_out), mixed / "strided.card.json");
+  fs::copy_file(pooled_out, mixed / "pooled.pt");
+  fs::copy_file(modelCardPath(out), mixed / "pooled.card.json");
+  for (const char* name : {"strided.pt", "pooled.pt"}) {
+    try {
+      loadModel(mixed / name, {16, 1});
+      ADD_FAILURE() << name << " loaded under the other layout's card";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot be loaded"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
