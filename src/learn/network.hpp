@@ -65,7 +65,6 @@ class NetImpl : public torch::nn::Module {
     std_.fill_(std);
   }
 
-  [[nodiscard]] bool pooled() const noexcept { return pooled_; }
   [[nodiscard]] const torch::nn::Conv2d& conv1() const { return conv1_; }
   [[nodiscard]] const torch::nn::Linear& fc1() const { return fc1_; }
   [[nodiscard]] const torch::nn::Linear& fc2() const { return fc2_; }

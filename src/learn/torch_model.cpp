@@ -51,7 +51,7 @@ NetworkArch archFromCard(const Json& card, const std::string& file) {
   NetworkArch arch;
   try {
     const Json& a = card.at("architecture");
-    // Cards written before there were two layouts have no name: they are v1.
+    // A card without a name is read as v1, the only layout before v2.
     arch.name = a.value("name", std::string(kStridedCnn));
     arch.channels = a.at("channels").get<std::vector<int>>();
     arch.hidden = a.at("hidden").get<int>();
