@@ -121,6 +121,7 @@ target_compile_definitions(scout_experiment PRIVATE
 option(SCOUT_WITH_TORCH "Build H3 training and inference with libtorch" ON)
 add_library(scout_learn_core
   src/learn/state.cpp
+  src/learn/pooled_state.cpp
   src/learn/oracle.cpp
   src/learn/oracle_reference.cpp
   src/learn/npy.cpp

@@ -9,6 +9,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/model.hpp"
 #include "scout/learn/oracle.hpp"
+#include "scout/learn/pooled_state.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
 
@@ -112,9 +113,9 @@ void BM_H3PerDecision(benchmark::State& state) {
     } else if (mode == 1) {
       states.resize(n * learn::kStateValues);
       for (std::size_t i = 0; i < n; ++i) {
-        learn::extractState(r.belief, r.candidates[i], 40,
-                            std::span<float>(states.data() + i * learn::kStateValues,
-                                             learn::kStateValues));
+        learn::extractState(
+            r.belief, r.candidates[i], 40,
+            std::span<float>(states.data() + i * learn::kStateValues, learn::kStateValues));
       }
       model->predictStates(states, out);
     } else {

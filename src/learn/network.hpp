@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include "scout/learn/model.hpp"
+#include "scout/learn/pooled_state.hpp"
 #include "scout/learn/state.hpp"
 
 namespace scout::learn {

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "scout/learn/state.hpp"
+#include "scout/learn/pooled_state.hpp"
 
 namespace scout::learn {
 

@@ -3,14 +3,15 @@
 
 #include <cmath>
 #include <fstream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "network.hpp"
 #include "pooled_cnn.hpp"
 #include "scout/core/error.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/learn/pooled_state.hpp"
 #include "scout/learn/state.hpp"
 
 namespace scout::learn {
