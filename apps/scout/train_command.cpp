@@ -20,9 +20,8 @@ struct TrainOptions {
 };
 
 void run(TrainOptions& o) {
-  o.params.arch.channels = o.channels.empty()
-                              ? learn::NetworkArch::defaultChannels(o.params.arch.name)
-                              : o.channels;
+  o.params.arch.channels =
+      o.channels.empty() ? learn::NetworkArch::defaultChannels(o.params.arch.name) : o.channels;
   o.params.validate();
   const learn::Dataset data = learn::loadDataset(o.data);
   if (!o.quiet) {

@@ -10,8 +10,8 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/model.hpp"
-#include "scout/planner/planner_registry.hpp"
 #include "scout/learn/state.hpp"
+#include "scout/planner/planner_registry.hpp"
 
 namespace scout::learn {
 namespace {
