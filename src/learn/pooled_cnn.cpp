@@ -9,17 +9,6 @@
 
 namespace scout::learn {
 
-namespace {
-
-void requireSize(const std::vector<float>& v, std::size_t expected, const char* what) {
-  if (v.size() != expected) {
-    throw ParameterError(what, std::to_string(v.size()) + " values",
-                         std::to_string(expected) + " values");
-  }
-}
-
-}  // namespace
-
 PooledCnn::PooledCnn(const Weights& w)
     : channels_(w.channels),
       hidden_(w.hidden),
@@ -31,11 +20,11 @@ PooledCnn::PooledCnn(const Weights& w)
   const auto c = static_cast<std::size_t>(channels_);
   const auto h = static_cast<std::size_t>(hidden_);
   const std::size_t features = c * kPositions;
-  requireSize(w.conv_weight, c * kTaps, "conv weight");
-  requireSize(w.conv_bias, c, "conv bias");
-  requireSize(w.fc1_weight, h * features, "fc1 weight");
-  requireSize(w.fc1_bias, h, "fc1 bias");
-  requireSize(w.fc2_weight, h, "fc2 weight");
+  requireSize("conv weight", w.conv_weight.size(), c * kTaps);
+  requireSize("conv bias", w.conv_bias.size(), c);
+  requireSize("fc1 weight", w.fc1_weight.size(), h * features);
+  requireSize("fc1 bias", w.fc1_bias.size(), h);
+  requireSize("fc2 weight", w.fc2_weight.size(), h);
   conv_weight_.resize(kTaps * c);
   for (std::size_t o = 0; o < c; ++o) {
     for (std::size_t t = 0; t < kTaps; ++t) conv_weight_[t * c + o] = w.conv_weight[o * kTaps + t];

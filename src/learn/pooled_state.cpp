@@ -12,19 +12,13 @@ namespace scout::learn {
 
 namespace {
 
-void checkSize(std::size_t got, std::size_t expected, const char* what) {
-  if (got != expected) {
-    throw ParameterError(what, std::to_string(got), std::to_string(expected) + " values");
-  }
-}
-
 constexpr float kPoolArea = static_cast<float>(kPoolFactor * kPoolFactor);
 
 }  // namespace
 
 void poolState(std::span<const float> state, std::span<float> pooled) {
-  checkSize(state.size(), kStateValues, "state");
-  checkSize(pooled.size(), kPooledValues, "pooled state");
+  requireSize("state", state.size(), kStateValues);
+  requireSize("pooled state", pooled.size(), kPooledValues);
   for (int c = 0; c < kStateChannels; ++c) {
     for (int py = 0; py < kPooledSide; ++py) {
       for (int px = 0; px < kPooledSide; ++px) {
@@ -43,7 +37,7 @@ void poolState(std::span<const float> state, std::span<float> pooled) {
 
 void extractPooledState(const Belief& belief, const Candidate& candidate, int d,
                         std::span<float> out) {
-  checkSize(out.size(), kPooledValues, "pooled state");
+  requireSize("pooled state", out.size(), kPooledValues);
   thread_local std::vector<float> state(kStateValues);
   extractState(belief, candidate, d, state);
   poolState(state, out);
@@ -152,7 +146,7 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> candidates,
                             std::span<float> out) {
-  checkSize(out.size(), candidates.size() * kPooledValues, "pooled states");
+  requireSize("pooled states", out.size(), candidates.size() * kPooledValues);
   update(belief);
   const Axis& axis = *axis_;
   const auto span = static_cast<std::size_t>(span_);

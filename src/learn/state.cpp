@@ -12,12 +12,6 @@ void validateStateSize(int d) { requireInRange("d (state size)", d, kMinStateSiz
 
 namespace {
 
-void checkSize(std::size_t got, std::size_t expected, const char* what) {
-  if (got != expected) {
-    throw ParameterError(what, std::to_string(got), std::to_string(expected) + " values");
-  }
-}
-
 // The d x d window of the two channels (temp_mask needs the candidate's newly
 // explored cells stamped in), row-major, 1 outside the grid. Only the rows and
 // columns the resize reads matter, but d <= 512 keeps the whole window small
@@ -82,19 +76,19 @@ void cutState(const Belief& belief, const Candidate& candidate, int d, const Put
 
 void extractState(const Belief& belief, const Candidate& candidate, int d,
                   std::span<std::uint8_t> out) {
-  checkSize(out.size(), kStateValues, "state buffer");
+  requireSize("state buffer", out.size(), kStateValues);
   cutState(belief, candidate, d, [out](std::size_t i, std::uint8_t v) { out[i] = v; });
 }
 
 void extractState(const Belief& belief, const Candidate& candidate, int d, std::span<float> out) {
-  checkSize(out.size(), kStateValues, "state buffer");
+  requireSize("state buffer", out.size(), kStateValues);
   cutState(belief, candidate, d,
            [out](std::size_t i, std::uint8_t v) { out[i] = static_cast<float>(v); });
 }
 
 void packState(std::span<const std::uint8_t> state, std::span<std::uint8_t> packed) {
-  checkSize(state.size(), kStateValues, "state");
-  checkSize(packed.size(), kPackedStateBytes, "packed state");
+  requireSize("state", state.size(), kStateValues);
+  requireSize("packed state", packed.size(), kPackedStateBytes);
   for (std::size_t b = 0; b < kPackedStateBytes; ++b) {
     std::uint8_t byte = 0;
     for (std::size_t k = 0; k < 8; ++k) {
@@ -105,8 +99,8 @@ void packState(std::span<const std::uint8_t> state, std::span<std::uint8_t> pack
 }
 
 void unpackState(std::span<const std::uint8_t> packed, std::span<float> state) {
-  checkSize(packed.size(), kPackedStateBytes, "packed state");
-  checkSize(state.size(), kStateValues, "state");
+  requireSize("packed state", packed.size(), kPackedStateBytes);
+  requireSize("state", state.size(), kStateValues);
   for (std::size_t b = 0; b < kPackedStateBytes; ++b) {
     for (std::size_t k = 0; k < 8; ++k) {
       state[8 * b + k] = static_cast<float>((packed[b] >> (7 - k)) & 1U);

@@ -70,4 +70,12 @@ void requireInRange(const std::string& name, T value, T lo, T hi) {
   }
 }
 
+/// Throws ParameterError unless a buffer or array holds `expected` values.
+inline void requireSize(const std::string& name, std::size_t got, std::size_t expected) {
+  if (got != expected) {
+    throw ParameterError(name, std::to_string(got) + " values",
+                         std::to_string(expected) + " values");
+  }
+}
+
 }  // namespace scout
