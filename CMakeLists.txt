@@ -7,6 +7,7 @@ option(SCOUT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_CLI "Build the scout command-line tool" ON)
+option(SCOUT_BUILD_PYTHON "Build the Python package (pybind11, /usr/bin/python3)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -56,6 +57,7 @@ add_library(scout_core
   src/planner/planner_registry.cpp
   src/episode/episode.cpp
   src/episode/replay.cpp
+  src/episode/stepper.cpp
 )
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
@@ -143,6 +145,25 @@ else()
 endif()
 add_library(scout::learn ALIAS scout_learn)
 
+# --- scout::run: what `scout run` does with its parameters (validation, the H3
+# model rule, summary.json, pictures), shared by the CLI and the Python package. ----
+add_library(scout_run
+  src/run/map_request.cpp
+  src/run/run_params.cpp
+  src/run/episode_output.cpp
+)
+add_library(scout::run ALIAS scout_run)
+target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn nlohmann_json::nlohmann_json
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+# `scout run --planner paper` (and scout.run_episode) use the shipped H3 model when it is there.
+target_compile_definitions(scout_run PRIVATE
+  SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
+
+# Static libraries linked into the Python extension (a shared object) must be
+# position-independent code.
+set_target_properties(scout_core scout_io scout_viz scout_experiment scout_learn_core scout_learn
+                      scout_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -152,14 +173,13 @@ if(SCOUT_BUILD_CLI)
     apps/scout/map_options.cpp
     apps/scout/map_command.cpp
     apps/scout/run_command.cpp
-    apps/scout/episode_output.cpp
     apps/scout/path_command.cpp
     apps/scout/experiment_command.cpp
     apps/scout/reproduce_command.cpp
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_run scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
   # `scout run --planner paper` uses the shipped H3 model when it is there.
   target_compile_definitions(scout PRIVATE
@@ -175,6 +195,10 @@ endif()
 
 if(SCOUT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(SCOUT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(SCOUT_BUILD_BENCHMARKS)

@@ -9,6 +9,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
   libtorch-dev
+  # The Python package: pybind11 against Debian's /usr/bin/python3, its tests, and
+  # PyTorch for H3 models written in Python.
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-torch
   # Debian's libtorch calls BLAS through the libblas.so.3 alternative; without
   # OpenBLAS that is the reference BLAS, and H3's linear layers run 12x slower.
   libopenblas0-openmp

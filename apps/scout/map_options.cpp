@@ -31,29 +31,6 @@ void addMapOptions(CLI::App& cmd, MapOptions& o) {
       ->capture_default_str();
 }
 
-MapGeneratorParams toGeneratorParams(const MapOptions& o) {
-  const int width = o.width > 0 ? o.width : o.size;
-  const int height = o.height > 0 ? o.height : o.size;
-  MapGeneratorParams params = defaultMapGeneratorParams(o.generator);
-  if (auto* p = std::get_if<RandomRectanglesParams>(&params)) {
-    p->width = width;
-    p->height = height;
-    p->max_obstacle_size = o.max_obstacle_size;
-    if (o.density >= 0) p->density_min = p->density_max = o.density;
-    if (o.density_min >= 0) p->density_min = o.density_min;
-    if (o.density_max >= 0) p->density_max = o.density_max;
-  } else if (auto* r = std::get_if<RoomsParams>(&params)) {
-    *r = o.rooms;
-    r->width = width;
-    r->height = height;
-  } else if (auto* m = std::get_if<MazeParams>(&params)) {
-    *m = o.maze;
-    m->width = width;
-    m->height = height;
-  }
-  return params;
-}
-
 std::optional<Cell> parseCellOption(const std::string& option, const std::string& text) {
   if (text.empty()) return std::nullopt;
   std::istringstream in(text);

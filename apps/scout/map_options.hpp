@@ -7,27 +7,16 @@
 #include <optional>
 #include <string>
 
-#include "scout/grid/map_generator.hpp"
+#include "scout/run/map_request.hpp"
 
 namespace scout::cli {
 
-struct MapOptions {
-  std::string generator = "rectangles";
-  int size = 50;
-  int width = 0;
-  int height = 0;
-  double density = -1;
-  double density_min = -1;
-  double density_max = -1;
-  int max_obstacle_size = RandomRectanglesParams{}.max_obstacle_size;
-  RoomsParams rooms;
-  MazeParams maze;
-};
+/// The generated-map options (the library's MapRequest, shared with Python).
+using MapOptions = run::MapRequest;
 
 /// Registers --generator, --size, --width, --height and each generator's flags.
 void addMapOptions(CLI::App& cmd, MapOptions& options);
-/// The generator parameters the options describe (validated when generating).
-MapGeneratorParams toGeneratorParams(const MapOptions& options);
+using run::toGeneratorParams;
 
 /// Parses "X,Y"; std::nullopt for an empty string; ParameterError naming
 /// `option` otherwise.

@@ -13,7 +13,6 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "episode_output.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
 #include "scout/grid/map_generator_json.hpp"
@@ -21,33 +20,29 @@
 #include "scout/io/map_file.hpp"
 #include "scout/learn/model.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/run/episode_output.hpp"
+#include "scout/run/run_params.hpp"
 #include "scout/viz/episode_frame.hpp"
 
 namespace scout::cli {
 namespace {
 
-constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+using run::DecisionTrace;
+using run::EpisodeOutput;
+using run::PictureOptions;
+using run::renderSnapshot;
 
+// The episode's parameters are the library's RunParams (shared with Python);
+// the rest is what only the command line has: where the map comes from, the
+// planners to compare and the output files.
 struct RunOptions {
   MapOptions map;
   std::string map_file;
-  std::uint64_t seed = 1;
+  run::RunParams params;
   std::uint64_t episode_seed = 0;
   bool episode_seed_given = false;
   std::string start;
-  std::string planner = "paper";
   std::vector<std::string> compare;
-  double alpha = kUnset, beta = kUnset, gamma = kUnset, delta = kUnset;
-  int n = 15;
-  int k = 12;
-  std::string filter_mask = "current";
-  bool reference = false;
-  int radius = 3;
-  std::string sensor = "square";
-  bool occlusion = false;
-  int connectivity = 4;
-  std::string replan = "follow";
-  std::int64_t max_steps = 0;
   std::string out;
   std::string snapshots = "0,c25,c50,c75,end";
   bool no_overlay = false;
@@ -55,110 +50,40 @@ struct RunOptions {
   bool no_gif = false;
   int gif_every = 0;
   bool quiet = false;
-  std::string model;
-  bool no_model = false;
-  int state_size = 0;
 };
 
-// The H3 model of the run: --model, or for the paper planner (unless --gamma
-// or --no-model says otherwise) the shipped default, so that "paper" is the
-// paper's full planner, 1:12:1:20. Loaded and checked before any episode.
-std::unique_ptr<learn::LearnedModel> loadRunModel(const RunOptions& o,
-                                                  const std::vector<std::string>& names) {
-  std::string path = o.model;
-  if (path.empty() && !o.no_model && std::isnan(o.gamma) &&
-      std::find(names.begin(), names.end(), "paper") != names.end() &&
-      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
-    path = SCOUT_DEFAULT_MODEL;
-  }
-  if (path.empty()) return nullptr;
-  return learn::loadModel(path, {o.state_size, 1});
-}
-
 // Records what the pictures need and prints a live progress line on a terminal.
-class RunObserver final : public EpisodeObserver {
+class RunObserver final : public run::TraceObserver {
  public:
   RunObserver(std::string label, bool live) : label_(std::move(label)), live_(live) {}
 
-  void onDecision(const Decision& decision, const Belief&, Cell, std::int64_t step) override {
-    DecisionTrace& trace = decisions.emplace_back();
-    trace.step = step;
-    trace.sampled = decision.sampled;
-    if (const Candidate* best = decision.best()) trace.path = best->path;
-  }
-  void onStep(const Belief& belief, Cell, std::int64_t step, std::size_t covered,
+  void onStep(const Belief& belief, Cell agent, std::int64_t step, std::size_t covered,
               std::size_t coverable) override {
-    explored.push_back(belief.exploredCount());
+    TraceObserver::onStep(belief, agent, step, covered, coverable);
     if (!live_) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print_ < std::chrono::milliseconds(100) && covered < coverable) return;
     last_print_ = now;
-    std::fprintf(stderr, "\r%s: step %lld, coverage %.1f %% of %zu cells, %zu decisions   ",
-                 label_.c_str(), static_cast<long long>(step),
-                 coverable == 0
-                     ? 100.0
-                     : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
-                 coverable, decisions.size());
+    std::fprintf(stderr, "
+                             % s
+                 : step % lld, coverage % .1f % % of % zu cells, % zu decisions ",
+                                                                     label_.c_str(),
+                   static_cast<long long>(step),
+                   coverable == 0
+                       ? 100.0
+                       : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
+                   coverable, decisions.size());
   }
   void onEnd(const Belief&, Cell, const EpisodeRecord&) override {
-    if (live_) std::fputc('\n', stderr);
+    if (live_) std::fputc('
+', stderr);
   }
-
-  std::vector<DecisionTrace> decisions;
-  std::vector<std::size_t> explored;
 
  private:
   std::string label_;
   bool live_;
   std::chrono::steady_clock::time_point last_print_{};
 };
-
-PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool have_model) {
-  PlannerConfig config = defaultPlannerConfig(name);
-  HeuristicWeights& w = config.frontier.evaluator.weights;
-  if (have_model && name == "paper") w.gamma = 1;
-  if (!std::isnan(o.alpha)) w.alpha = o.alpha;
-  if (!std::isnan(o.beta)) w.beta = o.beta;
-  if (!std::isnan(o.gamma)) w.gamma = o.gamma;
-  if (!std::isnan(o.delta)) w.delta = o.delta;
-  config.frontier.sampling = {o.n, o.k};
-  if (o.filter_mask == "current") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Current;
-  } else if (o.filter_mask == "temp") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Temp;
-  } else {
-    throw ParameterError("--filter-mask", o.filter_mask, "one of: current, temp");
-  }
-  config.frontier.evaluator.connectivity =
-      o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
-  config.frontier.reference = o.reference;
-  config.validate();
-  return config;
-}
-
-nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedModel* model) {
-  nlohmann::ordered_json j;
-  j["name"] = c.name;
-  if (c.name != "nearest") {
-    const HeuristicWeights& w = c.frontier.evaluator.weights;
-    j["alpha"] = w.alpha;
-    j["beta"] = w.beta;
-    j["gamma"] = w.gamma;
-    j["delta"] = w.delta;
-    j["N"] = c.frontier.sampling.n;
-    j["k"] = c.frontier.sampling.k;
-    j["filter_mask"] =
-        c.frontier.evaluator.filter_mask == PocketFilterMask::Current ? "current" : "temp";
-    j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
-    j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
-    j["reference_evaluation"] = c.frontier.reference;
-    if (w.gamma != 0 && model != nullptr) {
-      j["h3_model"] = model->path().string();
-      j["h3_model_d"] = model->d();
-    }
-  }
-  return j;
-}
 
 void printSummary(const std::string& name, const EpisodeRecord& r) {
   std::cout << name << ": " << (r.success ? "coverage complete" : "FAILED: " + r.failure) << '\n'
@@ -224,6 +149,8 @@ viz::Image compareFigure(const OccupancyGrid& truth, const std::vector<PlannedRu
 }
 
 void run(const RunOptions& o, int& exit_code) {
+  run::RunParams params = o.params;
+  if (o.episode_seed_given) params.episode_seed = o.episode_seed;
   // The world.
   OccupancyGrid truth;
   nlohmann::ordered_json map_json;
@@ -231,43 +158,23 @@ void run(const RunOptions& o, int& exit_code) {
     truth = io::readTruthMap(o.map_file);
     map_json["file"] = o.map_file;
   } else {
-    const MapGeneratorParams params = toGeneratorParams(o.map);
-    truth = generateMap(params, o.seed);
-    map_json = mapGeneratorJson(params);
+    const MapGeneratorParams generator = toGeneratorParams(o.map);
+    truth = generateMap(generator, params.seed);
+    map_json = mapGeneratorJson(generator);
   }
-  map_json["seed"] = o.seed;
-  map_json["width"] = truth.width();
-  map_json["height"] = truth.height();
-  std::optional<Cell> start = parseCellOption("--start", o.start);
-  const bool start_given = start.has_value();
-  if (!start) start = drawStartCell(truth, deriveSeed(o.seed, kStartCellSalt));
-  if (!start) throw Error("the map has no free cell to start from");
+  const std::optional<Cell> given = parseCellOption("--start", o.start);
+  const Cell start = run::runStart(truth, given, params.seed);
 
-  EpisodeParams ep;
-  ep.sensor.shape = parseSensorShape(o.sensor);
-  ep.sensor.radius = o.radius;
-  ep.sensor.occlusion = o.occlusion;
-  ep.connectivity = o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
-  ep.mode = parseExecutionMode(o.replan);
-  ep.max_steps = o.max_steps;
-  ep.seed = o.episode_seed_given ? o.episode_seed : o.seed;
-  ep.validate();
-
-  PictureOptions pictures;
-  pictures.snapshots = parseSnapshotSpecs(o.snapshots);
-  pictures.overlay = !o.no_overlay;
-  pictures.scale = o.scale;
-  pictures.gif = !o.no_gif;
-  pictures.gif_every = o.gif_every;
-  requireInRange("--scale", pictures.scale, 0, 64);
-  requireInRange("--gif-every", pictures.gif_every, 0, 1 << 30);
+  const EpisodeParams ep = run::episodeParams(params);
+  const PictureOptions pictures =
+      run::pictureOptions(o.snapshots, !o.no_overlay, o.scale, !o.no_gif, o.gif_every);
 
   std::vector<std::string> names =
-      o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
-  const std::unique_ptr<learn::LearnedModel> model = loadRunModel(o, names);
+      o.compare.empty() ? std::vector<std::string>{params.planner} : o.compare;
+  const std::unique_ptr<learn::LearnedModel> model = run::loadRunModel(params, names);
   std::vector<PlannedRun> runs;
   for (const std::string& name : names) {
-    runs.push_back({plannerConfig(o, name, model != nullptr), {}, nullptr});
+    runs.push_back({run::plannerConfig(params, name, model != nullptr), {}, nullptr});
   }
 
   const bool live = !o.quiet && isatty(STDERR_FILENO);
@@ -275,38 +182,28 @@ void run(const RunOptions& o, int& exit_code) {
   for (PlannedRun& r : runs) {
     auto planner = makePlanner(r.config, ep.sensor, model.get());
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
-    r.record = runEpisode(truth, *start, *planner, ep, r.observer.get());
+    r.record = runEpisode(truth, start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
     all_succeeded = all_succeeded && r.record.success;
   }
 
   if (!o.out.empty()) {
     for (const PlannedRun& r : runs) {
-      nlohmann::ordered_json params;
-      params["scout_version"] = "0.1.0";
-      params["map"] = map_json;
-      params["start"] = {start->x, start->y};
-      params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
-      params["episode_seed"] = ep.seed;
-      params["planner"] = plannerJson(r.config, model.get());
-      params["sensor"] = {{"shape", toString(ep.sensor.shape)},
-                          {"radius", ep.sensor.radius},
-                          {"occlusion", ep.sensor.occlusion}};
-      params["connectivity"] = o.connectivity;
-      params["replan"] = toString(ep.mode);
-      params["max_steps"] =
-          ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+      const nlohmann::ordered_json planner_json =
+          run::plannerJson(r.config, model ? model->path().string() : "", model ? model->d() : 0);
+      const nlohmann::ordered_json parameters = run::runParametersJson(
+          map_json, params, truth, start, given.has_value(), ep, planner_json);
       const std::filesystem::path dir = runs.size() == 1
                                             ? std::filesystem::path(o.out)
                                             : std::filesystem::path(o.out) / r.config.name;
       const EpisodeOutput out{truth, r.record, r.observer->decisions, r.observer->explored,
                               ep.sensor};
-      const auto written = writeEpisodeFiles(dir, out, pictures, params);
+      const auto written = run::writeEpisodeFiles(dir, out, pictures, parameters);
       if (!o.quiet)
         std::cout << "  wrote " << written.size() << " files to " << dir.string() << '\n';
     }
     if (runs.size() > 1) {
-      const int scale = o.scale > 0 ? o.scale : automaticScale(truth, 300);
+      const int scale = o.scale > 0 ? o.scale : run::automaticScale(truth, 300);
       const auto path = std::filesystem::path(o.out) / "compare.png";
       viz::writePng(path, compareFigure(truth, runs, ep.sensor, scale));
       if (!o.quiet) std::cout << "wrote " << path.string() << '\n';
@@ -323,43 +220,48 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--map", o->map_file, "Map file (.png, .pgm, .map, .yaml); default: generate one")
       ->check(CLI::ExistingFile);
   addMapOptions(*cmd, o->map);
-  cmd->add_option("--seed", o->seed,
+  cmd->add_option("--seed", o->params.seed,
                   "Map seed (also the start cell's and, by default, the episode's)")
       ->capture_default_str();
   cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
       ->each([o](const std::string&) { o->episode_seed_given = true; });
   cmd->add_option("--start", o->start, "Start cell X,Y (default: drawn by the start-cell rule)");
-  cmd->add_option("--planner", o->planner, "paper, cost-utility, max-gain or nearest")
+  cmd->add_option("--planner", o->params.planner, "paper, cost-utility, max-gain or nearest")
       ->capture_default_str();
   cmd->add_option("--compare", o->compare, "Run these planners on the same map and start")
       ->expected(2, 8);
-  cmd->add_option("--alpha", o->alpha, "Weight of H1 (newly explored cells)");
-  cmd->add_option("--beta", o->beta, "Weight of H2 (path length)");
-  cmd->add_option("--gamma", o->gamma, "Weight of H3 (learned future return; needs a model)");
-  cmd->add_option("--delta", o->delta, "Weight of H4 (pocket filters)");
+  cmd->add_option("--alpha", o->params.alpha, "Weight of H1 (newly explored cells)");
+  cmd->add_option("--beta", o->params.beta, "Weight of H2 (path length)");
+  cmd->add_option("--gamma", o->params.gamma,
+                  "Weight of H3 (learned future return; needs a model)");
+  cmd->add_option("--delta", o->params.delta, "Weight of H4 (pocket filters)");
   cmd->add_option(
-         "--model", o->model,
+         "--model", o->params.model,
          "H3 model (scout's or TorchScript); default for paper: the shipped model, gamma 1")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--no-model", o->no_model, "Do not load the shipped H3 model (paper: gamma 0)");
-  cmd->add_option("--state-size", o->state_size,
+  cmd->add_flag("--no-model", o->params.no_model,
+                "Do not load the shipped H3 model (paper: gamma 0)");
+  cmd->add_option("--state-size", o->params.state_size,
                   "H3 state size d the model must have (0: the model card's)")
       ->capture_default_str();
-  cmd->add_option("-N,--N", o->n, "Frontier points per decision")->capture_default_str();
-  cmd->add_option("-k,--k", o->k, "Of which the nearest k")->capture_default_str();
-  cmd->add_option("--filter-mask", o->filter_mask, "H4 on the current mask or temp_mask")
+  cmd->add_option("-N,--N", o->params.n, "Frontier points per decision")->capture_default_str();
+  cmd->add_option("-k,--k", o->params.k, "Of which the nearest k")->capture_default_str();
+  cmd->add_option("--filter-mask", o->params.filter_mask, "H4 on the current mask or temp_mask")
       ->capture_default_str();
-  cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
-  cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
-  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")
+  cmd->add_flag("--reference", o->params.reference,
+                "Use the reference evaluation (slow, same result)");
+  cmd->add_option("-r,--radius", o->params.radius, "Sensor radius r [cells]")
       ->capture_default_str();
-  cmd->add_flag("--occlusion", o->occlusion, "Line-of-sight occlusion");
-  cmd->add_option("--connectivity", o->connectivity, "Motion model: 4 or 8")
-      ->check(CLI::IsMember({4, 8}))
+  cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square or circle")
       ->capture_default_str();
-  cmd->add_option("--replan", o->replan, "follow (whole path) or receding (replan every step)")
+  cmd->add_flag("--occlusion", o->params.occlusion, "Line-of-sight occlusion");
+  cmd->add_option("--connectivity", o->params.connectivity, "Motion model: 4 or 8")
       ->capture_default_str();
-  cmd->add_option("--max-steps", o->max_steps, "Step cap (0: 20 W H)")->capture_default_str();
+  cmd->add_option("--replan", o->params.replan,
+                  "follow (whole path) or receding (replan every step)")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", o->params.max_steps, "Step cap (0: 20 W H)")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for summary.json, trajectory.csv, PNGs and the GIF");
   cmd->add_option("--snapshots", o->snapshots, "Snapshot steps: numbers, cNN (coverage %), end")
       ->capture_default_str();

@@ -345,6 +345,7 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
     }
     batch.clear();
     progress.update(summary.ran, summary.failed);
+    if (options.poll) options.poll();
   }
   summary.wall_s = since(t0);
   {

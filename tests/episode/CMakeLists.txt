@@ -1,1 +1,1 @@
-scout_add_test_module(scout_episode_tests episode_test.cpp)
+scout_add_test_module(scout_episode_tests episode_test.cpp stepper_test.cpp)

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -45,6 +46,11 @@ struct RunOptions {
   ProgressStyle progress = ProgressStyle::Auto;
   std::ostream* log = nullptr;   ///< progress and summary lines (none when null)
   bool log_is_terminal = false;  ///< for ProgressStyle::Auto
+  /// Called on the calling thread at least every 250 ms while the run goes on
+  /// (the Python package checks for Ctrl-C here). An exception it throws stops
+  /// the workers after their current episode and propagates; the episodes
+  /// committed so far stay.
+  std::function<void()> poll;
   void validate() const;
 };
 

@@ -1,4 +1,4 @@
-#include "episode_output.hpp"
+#include "scout/run/episode_output.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,18 @@
 #include "scout/io/atomic_file.hpp"
 #include "scout/viz/episode_frame.hpp"
 
-namespace scout::cli {
+namespace scout::run {
+
+void TraceObserver::onDecision(const Decision& decision, const Belief&, Cell, std::int64_t step) {
+  DecisionTrace& trace = decisions.emplace_back();
+  trace.step = step;
+  trace.sampled = decision.sampled;
+  if (const Candidate* best = decision.best()) trace.path = best->path;
+}
+
+void TraceObserver::onStep(const Belief& belief, Cell, std::int64_t, std::size_t, std::size_t) {
+  explored.push_back(belief.exploredCount());
+}
 
 std::vector<SnapshotSpec> parseSnapshotSpecs(const std::string& list) {
   std::vector<SnapshotSpec> specs;
@@ -199,4 +210,4 @@ std::vector<std::filesystem::path> writeEpisodeFiles(const std::filesystem::path
   return written;
 }
 
-}  // namespace scout::cli
+}  // namespace scout::run

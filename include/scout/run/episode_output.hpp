@@ -11,7 +11,7 @@
 #include "scout/episode/episode.hpp"
 #include "scout/viz/image.hpp"
 
-namespace scout::cli {
+namespace scout::run {
 
 /// A decision as the pictures need it: when, what was sampled, where it went.
 struct DecisionTrace {
@@ -39,6 +39,19 @@ struct PictureOptions {
   int gif_every = 0;  ///< steps per GIF frame, 0 = automatic
 };
 
+/// Records what the pictures need (the decisions and the explored count after
+/// every step) while an episode runs.
+class TraceObserver : public EpisodeObserver {
+ public:
+  void onDecision(const Decision& decision, const Belief& belief, Cell agent,
+                  std::int64_t step) override;
+  void onStep(const Belief& belief, Cell agent, std::int64_t step, std::size_t covered,
+              std::size_t coverable) override;
+
+  std::vector<DecisionTrace> decisions;
+  std::vector<std::size_t> explored;  ///< explored cells (all, not only C) after each step
+};
+
 struct EpisodeOutput {
   const OccupancyGrid& truth;
   const EpisodeRecord& record;
@@ -63,4 +76,4 @@ std::vector<std::filesystem::path> writeEpisodeFiles(const std::filesystem::path
 /// The record as JSON (all counters, milestones and the coverage curve).
 nlohmann::ordered_json recordToJson(const EpisodeRecord& record);
 
-}  // namespace scout::cli
+}  // namespace scout::run

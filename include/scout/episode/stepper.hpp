@@ -1,0 +1,89 @@
+#pragma once
+/// An episode one decision at a time, for a caller that makes the choice
+/// itself (a learning agent, the Python ExplorationEnv).
+///
+/// decide() runs the planner and keeps its decision; follow(i) then walks
+/// candidate i's path exactly as runEpisode walks the planner's choice (a scan
+/// after every step; stop at a newly seen obstacle, at full coverage, at the
+/// step cap, or after one step in receding-horizon mode). Always following
+/// decision().chosen therefore gives runEpisode's trajectory and record (a test
+/// checks it). goTo(target) is the second kind of action: a shortest path on
+/// the belief (unknown as free) to any cell, walked by the same rule.
+
+#include <cstdint>
+#include <vector>
+
+#include "scout/episode/episode.hpp"
+#include "scout/search/astar.hpp"
+
+namespace scout {
+
+class EpisodeStepper {
+ public:
+  /// Starts the episode (first scan) at `start`. Throws ParameterError for bad
+  /// parameters or a start cell that is not free. `planner` must outlive the
+  /// stepper; the truth map is copied.
+  EpisodeStepper(OccupancyGrid truth, Cell start, Planner& planner, const EpisodeParams& params);
+
+  /// True once every cell of C is explored, the step cap is reached or a
+  /// decision found no reachable frontier.
+  [[nodiscard]] bool done() const noexcept { return done_; }
+  /// Every cell of C explored.
+  [[nodiscard]] bool success() const noexcept { return covered_ >= coverable_; }
+  /// The step cap ended the episode.
+  [[nodiscard]] bool capped() const noexcept { return capped_; }
+
+  /// Runs the planner on the current belief and keeps the decision. A decision
+  /// without a reachable candidate ends the episode (a failed record, as in
+  /// runEpisode). Throws scout::Error when the episode is done.
+  const Decision& decide();
+  /// The last decision (empty before the first decide()).
+  [[nodiscard]] const Decision& decision() const noexcept { return decision_; }
+
+  /// Follows candidate `index` of the last decision. Returns the steps taken.
+  /// Throws ParameterError for an index outside the candidates, scout::Error
+  /// when there is no decision to act on.
+  std::int64_t follow(std::size_t index);
+  /// Walks a shortest path on the belief (unknown as free) to `target`.
+  /// Returns the steps taken, or -1 (nothing happens) when the target is
+  /// outside the map, known occupied, unreachable or the agent's own cell.
+  std::int64_t goTo(Cell target);
+
+  [[nodiscard]] const Belief& belief() const noexcept { return belief_; }
+  [[nodiscard]] Cell agent() const noexcept { return agent_; }
+  [[nodiscard]] const OccupancyGrid& truth() const noexcept { return truth_; }
+  /// Explored cells of C now [cells], and |C| [cells].
+  [[nodiscard]] std::size_t covered() const noexcept { return covered_; }
+  [[nodiscard]] std::size_t coverable() const noexcept { return coverable_; }
+  /// The record so far; success, failure and wall time are final once done().
+  [[nodiscard]] const EpisodeRecord& record() const noexcept { return record_; }
+
+ private:
+  std::int64_t walk(const std::vector<Cell>& path);
+  void note();
+  void finish();
+
+  OccupancyGrid truth_;
+  Planner& planner_;
+  EpisodeParams params_;
+  CoverageTarget target_;
+  Footprint footprint_;
+  Belief belief_;
+  Rng rng_;
+  Cell agent_;
+  std::size_t covered_ = 0;
+  std::size_t coverable_ = 0;
+  std::array<std::size_t, 4> milestone_{};
+  std::int64_t cap_ = 0;
+  EpisodeRecord record_;
+  Decision decision_;
+  bool pending_ = false;
+  bool done_ = false;
+  bool capped_ = false;
+  double started_s_ = 0;
+  search::AStar astar_;
+  search::PassabilityGrid passable_;
+  search::PathResult path_;
+};
+
+}  // namespace scout

@@ -1,0 +1,92 @@
+#pragma once
+/// The parameters of one `scout run` episode as data, with the one validation
+/// that the command line and the Python package share: the same checks, the
+/// same messages (ParameterError names the CLI option).
+///
+/// Unset weights (NaN) keep the named planner's defaults; "paper" with an H3
+/// model gets gamma = 1, the paper's full planner 1 : 12 : 1 : 20.
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scout/episode/episode.hpp"
+#include "scout/planner/planner_registry.hpp"
+#include "scout/run/episode_output.hpp"
+
+namespace scout::learn {
+class LearnedModel;
+}
+
+namespace scout::run {
+
+inline constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+/// Planner, sensor, motion, execution and model parameters of an episode.
+struct RunParams {
+  std::uint64_t seed = 1;                     ///< map seed: start cell and default episode seed
+  std::optional<std::uint64_t> episode_seed;  ///< frontier sampling seed (default: seed)
+  std::string planner = "paper";
+  double alpha = kUnset, beta = kUnset, gamma = kUnset, delta = kUnset;
+  int n = 15;                           ///< frontier points per decision
+  int k = 12;                           ///< of which the nearest k
+  std::string filter_mask = "current";  ///< "current" or "temp"
+  bool reference = false;               ///< the reference evaluation (slow, same result)
+  int radius = 3;                       ///< sensor radius [cells]
+  std::string sensor = "square";        ///< "square" or "circle"
+  bool occlusion = false;
+  int connectivity = 4;           ///< 4 or 8
+  std::string replan = "follow";  ///< "follow" or "receding"
+  std::int64_t max_steps = 0;     ///< [steps], 0: 20 W H
+  std::string model;              ///< H3 model file ("" : the default rule)
+  bool no_model = false;          ///< do not load the shipped model
+  int state_size = 0;             ///< H3 state size d [cells], 0: the model card's
+};
+
+/// Throws ParameterError unless connectivity is 4 or 8.
+Connectivity parseConnectivity(int connectivity);
+
+/// The planner `name` with the run's weights, sampling and evaluation options,
+/// validated. `have_model`: an H3 model is loaded (paper then defaults to gamma 1).
+PlannerConfig plannerConfig(const RunParams& params, const std::string& name, bool have_model);
+
+/// The episode's sensor, motion, execution mode, step cap and seed, validated.
+EpisodeParams episodeParams(const RunParams& params);
+
+/// The H3 model file of a run over `planners`: params.model, or for "paper"
+/// (unless gamma or no_model says otherwise) the shipped default model when it
+/// exists; std::nullopt for none.
+std::optional<std::filesystem::path> runModelPath(const RunParams& params,
+                                                  const std::vector<std::string>& planners);
+/// runModelPath, loaded and checked (state size params.state_size); null for none.
+std::unique_ptr<learn::LearnedModel> loadRunModel(const RunParams& params,
+                                                  const std::vector<std::string>& planners);
+
+/// Picture options of `scout run --out`, validated: snapshot list ("0,c25,end"),
+/// overlay, scale [pixels per cell] 0 .. 64, gif, gif_every [steps] 0 .. 2^30.
+PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int scale, bool gif,
+                              int gif_every);
+
+/// The "planner" object of summary.json. `model_path` / `model_d` describe the
+/// H3 model in use ("" / 0 for none).
+nlohmann::ordered_json plannerJson(const PlannerConfig& config, const std::string& model_path,
+                                   int model_d);
+
+/// The parameters of summary.json for one planner's episode: the map
+/// description `map_json` (seed, width and height are added), the start and
+/// how it was chosen, the episode seed, planner, sensor, motion and step cap.
+nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& params,
+                                         const OccupancyGrid& truth, Cell start, bool start_given,
+                                         const EpisodeParams& episode,
+                                         const nlohmann::ordered_json& planner);
+
+/// The start cell of a run: `given` when set, else the start-cell rule with
+/// the map seed. Throws scout::Error when the map has no free cell.
+Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed);
+
+}  // namespace scout::run

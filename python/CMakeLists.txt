@@ -1,0 +1,59 @@
+# The Python package `scout`: a pybind11 extension (scout._scout) and the pure
+# Python modules beside it. Built against Debian's interpreter, /usr/bin/python3
+# (the one whose python3-numpy, python3-torch and python3-pytest the install
+# script installs), whatever `python3` comes first on PATH.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python package is built for")
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+
+# The package is laid out in the build tree as it is installed:
+# build/python/scout/{__init__.py, ..., _scout.*.so}, so that
+# PYTHONPATH=build/python imports it.
+set(SCOUT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/scout)
+set(SCOUT_PYTHON_FILES
+  __init__.py
+  __init__.pyi
+  _scout.pyi
+  env.py
+  experiment.py
+  torch_h3.py
+  py.typed
+)
+
+pybind11_add_module(scout_python MODULE
+  src/module.cpp
+  src/maps.cpp
+  src/episodes.cpp
+  src/python_h3.cpp
+  src/envs.cpp
+  src/experiments.cpp
+)
+set_target_properties(scout_python PROPERTIES
+  OUTPUT_NAME _scout
+  LIBRARY_OUTPUT_DIRECTORY ${SCOUT_PYTHON_PACKAGE_DIR})
+target_link_libraries(scout_python PRIVATE scout_core scout_io scout_viz scout_run scout_learn_core
+                                           scout_learn scout_experiment scout_warnings Threads::Threads)
+
+foreach(file IN LISTS SCOUT_PYTHON_FILES)
+  configure_file(scout/${file} ${SCOUT_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
+
+# cmake --install: into the interpreter's site directory under the prefix
+# (lib/python3.11/dist-packages for Debian's python3 and prefix /usr/local).
+set(SCOUT_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the scout Python package (relative to the prefix)")
+install(TARGETS scout_python LIBRARY DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
+list(TRANSFORM SCOUT_PYTHON_FILES PREPEND scout/ OUTPUT_VARIABLE scout_python_sources)
+install(FILES ${scout_python_sources} DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
+
+if(SCOUT_BUILD_TESTS)
+  # pytest from Debian's python3-pytest, through the same interpreter.
+  add_test(NAME python_tests
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES
+    LABELS python
+    TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,155 @@
+#include "scout/episode/stepper.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "scout/core/error.hpp"
+#include "scout/grid/motion.hpp"
+#include "scout/search/passability.hpp"
+
+// The bookkeeping below mirrors runEpisode (episode.cpp) line for line; the
+// stepper tests run both and compare the records.
+
+namespace scout {
+
+namespace {
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+OccupancyGrid& checkedStart(OccupancyGrid& truth, Cell start, const EpisodeParams& params) {
+  params.validate();
+  if (!truth.contains(start) || truth(start) != CellState::Free) {
+    std::ostringstream cell;
+    cell << start;
+    throw ParameterError("start", cell.str(),
+                         truth.contains(start) ? "a free cell (this one is inside an obstacle)"
+                                               : "a cell inside the map");
+  }
+  return truth;
+}
+
+}  // namespace
+
+EpisodeStepper::EpisodeStepper(OccupancyGrid truth, Cell start, Planner& planner,
+                               const EpisodeParams& params)
+    : truth_(std::move(checkedStart(truth, start, params))),
+      planner_(planner),
+      params_(params),
+      target_(coverageTarget(truth_, start, params.connectivity)),
+      footprint_(params.sensor),
+      belief_(truth_.width(), truth_.height()),
+      rng_(params.seed),
+      agent_(start),
+      astar_(search::SearchOptions{params.connectivity}) {
+  started_s_ = nowSeconds();
+  coverable_ = target_.coverable_count;
+  record_.coverable = target_.coverable_count;
+  record_.reachable = target_.reachable_count;
+  for (std::size_t m = 0; m < milestone_.size(); ++m) {
+    milestone_[m] = static_cast<std::size_t>(
+        std::ceil(kCoverageMilestones[m] * static_cast<double>(coverable_) - 1e-9));
+  }
+  cap_ = params.max_steps != 0 ? params.max_steps
+                               : std::int64_t{20} * truth_.width() * truth_.height();
+  belief_.scan(truth_, agent_, footprint_, [this](Cell c) { covered_ += target_.coverable(c); });
+  record_.trajectory.push_back(agent_);
+  note();
+  if (covered_ >= coverable_) finish();
+}
+
+void EpisodeStepper::note() {
+  record_.covered.push_back(static_cast<std::uint32_t>(covered_));
+  for (std::size_t m = 0; m < milestone_.size(); ++m) {
+    if (record_.steps_to[m] < 0 && covered_ >= milestone_[m]) record_.steps_to[m] = record_.steps;
+  }
+}
+
+void EpisodeStepper::finish() {
+  done_ = true;
+  pending_ = false;
+  record_.success = covered_ >= coverable_;
+  record_.wall_time_s = nowSeconds() - started_s_;
+}
+
+const Decision& EpisodeStepper::decide() {
+  if (done_) throw Error("EpisodeStepper::decide: the episode is over");
+  if (record_.steps >= cap_) {
+    record_.failure = "step cap of " + std::to_string(cap_) + " reached";
+    capped_ = true;
+    finish();
+    decision_.clear();
+    decision_.candidates.clear();
+    return decision_;
+  }
+  const double t0 = nowSeconds();
+  planner_.decide(PlanningContext{belief_, agent_, rng_}, decision_);
+  record_.decision_time_s += nowSeconds() - t0;
+  ++record_.decisions;
+  record_.fallbacks += decision_.fallback;
+  record_.exhaustive += decision_.exhaustive;
+  record_.expansions += static_cast<std::int64_t>(decision_.expansions);
+  if (decision_.best() == nullptr) {
+    record_.failure = "no reachable frontier with " + std::to_string(covered_) + " of " +
+                      std::to_string(coverable_) + " cells of C explored";
+    finish();
+    return decision_;
+  }
+  pending_ = true;
+  return decision_;
+}
+
+std::int64_t EpisodeStepper::follow(std::size_t index) {
+  if (!pending_) throw Error("EpisodeStepper::follow: no decision to act on (call decide first)");
+  if (index >= decision_.candidates.size()) {
+    throw ParameterError(
+        "action", std::to_string(index),
+        "a candidate index in [0, " + std::to_string(decision_.candidates.size()) + ")");
+  }
+  pending_ = false;
+  return walk(decision_.candidates[index].path);
+}
+
+std::int64_t EpisodeStepper::goTo(Cell target) {
+  if (done_) throw Error("EpisodeStepper::goTo: the episode is over");
+  pending_ = false;
+  if (!truth_.contains(target) || belief_.knownOccupied(target) || target == agent_) return -1;
+  passable_ = search::makePassability(belief_.map(), search::UnknownPolicy::Free);
+  astar_.find(passable_, agent_, target, path_);
+  if (!path_.found()) return -1;
+  return walk(path_.path);
+}
+
+std::int64_t EpisodeStepper::walk(const std::vector<Cell>& path) {
+  const auto knownPassable = [this](Cell c) {
+    return belief_.mask().contains(c) && !belief_.knownOccupied(c);
+  };
+  const std::int64_t before = record_.steps;
+  for (const Cell next : path) {
+    if (!canStep(knownPassable, agent_, next - agent_)) {
+      ++record_.replans;
+      break;
+    }
+    agent_ = next;
+    ++record_.steps;
+    belief_.scan(truth_, agent_, footprint_, [this](Cell c) { covered_ += target_.coverable(c); });
+    record_.trajectory.push_back(agent_);
+    note();
+    if (covered_ >= coverable_ || record_.steps >= cap_) break;
+    if (params_.mode == ExecutionMode::RecedingHorizon) break;
+  }
+  if (covered_ >= coverable_) {
+    finish();
+  } else if (record_.steps >= cap_) {
+    // runEpisode notices the cap at its next decision; the stepper ends here so
+    // that a caller sees the truncation with the step that caused it.
+    record_.failure = "step cap of " + std::to_string(cap_) + " reached";
+    capped_ = true;
+    finish();
+  }
+  return record_.steps - before;
+}
+
+}  // namespace scout

@@ -1,0 +1,145 @@
+#include "scout/run/run_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/learn/model.hpp"
+
+namespace scout::run {
+
+Connectivity parseConnectivity(int connectivity) {
+  if (connectivity == 4) return Connectivity::Four;
+  if (connectivity == 8) return Connectivity::Eight;
+  throw ParameterError("--connectivity", std::to_string(connectivity), "4 or 8");
+}
+
+PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool have_model) {
+  PlannerConfig config = defaultPlannerConfig(name);
+  HeuristicWeights& w = config.frontier.evaluator.weights;
+  if (have_model && name == "paper") w.gamma = 1;
+  if (!std::isnan(o.alpha)) w.alpha = o.alpha;
+  if (!std::isnan(o.beta)) w.beta = o.beta;
+  if (!std::isnan(o.gamma)) w.gamma = o.gamma;
+  if (!std::isnan(o.delta)) w.delta = o.delta;
+  config.frontier.sampling = {o.n, o.k};
+  if (o.filter_mask == "current") {
+    config.frontier.evaluator.filter_mask = PocketFilterMask::Current;
+  } else if (o.filter_mask == "temp") {
+    config.frontier.evaluator.filter_mask = PocketFilterMask::Temp;
+  } else {
+    throw ParameterError("--filter-mask", o.filter_mask, "one of: current, temp");
+  }
+  config.frontier.evaluator.connectivity = parseConnectivity(o.connectivity);
+  config.frontier.reference = o.reference;
+  config.validate();
+  return config;
+}
+
+EpisodeParams episodeParams(const RunParams& o) {
+  EpisodeParams ep;
+  ep.sensor.shape = parseSensorShape(o.sensor);
+  ep.sensor.radius = o.radius;
+  ep.sensor.occlusion = o.occlusion;
+  ep.connectivity = parseConnectivity(o.connectivity);
+  ep.mode = parseExecutionMode(o.replan);
+  ep.max_steps = o.max_steps;
+  ep.seed = o.episode_seed.value_or(o.seed);
+  ep.validate();
+  return ep;
+}
+
+std::optional<std::filesystem::path> runModelPath(const RunParams& o,
+                                                  const std::vector<std::string>& planners) {
+  if (!o.model.empty()) return std::filesystem::path(o.model);
+#ifdef SCOUT_DEFAULT_MODEL
+  if (!o.no_model && std::isnan(o.gamma) &&
+      std::find(planners.begin(), planners.end(), "paper") != planners.end() &&
+      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
+    return std::filesystem::path(SCOUT_DEFAULT_MODEL);
+  }
+#else
+  (void)planners;
+#endif
+  return std::nullopt;
+}
+
+std::unique_ptr<learn::LearnedModel> loadRunModel(const RunParams& o,
+                                                  const std::vector<std::string>& planners) {
+  const auto path = runModelPath(o, planners);
+  if (!path) return nullptr;
+  return learn::loadModel(*path, {o.state_size, 1});
+}
+
+PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int scale, bool gif,
+                              int gif_every) {
+  PictureOptions pictures;
+  pictures.snapshots = parseSnapshotSpecs(snapshots);
+  pictures.overlay = overlay;
+  pictures.scale = scale;
+  pictures.gif = gif;
+  pictures.gif_every = gif_every;
+  requireInRange("--scale", pictures.scale, 0, 64);
+  requireInRange("--gif-every", pictures.gif_every, 0, 1 << 30);
+  return pictures;
+}
+
+nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& model_path,
+                                   int model_d) {
+  nlohmann::ordered_json j;
+  j["name"] = c.name;
+  if (c.name != "nearest") {
+    const HeuristicWeights& w = c.frontier.evaluator.weights;
+    j["alpha"] = w.alpha;
+    j["beta"] = w.beta;
+    j["gamma"] = w.gamma;
+    j["delta"] = w.delta;
+    j["N"] = c.frontier.sampling.n;
+    j["k"] = c.frontier.sampling.k;
+    j["filter_mask"] =
+        c.frontier.evaluator.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
+    j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
+    j["reference_evaluation"] = c.frontier.reference;
+    if (w.gamma != 0 && !model_path.empty()) {
+      j["h3_model"] = model_path;
+      j["h3_model_d"] = model_d;
+    }
+  }
+  return j;
+}
+
+nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& o,
+                                         const OccupancyGrid& truth, Cell start, bool start_given,
+                                         const EpisodeParams& ep,
+                                         const nlohmann::ordered_json& planner) {
+  map_json["seed"] = o.seed;
+  map_json["width"] = truth.width();
+  map_json["height"] = truth.height();
+  nlohmann::ordered_json params;
+  params["scout_version"] = "0.1.0";
+  params["map"] = map_json;
+  params["start"] = {start.x, start.y};
+  params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
+  params["episode_seed"] = ep.seed;
+  params["planner"] = planner;
+  params["sensor"] = {{"shape", toString(ep.sensor.shape)},
+                      {"radius", ep.sensor.radius},
+                      {"occlusion", ep.sensor.occlusion}};
+  params["connectivity"] = o.connectivity;
+  params["replan"] = toString(ep.mode);
+  params["max_steps"] =
+      ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+  return params;
+}
+
+Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed) {
+  if (given) return *given;
+  const std::optional<Cell> drawn = drawStartCell(truth, deriveSeed(seed, kStartCellSalt));
+  if (!drawn) throw Error("the map has no free cell to start from");
+  return *drawn;
+}
+
+}  // namespace scout::run
