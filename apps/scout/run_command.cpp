@@ -64,19 +64,15 @@ class RunObserver final : public run::TraceObserver {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print_ < std::chrono::milliseconds(100) && covered < coverable) return;
     last_print_ = now;
-    std::fprintf(stderr, "
-                             % s
-                 : step % lld, coverage % .1f % % of % zu cells, % zu decisions ",
-                                                                     label_.c_str(),
-                   static_cast<long long>(step),
-                   coverable == 0
-                       ? 100.0
-                       : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
-                   coverable, decisions.size());
+    std::fprintf(stderr, "\r%s: step %lld, coverage %.1f %% of %zu cells, %zu decisions   ",
+                 label_.c_str(), static_cast<long long>(step),
+                 coverable == 0
+                     ? 100.0
+                     : 100.0 * static_cast<double>(covered) / static_cast<double>(coverable),
+                 coverable, decisions.size());
   }
   void onEnd(const Belief&, Cell, const EpisodeRecord&) override {
-    if (live_) std::fputc('
-', stderr);
+    if (live_) std::fputc('\n', stderr);
   }
 
  private:

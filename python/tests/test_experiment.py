@@ -76,9 +76,10 @@ def test_statistics_agree_with_numpy_and_the_report(database, scout_exe):
     v = np.array([paper[k] for k in sorted(cu)])
     assert s["S"] == pytest.approx((b.mean() - v.mean()) / b.mean() * 100)
     assert s["lo"] <= s["S"] <= s["hi"]
-    # The same S is in the CLI's report (to its printed precision).
+    # The same mu, S and interval are in the CLI's report (to its printed precision).
     report = scout.experiment.report(d / "py.db")
-    assert f"{s['S']:+.1f}".lstrip("+") in report or f"{s['S']:.1f}" in report
+    assert f"| {s['S']:.2f} | [{s['lo']:.2f}, {s['hi']:.2f}] |" in report
+    assert f"| {mu:.1f} |" in report
     assert math.isnan(scout.experiment.mean_interval([3.0])["lo"])
     with pytest.raises(ValueError, match="equal length"):
         scout.experiment.paired_improvement([1, 2], [1])
