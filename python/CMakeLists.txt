@@ -56,4 +56,17 @@ if(SCOUT_BUILD_TESTS)
     LABELS python
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The examples run (small) so that they cannot rot.
+  set(example_dir ${PROJECT_SOURCE_DIR}/examples/python)
+  add_test(NAME python_example_compare_planners
+           COMMAND /usr/bin/python3 ${example_dir}/compare_planners.py --maps 3 --episodes 1
+                   --size 30 --out ${CMAKE_CURRENT_BINARY_DIR}/example_coverage.png
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME python_example_train_h3_torch
+           COMMAND /usr/bin/python3 ${example_dir}/train_h3_torch.py --scout $<TARGET_FILE:scout>
+                   --maps 3 --epochs 1 --episodes 1 --out ${CMAKE_CURRENT_BINARY_DIR}/example_h3_torch.pt)
+  set_tests_properties(python_example_compare_planners python_example_train_h3_torch PROPERTIES
+    LABELS "python;example"
+    TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
 endif()

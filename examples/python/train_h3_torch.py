@@ -18,6 +18,7 @@ label units, as scout expects. Each phase prints how long it took.
 import argparse
 import json
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -109,6 +110,8 @@ def main():
         subprocess.run([args.scout, "dataset", "--d", "40", "--T", "1", "--maps", str(args.maps),
                         "--every", "2", "--quiet", "--out", data], check=True)
     states, labels, map_ids = load_dataset(data)
+    if args.data is None:
+        shutil.rmtree(data)
     t1 = time.perf_counter()
     print(f"dataset: {len(labels)} states from {len(np.unique(map_ids))} maps ({t1 - t0:.1f} s)")
 

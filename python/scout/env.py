@@ -131,14 +131,11 @@ class ExplorationEnv(_Base):
         if seed is None:
             seed = 1 if self._seed is None else self._seed + 1
         self._seed = int(seed)
-        self._core.reset(self._seed)
-        return self._core.observation(), self._core.info()
+        return self._core.reset_result(self._seed)
 
     def step(self, action):
         """Acts; returns (obs, reward, terminated, truncated, info)."""
-        self._core.step(action)
-        core = self._core
-        return core.observation(), core.reward, core.terminated, core.truncated, core.info()
+        return self._core.step_result(action)
 
     def close(self):
         pass

@@ -614,6 +614,24 @@ void initEnvs(py::module_& m) {
              env.reset(seed);
            })
       .def("step", &stepOne)
+      .def(
+          "step_result",
+          [](EnvCore& env, const py::handle& action) {
+            stepOne(env, action);
+            return py::make_tuple(singleObservation(env), env.reward(), env.terminated(),
+                                  env.truncated(), info(env));
+          },
+          "step(), then (obs, reward, terminated, truncated, info) in one call.")
+      .def(
+          "reset_result",
+          [](EnvCore& env, std::uint64_t seed) {
+            {
+              py::gil_scoped_release release;
+              env.reset(seed);
+            }
+            return py::make_tuple(singleObservation(env), info(env));
+          },
+          "reset(seed), then (obs, info) in one call.")
       .def("observation", &singleObservation)
       .def("info", &info)
       .def_property_readonly("reward", &EnvCore::reward)
