@@ -56,6 +56,11 @@ add_library(scout_core
   src/planner/planner_registry.cpp
   src/episode/episode.cpp
   src/episode/replay.cpp
+  src/episode/exploration.cpp
+  src/rollout/rollout.cpp
+  src/rollout/clairvoyant_planner.cpp
+  src/rollout/rollout_planner.cpp
+  src/rollout/planner_factory.cpp
 )
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
@@ -126,6 +131,8 @@ add_library(scout_learn_core
   src/learn/oracle_reference.cpp
   src/learn/npy.cpp
   src/learn/dataset.cpp
+  src/learn/cost_to_go_features.cpp
+  src/learn/cost_to_go_model.cpp
 )
 add_library(scout::learn_core ALIAS scout_learn_core)
 target_link_libraries(scout_learn_core PUBLIC scout_core
@@ -163,7 +170,8 @@ if(SCOUT_BUILD_CLI)
                                       nlohmann_json::nlohmann_json)
   # `scout run --planner paper` uses the shipped H3 model when it is there.
   target_compile_definitions(scout PRIVATE
-    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
+    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt"
+    SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
 endif()
 
 if(SCOUT_BUILD_TESTS)

@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+#include <utility>
 /// Each subcommand of the scout tool registers itself on the CLI11 app. A
 /// command's callback returns the process exit code through `exit_code`.
 
@@ -13,5 +15,8 @@ void addExperimentCommand(CLI::App& app, int& exit_code);
 void addReproduceCommand(CLI::App& app, int& exit_code);
 void addDatasetCommand(CLI::App& app, int& exit_code);
 void addTrainCommand(CLI::App& app, int& exit_code);
+
+/// Parses a shard option "I/K" (1 <= I <= K); throws ParameterError naming --shard.
+std::pair<int, int> parseShard(const std::string& text);
 
 }  // namespace scout::cli

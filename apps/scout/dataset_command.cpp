@@ -1,6 +1,8 @@
 // `scout dataset`: H3 training data (states and oracle labels) from planner
 // runs on generated training maps; resumable, with a progress line per map.
 #include <chrono>
+#include <filesystem>
+#include <tuple>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -34,6 +36,12 @@ struct DatasetOptions {
   int radius = 3;
   std::string out;
   bool quiet = false;
+  std::string label = "future-return";
+  std::string rollout_base = "cost-utility";
+  int rollout_horizon = 0;
+  int rollout_seeds = 1;
+  std::string planner_model;
+  std::string shard = "1/1";
 };
 
 void refuseEvaluationSeeds(std::uint64_t base) {
@@ -64,6 +72,12 @@ void run(const DatasetOptions& o) {
   p.oracle.samples = o.oracle_samples;
   p.oracle.sensor.radius = o.radius;
   p.planner = defaultPlannerConfig(o.planner);
+  p.label = learn::parseDatasetLabel(o.label);
+  p.rollout_base = defaultPlannerConfig(o.rollout_base);
+  p.rollout_horizon = o.rollout_horizon;
+  p.rollout_seeds = o.rollout_seeds;
+  p.planner_model = o.planner_model;
+  std::tie(p.shard_index, p.shard_count) = parseShard(o.shard);
   p.every = o.every;
   p.jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -88,6 +102,12 @@ void run(const DatasetOptions& o) {
   if (o.quiet) return;
   if (s.already_complete) {
     std::cout << "dataset: " << o.out << " is already complete (" << s.samples << " samples)\n";
+    return;
+  }
+  if (p.shard_count > 1) {
+    std::cout << "dataset: shard " << o.shard << " done, " << s.samples << " samples ("
+              << s.maps_generated << " maps generated, " << s.maps_resumed
+              << " resumed); finish with scout dataset-merge\n";
     return;
   }
   std::cout << "dataset: " << s.samples << " samples from " << o.maps << " maps ("
@@ -131,8 +151,36 @@ void addDatasetCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "Dataset folder (resumed if it holds an unfinished one)")
       ->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->add_option("--label", o->label,
+                  "future-return (the paper's H3 oracle) or cost-to-go (rollout cost on the truth)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-base", o->rollout_base, "cost-to-go: the rolled-out base policy")
+      ->capture_default_str();
+  cmd->add_option("--rollout-horizon", o->rollout_horizon,
+                  "cost-to-go: rollout length [steps] (0: to full coverage)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-seeds", o->rollout_seeds, "cost-to-go: rollouts per candidate")
+      ->capture_default_str();
+  cmd->add_option("--planner-model", o->planner_model,
+                  "cost-to-go model of a learned collecting planner (DAgger)");
+  cmd->add_option("--shard", o->shard, "Generate only slice I of K of the maps (I/K)")
+      ->capture_default_str();
   cmd->callback([o, &exit_code] {
     run(*o);
+    exit_code = 0;
+  });
+
+  auto merge = std::make_shared<std::pair<std::string, std::vector<std::string>>>();
+  CLI::App* m = app.add_subcommand("dataset-merge",
+                                   "Merge the shard folders of one dataset into a finished one");
+  m->add_option("--out", merge->first, "The finished dataset's folder")->required();
+  m->add_option("shards", merge->second, "The shard folders (scout dataset --shard I/K)")
+      ->required();
+  m->callback([merge, &exit_code] {
+    std::vector<std::filesystem::path> dirs(merge->second.begin(), merge->second.end());
+    const learn::DatasetSummary s = learn::mergeDatasetShards(dirs, merge->first);
+    std::cout << "dataset-merge: " << s.samples << " samples from " << s.maps_resumed
+              << " maps; card " << merge->first << "/card.json\n";
     exit_code = 0;
   });
 }

@@ -19,19 +19,6 @@ using namespace scout::experiment;
 
 int defaultJobs() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
 
-// "I/K" with 1 <= I <= K.
-std::pair<int, int> parseShard(const std::string& text) {
-  int index = 0;
-  int count = 0;
-  char slash = 0;
-  char rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &index, &slash, &count, &rest) != 3 || slash != '/' ||
-      count < 1 || index < 1 || index > count) {
-    throw ParameterError("--shard", text, "I/K with 1 <= I <= K, e.g. 3/8");
-  }
-  return {index, count};
-}
-
 ProgressStyle parseProgress(const std::string& text) {
   if (text == "auto") return ProgressStyle::Auto;
   if (text == "bar") return ProgressStyle::Bar;
@@ -176,6 +163,18 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
     reportCommand(*report);
     exit_code = 0;
   });
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  int index = 0;
+  int count = 0;
+  char slash = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &index, &slash, &count, &rest) != 3 || slash != '/' ||
+      count < 1 || index < 1 || index > count) {
+    throw ParameterError("--shard", text, "I/K with 1 <= I <= K, e.g. 3/8");
+  }
+  return {index, count};
 }
 
 }  // namespace scout::cli

@@ -19,7 +19,10 @@
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
+#include "scout/experiment/jobs.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/planner/planner_registry.hpp"
 #include "scout/viz/episode_frame.hpp"
 
@@ -58,21 +61,41 @@ struct RunOptions {
   std::string model;
   bool no_model = false;
   int state_size = 0;
+  LookaheadParams lookahead;
+};
+
+// The run's model: H3 for the paper planner, or the learned planner's
+// cost-to-go model.
+struct RunModel {
+  std::unique_ptr<FutureReturnModel> model;
+  std::string path;
+  int d = 0;  // H3 state size; 0 for a cost-to-go model
 };
 
 // The H3 model of the run: --model, or for the paper planner (unless --gamma
 // or --no-model says otherwise) the shipped default, so that "paper" is the
 // paper's full planner, 1:12:1:20. Loaded and checked before any episode.
-std::unique_ptr<learn::LearnedModel> loadRunModel(const RunOptions& o,
-                                                  const std::vector<std::string>& names) {
-  std::string path = o.model;
-  if (path.empty() && !o.no_model && std::isnan(o.gamma) &&
+RunModel loadRunModel(const RunOptions& o, const std::vector<std::string>& names) {
+  const bool learned = std::find(names.begin(), names.end(), "learned") != names.end();
+  RunModel out;
+  out.path = o.model;
+  if (out.path.empty() && learned && std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+    out.path = SCOUT_DEFAULT_COST_TO_GO_MODEL;
+  }
+  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) &&
       std::find(names.begin(), names.end(), "paper") != names.end() &&
       std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
-    path = SCOUT_DEFAULT_MODEL;
+    out.path = SCOUT_DEFAULT_MODEL;
   }
-  if (path.empty()) return nullptr;
-  return learn::loadModel(path, {o.state_size, 1});
+  if (out.path.empty()) return out;
+  if (learned) {
+    out.model = learn::CostToGoModel::load(out.path);
+    return out;
+  }
+  auto h3 = learn::loadModel(out.path, {o.state_size, 1});
+  out.d = h3->d();
+  out.model = std::move(h3);
+  return out;
 }
 
 // Records what the pictures need and prints a live progress line on a terminal.
@@ -115,6 +138,7 @@ class RunObserver final : public EpisodeObserver {
 
 PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool have_model) {
   PlannerConfig config = defaultPlannerConfig(name);
+  config.lookahead = o.lookahead;
   HeuristicWeights& w = config.frontier.evaluator.weights;
   if (have_model && name == "paper") w.gamma = 1;
   if (!std::isnan(o.alpha)) w.alpha = o.alpha;
@@ -136,7 +160,7 @@ PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool h
   return config;
 }
 
-nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedModel* model) {
+nlohmann::ordered_json plannerJson(const PlannerConfig& c, const RunModel& model) {
   nlohmann::ordered_json j;
   j["name"] = c.name;
   if (c.name != "nearest") {
@@ -152,10 +176,11 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedM
     j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
     j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
     j["reference_evaluation"] = c.frontier.reference;
-    if (w.gamma != 0 && model != nullptr) {
-      j["h3_model"] = model->path().string();
-      j["h3_model_d"] = model->d();
+    if (w.gamma != 0 && model.model != nullptr) {
+      j["h3_model"] = model.path;
+      if (model.d != 0) j["h3_model_d"] = model.d;
     }
+    if (c.isLookahead()) j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
   }
   return j;
 }
@@ -264,16 +289,17 @@ void run(const RunOptions& o, int& exit_code) {
 
   std::vector<std::string> names =
       o.compare.empty() ? std::vector<std::string>{o.planner} : o.compare;
-  const std::unique_ptr<learn::LearnedModel> model = loadRunModel(o, names);
+  const RunModel model = loadRunModel(o, names);
   std::vector<PlannedRun> runs;
   for (const std::string& name : names) {
-    runs.push_back({plannerConfig(o, name, model != nullptr), {}, nullptr});
+    runs.push_back({plannerConfig(o, name, model.model != nullptr), {}, nullptr});
   }
 
   const bool live = !o.quiet && isatty(STDERR_FILENO);
   bool all_succeeded = true;
   for (PlannedRun& r : runs) {
-    auto planner = makePlanner(r.config, ep.sensor, model.get());
+    auto planner =
+        makeExplorationPlanner(r.config, ep.sensor, PlannerResources{model.model.get(), &truth});
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, *start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
@@ -288,7 +314,7 @@ void run(const RunOptions& o, int& exit_code) {
       params["start"] = {start->x, start->y};
       params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
       params["episode_seed"] = ep.seed;
-      params["planner"] = plannerJson(r.config, model.get());
+      params["planner"] = plannerJson(r.config, model);
       params["sensor"] = {{"shape", toString(ep.sensor.shape)},
                           {"radius", ep.sensor.radius},
                           {"occlusion", ep.sensor.occlusion}};
@@ -329,7 +355,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
       ->each([o](const std::string&) { o->episode_seed_given = true; });
   cmd->add_option("--start", o->start, "Start cell X,Y (default: drawn by the start-cell rule)");
-  cmd->add_option("--planner", o->planner, "paper, cost-utility, max-gain or nearest")
+  cmd->add_option("--planner", o->planner,
+                  "paper, cost-utility, max-gain, nearest, bound, rollout or learned")
       ->capture_default_str();
   cmd->add_option("--compare", o->compare, "Run these planners on the same map and start")
       ->expected(2, 8);
@@ -350,6 +377,22 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--filter-mask", o->filter_mask, "H4 on the current mask or temp_mask")
       ->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
+  LookaheadParams& l = o->lookahead;
+  cmd->add_option("--base", l.base, "bound, rollout: the base policy rolled out")
+      ->capture_default_str();
+  cmd->add_option("--horizon", l.horizon, "bound, rollout: rollout length [steps] (0: to the end)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-seeds", l.seeds, "bound, rollout: rollouts per candidate and map")
+      ->capture_default_str();
+  cmd->add_option("--samples", l.samples, "rollout: hypothesised maps per decision")
+      ->capture_default_str();
+  cmd->add_option("--prior", l.prior, "rollout: unknown cells from a generator's sample, or free")
+      ->capture_default_str();
+  cmd->add_option("--budget-ms", l.budget_ms,
+                  "rollout: time budget per decision [ms] (0: none; a budget is not deterministic)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-threads", l.threads, "bound, rollout: threads over candidates")
+      ->capture_default_str();
   cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
   cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")
       ->capture_default_str();

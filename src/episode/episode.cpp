@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "scout/core/error.hpp"
-#include "scout/grid/motion.hpp"
+#include "scout/episode/exploration.hpp"
 
 namespace scout {
 
@@ -63,65 +63,52 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
       params.max_steps != 0 ? params.max_steps : std::int64_t{20} * truth.width() * truth.height();
 
   const Footprint footprint(params.sensor);
-  Belief belief(truth.width(), truth.height());
+  Exploration world(truth, target, footprint, start);
   Rng rng(params.seed);
-  std::size_t covered = 0;
-  const auto count = [&](Cell c) { covered += target.coverable(c); };
-  Cell agent = start;
-  belief.scan(truth, agent, footprint, count);
-  record.trajectory.push_back(agent);
-  const auto note = [&] {
-    record.covered.push_back(static_cast<std::uint32_t>(covered));
+  record.trajectory.push_back(start);
+  const auto note = [&](const Exploration& at) {
+    record.covered.push_back(static_cast<std::uint32_t>(at.covered()));
     for (std::size_t m = 0; m < milestone.size(); ++m) {
-      if (record.steps_to[m] < 0 && covered >= milestone[m]) record.steps_to[m] = record.steps;
+      if (record.steps_to[m] < 0 && at.covered() >= milestone[m]) record.steps_to[m] = at.steps();
     }
-    if (observer) observer->onStep(belief, agent, record.steps, covered, target.coverable_count);
+    if (observer) {
+      observer->onStep(at.belief(), at.agent(), at.steps(), at.covered(), target.coverable_count);
+    }
   };
-  note();
-  const auto knownPassable = [&belief](Cell c) {
-    return belief.mask().contains(c) && !belief.knownOccupied(c);
+  note(world);
+  const auto onStep = [&](const Exploration& at) {
+    record.steps = at.steps();
+    record.trajectory.push_back(at.agent());
+    note(at);
   };
 
   Decision decision;
-  while (covered < target.coverable_count) {
-    if (record.steps >= cap) {
+  while (!world.done()) {
+    if (world.steps() >= cap) {
       record.failure = "step cap of " + std::to_string(cap) + " reached";
       break;
     }
     const auto td = Clock::now();
-    planner.decide(PlanningContext{belief, agent, rng}, decision);
+    planner.decide(PlanningContext{world.belief(), world.agent(), rng}, decision);
     record.decision_time_s += secondsSince(td);
     ++record.decisions;
     record.fallbacks += decision.fallback;
     record.exhaustive += decision.exhaustive;
     record.expansions += static_cast<std::int64_t>(decision.expansions);
-    if (observer) observer->onDecision(decision, belief, agent, record.steps);
+    if (observer) observer->onDecision(decision, world.belief(), world.agent(), world.steps());
     const Candidate* best = decision.best();
     if (best == nullptr) {
-      record.failure = "no reachable frontier with " + std::to_string(covered) + " of " +
+      record.failure = "no reachable frontier with " + std::to_string(world.covered()) + " of " +
                        std::to_string(target.coverable_count) + " cells of C explored";
       break;
     }
-    for (const Cell next : best->path) {
-      // The path was planned with unknown cells as free; what the agent has seen
-      // since may block the next step (the cell itself, or for a diagonal step a
-      // side cell it would cut past).
-      if (!canStep(knownPassable, agent, next - agent)) {
-        ++record.replans;
-        break;
-      }
-      agent = next;
-      ++record.steps;
-      belief.scan(truth, agent, footprint, count);
-      record.trajectory.push_back(agent);
-      note();
-      if (covered >= target.coverable_count || record.steps >= cap) break;
-      if (params.mode == ExecutionMode::RecedingHorizon) break;
-    }
+    const PathEnd end =
+        world.follow(best->path, cap, params.mode == ExecutionMode::RecedingHorizon, onStep);
+    record.replans += end == PathEnd::Blocked;
   }
-  record.success = covered >= target.coverable_count;
+  record.success = world.done();
   record.wall_time_s = secondsSince(t0);
-  if (observer) observer->onEnd(belief, agent, record);
+  if (observer) observer->onEnd(world.belief(), world.agent(), record);
   return record;
 }
 

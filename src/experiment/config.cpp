@@ -11,19 +11,30 @@
 
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
 
 namespace scout::experiment {
 
 void checkModel(PlannerSpec& planner) {
   if (planner.model.path.empty()) return;
-  const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
-  if (planner.model.d != 0 && planner.model.d != model->d()) {
+  const bool cost_to_go = learn::isCostToGoModelFile(planner.model.path);
+  if (cost_to_go != (planner.config.name == "learned")) {
     throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                " has d = " + std::to_string(model->d()) +
-                ", the planner asks for d = " + std::to_string(planner.model.d));
+                (cost_to_go ? " is a cost-to-go model, which only the learned planner takes"
+                            : " is an H3 model; the learned planner takes a cost-to-go model"));
   }
-  planner.model.d = model->d();
+  if (cost_to_go) {
+    learn::CostToGoModel::load(planner.model.path);  // throws for a malformed file
+  } else {
+    const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
+    if (planner.model.d != 0 && planner.model.d != model->d()) {
+      throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
+                  " has d = " + std::to_string(model->d()) +
+                  ", the planner asks for d = " + std::to_string(planner.model.d));
+    }
+    planner.model.d = model->d();
+  }
   std::ifstream in(planner.model.path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
@@ -34,6 +45,7 @@ void checkModel(PlannerSpec& planner) {
 
 std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner) {
   if (planner.model.path.empty()) return nullptr;
+  if (planner.config.name == "learned") return learn::CostToGoModel::load(planner.model.path);
   return learn::loadModel(planner.model.path, {planner.model.d, 1});
 }
 
@@ -522,6 +534,14 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   readTriple("filter_sizes", f.evaluator.filters.sizes);
   readTriple("filter_thresholds", f.evaluator.filters.thresholds);
   if (auto v = r.boolean("reference")) f.reference = *v;
+  LookaheadParams& l = spec.config.lookahead;
+  if (auto v = r.string("base")) l.base = *v;
+  l.horizon = r.integerIn("horizon", l.horizon, 0, 1 << 30);
+  l.seeds = r.integerIn("rollout_seeds", l.seeds, 1, 64);
+  l.samples = r.integerIn("samples", l.samples, 1, 64);
+  if (auto v = r.string("prior")) l.prior = *v;
+  if (auto v = r.number("budget_ms")) l.budget_ms = *v;
+  l.threads = r.integerIn("rollout_threads", l.threads, 1, 256);
   f.evaluator.connectivity = connectivity;
   if (auto b = r.string("baseline")) spec.baseline = *b;
   r.finish();
@@ -532,6 +552,10 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   }
   if (planner == "nearest" && !spec.model.path.empty()) {
     r.fail("model", "the nearest-frontier planner has no H3, so no model");
+  }
+  if (planner == "learned" && spec.model.path.empty()) {
+    r.fail("model", "the learned planner needs a cost-to-go model (model = \"models/" +
+                        std::string("ctg.json") + "\")");
   }
   if (planner != "nearest" && w.gamma != 0 && spec.model.path.empty()) {
     r.fail("gamma", "expected 0 without an H3 model (add model = \"models/h3_d40_T1.pt\")");
@@ -698,7 +722,19 @@ std::string configToToml(const ExperimentConfig& c) {
       t.insert("reference", p.config.frontier.reference);
       if (!p.model.path.empty()) {
         t.insert("model", std::filesystem::absolute(p.model.path).string());
-        t.insert("d", p.model.d);
+        if (p.model.d != 0) t.insert("d", p.model.d);
+      }
+      if (p.config.isLookahead()) {
+        const LookaheadParams& l = p.config.lookahead;
+        t.insert("base", l.base);
+        t.insert("horizon", l.horizon);
+        t.insert("rollout_seeds", l.seeds);
+        t.insert("rollout_threads", l.threads);
+        if (p.config.name == "rollout") {
+          t.insert("samples", l.samples);
+          t.insert("prior", l.prior);
+          t.insert("budget_ms", l.budget_ms);
+        }
       }
     }
     if (!p.baseline.empty()) t.insert("baseline", p.baseline);

@@ -66,6 +66,21 @@ Json worldJson(const WorldParams& w) {
   return j;
 }
 
+Json lookaheadJson(const PlannerConfig& c) {
+  const LookaheadParams& l = c.lookahead;
+  Json j;
+  j["base"] = l.base;
+  j["horizon"] = l.horizon;
+  j["seeds"] = l.seeds;
+  if (c.name == "rollout") {
+    j["samples"] = l.samples;
+    j["prior"] = l.prior;
+    j["budget_ms"] = l.budget_ms;
+  }
+  return j;
+}
+
+
 Json plannerJson(const PlannerSpec& p) {
   Json j;
   j["label"] = p.label;
@@ -82,6 +97,7 @@ Json plannerJson(const PlannerSpec& p) {
     j["filter_sizes"] = e.filters.sizes;
     j["filter_thresholds"] = e.filters.thresholds;
     j["reference"] = p.config.frontier.reference;
+    if (p.config.isLookahead()) j["lookahead"] = lookaheadJson(p.config);
     // The file's name and content hash, not its folder: moving a checkout
     // keeps the jobs, retraining the model changes them.
     if (!p.model.path.empty()) {
@@ -94,6 +110,7 @@ Json plannerJson(const PlannerSpec& p) {
 
 }  // namespace
 
+std::string lookaheadParamsJson(const PlannerConfig& config) { return lookaheadJson(config).dump(); }
 std::string plannerParamsJson(const PlannerSpec& planner) { return plannerJson(planner).dump(); }
 std::string worldParamsJson(const WorldParams& world) { return worldJson(world).dump(); }
 

@@ -1,5 +1,7 @@
 #include "scout/experiment/runner.hpp"
 
+#include "scout/rollout/planner_factory.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -180,7 +182,8 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   std::map<std::string, std::string> out;
   for (const PlannerSpec& p : config.planners) {
     const std::unique_ptr<FutureReturnModel> model = loadPlannerModel(p);
-    const auto planner = makePlanner(p.config, config.world.sensor, model.get());
+    const auto planner =
+        makeExplorationPlanner(p.config, config.world.sensor, PlannerResources{model.get(), &map});
     const EpisodeRecord r = runEpisode(map, *start, *planner, params);
     std::uint64_t hash = fnv1a64(std::to_string(r.steps) + "/" + std::to_string(r.decisions));
     for (const Cell c : r.trajectory) {
@@ -280,9 +283,10 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         Finished done{i, cache.grid.width(), cache.grid.height(), std::nullopt, {}};
         done.start = jobStart(config, job, cache.grid);
         if (done.start) {
-          const auto planner =
-              makePlanner(config.planners[job.planner_index].config, config.world.sensor,
-                          models[worker][job.planner_index].get());
+          // The runner hands every planner the true map; only "bound" uses it.
+          const auto planner = makeExplorationPlanner(
+              config.planners[job.planner_index].config, config.world.sensor,
+              PlannerResources{models[worker][job.planner_index].get(), &cache.grid});
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {

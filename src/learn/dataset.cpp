@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -17,6 +18,10 @@
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/rollout/planner_factory.hpp"
+#include "scout/rollout/rollout.hpp"
+#include "scout/learn/cost_to_go_features.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/npy.hpp"
 #include "scout/learn/state.hpp"
 
@@ -29,6 +34,7 @@ namespace {
 
 constexpr std::uint64_t kEpisodeSalt = 0x45504953;
 constexpr const char* kFormat = "scout-h3-dataset";
+constexpr const char* kCostToGoDatasetFormat = "scout-ctg-dataset";
 constexpr int kFormatVersion = 1;
 
 std::pair<int, int> mapSize(const MapGeneratorParams& g) {
@@ -53,6 +59,8 @@ Json generatorJson(const MapGeneratorParams& params) {
   j.update(mapGeneratorJson(params));
   return j;
 }
+
+std::string readText(const fs::path& path);
 
 // Everything the data depend on; a folder is resumed only when this matches.
 Json paramsJson(const DatasetParams& p) {
@@ -94,6 +102,29 @@ Json paramsJson(const DatasetParams& p) {
                   {"N", p.planner.frontier.sampling.n},
                   {"k", p.planner.frontier.sampling.k}};
   j["subsample"] = {{"every", p.every}, {"rule", "decisions q with q % every == 0"}};
+  if (p.label == DatasetLabel::CostToGo) {
+    // Cost-to-go datasets have their own keys; future-return cards are unchanged.
+    j["format"] = kCostToGoDatasetFormat;
+    j.erase("state");
+    j.erase("oracle");
+    j.erase("oracle_seed_rule");
+    j["label"] = toString(p.label);
+    j["features"] = {{"count", kCostToGoFeatures}, {"definition", "learn/cost_to_go_features.hpp"}};
+    const HeuristicWeights& b = p.rollout_base.frontier.evaluator.weights;
+    j["rollout"] = {{"base", p.rollout_base.name},
+                    {"alpha", b.alpha},
+                    {"beta", b.beta},
+                    {"N", p.rollout_base.frontier.sampling.n},
+                    {"k", p.rollout_base.frontier.sampling.k},
+                    {"horizon", p.rollout_horizon},
+                    {"seeds", p.rollout_seeds},
+                    {"seed_rule", "decision q: deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q); "
+                                  "rollout m: deriveSeed(that, m)"}};
+    if (!p.planner_model.empty()) {
+      j["planner"]["model"] = {{"file", p.planner_model.filename().string()},
+                               {"fnv1a64", fnv1aHex(readText(p.planner_model))}};
+    }
+  }
   return j;
 }
 
@@ -178,6 +209,64 @@ class Recorder final : public EpisodeObserver {
   std::vector<std::uint8_t> state_ = std::vector<std::uint8_t>(kStateValues);
 };
 
+// Records every reachable candidate of the sampled decisions with its rollout
+// cost on the true map (cost-to-go labels).
+class CostToGoRecorder final : public EpisodeObserver {
+ public:
+  struct Arrays {
+    std::vector<float> features, labels, centred;
+    std::vector<std::int32_t> decisions;
+  };
+  CostToGoRecorder(const DatasetParams& params, RolloutEvaluator& rollouts, const RolloutMap& truth,
+                   std::uint64_t episode_seed, Arrays& out, DatasetMapReport& report)
+      : params_(params),
+        rollouts_(rollouts),
+        truth_(truth),
+        seed_(deriveSeed(episode_seed, kOracleSalt)),
+        out_(out),
+        report_(report) {}
+
+  void onDecision(const Decision& decision, const Belief& belief, Cell agent,
+                  std::int64_t) override {
+    const std::uint64_t q = decisions_++;
+    ++report_.decisions;
+    if (q % static_cast<std::uint64_t>(params_.every) != 0) return;
+    candidates_.clear();
+    for (const Candidate& c : decision.candidates) {
+      if (c.reachable) candidates_.push_back(c);
+    }
+    if (candidates_.size() < 2) return;
+    ++report_.recorded;
+    costs_.resize(candidates_.size());
+    rollouts_.evaluate(truth_, belief, agent, candidates_, deriveSeed(seed_, q), costs_);
+    features_.resize(candidates_.size() * kCostToGoFeatures);
+    extractor_.compute(belief, candidates_, features_);
+    double mean = 0;
+    for (const RolloutCost& c : costs_) mean += c.cost;
+    mean /= static_cast<double>(costs_.size());
+    const auto id = static_cast<std::int32_t>(report_.recorded - 1);
+    out_.features.insert(out_.features.end(), features_.begin(), features_.end());
+    for (const RolloutCost& c : costs_) {
+      out_.labels.push_back(static_cast<float>(c.cost));
+      out_.centred.push_back(static_cast<float>(c.cost - mean));
+      out_.decisions.push_back(id);
+    }
+  }
+
+ private:
+  const DatasetParams& params_;
+  RolloutEvaluator& rollouts_;
+  const RolloutMap& truth_;
+  std::uint64_t seed_;
+  Arrays& out_;
+  DatasetMapReport& report_;
+  std::uint64_t decisions_ = 0;
+  std::vector<Candidate> candidates_;
+  std::vector<RolloutCost> costs_;
+  std::vector<float> features_;
+  CostToGoFeatures extractor_;
+};
+
 DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& shards) {
   const auto t0 = std::chrono::steady_clock::now();
   DatasetMapReport report;
@@ -186,33 +275,63 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
   const OccupancyGrid truth = generateMap(p.generator, report.map_seed);
   const std::optional<Cell> start =
       drawStartCell(truth, deriveSeed(report.map_seed, kStartCellSalt));
-  std::vector<std::uint8_t> states;
-  std::vector<float> labels;
-  Json episodes = Json::array();
-  if (start) {
-    OracleParams op = p.oracle;
-    op.threads = 1;  // maps run in parallel instead
-    Oracle oracle(truth, *start, op);
-    PlannerConfig config = p.planner;
-    config.frontier.evaluator.weights.gamma = 0;
-    config.frontier.evaluator.connectivity = op.connectivity;
-    for (int e = 0; e < p.episodes; ++e) {
-      auto planner = makePlanner(config, op.sensor);
-      EpisodeParams ep;
-      ep.sensor = op.sensor;
-      ep.connectivity = op.connectivity;
-      ep.seed =
-          deriveSeed(deriveSeed(report.map_seed, kEpisodeSalt), static_cast<std::uint64_t>(e));
-      Recorder recorder(p, oracle, ep.seed, states, labels, report);
-      const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
-      episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
-    }
-  }
-  report.samples = labels.size();
   const std::string base = shardName(j);
-  writeNpy(shards / (base + ".states.npy"), NpyType::UInt8, {labels.size(), kPackedStateBytes},
-           states.data());
-  writeNpy(shards / (base + ".labels.npy"), NpyType::Float32, {labels.size()}, labels.data());
+  Json episodes = Json::array();
+  EpisodeParams ep;
+  ep.sensor = p.oracle.sensor;
+  ep.connectivity = p.oracle.connectivity;
+  const auto episodeSeed = [&](int e) {
+    return deriveSeed(deriveSeed(report.map_seed, kEpisodeSalt), static_cast<std::uint64_t>(e));
+  };
+  PlannerConfig config = p.planner;
+  config.frontier.evaluator.connectivity = p.oracle.connectivity;
+  if (p.label == DatasetLabel::CostToGo) {
+    CostToGoRecorder::Arrays arrays;
+    if (start) {
+      const CoverageTarget target = coverageTarget(truth, *start, p.oracle.connectivity);
+      const RolloutMap world{truth, target};
+      PlannerConfig rollout_base = p.rollout_base;
+      rollout_base.frontier.evaluator.connectivity = p.oracle.connectivity;
+      RolloutEvaluator rollouts(rollout_base, p.oracle.sensor, p.rollout_horizon, p.rollout_seeds,
+                                1);
+      const std::unique_ptr<CostToGoModel> model =
+          p.planner_model.empty() ? nullptr : CostToGoModel::load(p.planner_model);
+      for (int e = 0; e < p.episodes; ++e) {
+        auto planner = makeExplorationPlanner(config, ep.sensor, PlannerResources{model.get(), &truth});
+        ep.seed = episodeSeed(e);
+        CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
+        const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
+        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
+      }
+    }
+    const std::size_t n = arrays.labels.size();
+    report.samples = n;
+    writeNpy(shards / (base + ".features.npy"), NpyType::Float32,
+             {n, static_cast<std::size_t>(kCostToGoFeatures)}, arrays.features.data());
+    writeNpy(shards / (base + ".labels.npy"), NpyType::Float32, {n}, arrays.labels.data());
+    writeNpy(shards / (base + ".centred.npy"), NpyType::Float32, {n}, arrays.centred.data());
+    writeNpy(shards / (base + ".decision_ids.npy"), NpyType::Int32, {n}, arrays.decisions.data());
+  } else {
+    std::vector<std::uint8_t> states;
+    std::vector<float> labels;
+    if (start) {
+      OracleParams op = p.oracle;
+      op.threads = 1;  // maps run in parallel instead
+      Oracle oracle(truth, *start, op);
+      config.frontier.evaluator.weights.gamma = 0;
+      for (int e = 0; e < p.episodes; ++e) {
+        auto planner = makePlanner(config, op.sensor);
+        ep.seed = episodeSeed(e);
+        Recorder recorder(p, oracle, ep.seed, states, labels, report);
+        const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
+        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
+      }
+    }
+    report.samples = labels.size();
+    writeNpy(shards / (base + ".states.npy"), NpyType::UInt8, {labels.size(), kPackedStateBytes},
+             states.data());
+    writeNpy(shards / (base + ".labels.npy"), NpyType::Float32, {labels.size()}, labels.data());
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Json info;
   info["map"] = j;
@@ -267,41 +386,80 @@ Json labelStats(const std::vector<float>& all) {
   return j;
 }
 
+// One array of the final dataset: the same array of every shard, in map order.
+struct Column {
+  const char* name;  // "labels" -> labels.npy, map_NNNNNN.labels.npy
+  NpyType type;
+  std::vector<std::size_t> row_shape;
+};
+
 // Merges the shards into the final arrays and writes the card.
-void finalize(const DatasetParams& p, const fs::path& dir, const fs::path& shards,
+void finalize(const Json& params, const fs::path& dir, const fs::path& shards,
               const std::vector<DatasetMapReport>& reports, double seconds) {
-  NpyWriter states(dir / "states.npy", NpyType::UInt8, {kPackedStateBytes});
-  NpyWriter labels_out(dir / "labels.npy", NpyType::Float32, {});
+  const bool cost_to_go = params.value("format", "") == kCostToGoDatasetFormat;
+  std::vector<Column> columns;
+  if (cost_to_go) {
+    columns = {{"features", NpyType::Float32, {static_cast<std::size_t>(kCostToGoFeatures)}},
+               {"labels", NpyType::Float32, {}},
+               {"centred", NpyType::Float32, {}},
+               {"decision_ids", NpyType::Int32, {}}};
+  } else {
+    columns = {{"states", NpyType::UInt8, {kPackedStateBytes}}, {"labels", NpyType::Float32, {}}};
+  }
+  std::vector<std::unique_ptr<NpyWriter>> writers;
+  for (const Column& c : columns) {
+    writers.push_back(std::make_unique<NpyWriter>(dir / (std::string(c.name) + ".npy"), c.type,
+                                                  c.row_shape));
+  }
   NpyWriter ids(dir / "map_ids.npy", NpyType::Int32, {});
   std::vector<float> all;
   Json per_map = Json::array();
   std::size_t decisions = 0, recorded = 0, unreachable = 0;
+  std::int32_t decision_offset = 0;
   for (const DatasetMapReport& r : reports) {
     const std::string base = shardName(r.map);
-    const NpyArray s = readNpy(shards / (base + ".states.npy"));
-    const NpyArray l = readNpy(shards / (base + ".labels.npy"));
-    if (s.rows() != r.samples || l.rows() != r.samples) {
-      throw ParseError((shards / base).string(), "shard arrays disagree with its .json");
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const NpyArray a = readNpy(shards / (base + "." + columns[c].name + ".npy"));
+      if (a.rows() != r.samples) {
+        throw ParseError((shards / base).string(), "shard arrays disagree with its .json");
+      }
+      if (std::string(columns[c].name) == "labels") {
+        const auto values = a.as<float>();
+        all.insert(all.end(), values.begin(), values.end());
+      }
+      if (std::string(columns[c].name) == "decision_ids") {
+        // Shard decision ids count from 0; the dataset's are unique.
+        const auto local = a.as<std::int32_t>();
+        std::vector<std::int32_t> global(local.begin(), local.end());
+        for (std::int32_t& d : global) d += decision_offset;
+        writers[c]->append(global.data(), global.size());
+      } else {
+        writers[c]->append(a.bytes.data(), a.rows());
+      }
     }
-    states.append(s.bytes.data(), s.rows());
-    labels_out.append(l.bytes.data(), l.rows());
     const std::vector<std::int32_t> map_ids(r.samples, r.map);
     ids.append(map_ids.data(), map_ids.size());
-    const auto values = l.as<float>();
-    all.insert(all.end(), values.begin(), values.end());
     per_map.push_back({{"map", r.map}, {"map_seed", r.map_seed}, {"samples", r.samples}});
     decisions += r.decisions;
     recorded += r.recorded;
     unreachable += r.unreachable;
+    if (cost_to_go) decision_offset += static_cast<std::int32_t>(r.recorded);
   }
-  states.finish();
-  labels_out.finish();
+  for (auto& w : writers) w->finish();
   ids.finish();
-  Json card = paramsJson(p);
+  Json card = params;
   card["status"] = "complete";
-  card["files"] = {{"states", "states.npy: uint8 [n, 625]"},
-                   {"labels", "labels.npy: float32 [n]"},
-                   {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
+  if (cost_to_go) {
+    card["files"] = {{"features", "features.npy: float32 [n, 392]"},
+                     {"labels", "labels.npy: float32 [n], rollout cost [steps]"},
+                     {"centred", "centred.npy: float32 [n], label minus its decision's mean"},
+                     {"decision_ids", "decision_ids.npy: int32 [n], unique per decision"},
+                     {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
+  } else {
+    card["files"] = {{"states", "states.npy: uint8 [n, 625]"},
+                     {"labels", "labels.npy: float32 [n]"},
+                     {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
+  }
   card["counts"] = {{"samples", all.size()},
                     {"decisions", decisions},
                     {"recorded_decisions", recorded},
@@ -314,7 +472,19 @@ void finalize(const DatasetParams& p, const fs::path& dir, const fs::path& shard
   fs::remove(dir / "params.json");
 }
 
+bool inDatasetShard(int j, int index, int count) { return j % count == index - 1; }
+
 }  // namespace
+
+const char* toString(DatasetLabel label) noexcept {
+  return label == DatasetLabel::FutureReturn ? "future-return" : "cost-to-go";
+}
+
+DatasetLabel parseDatasetLabel(const std::string& name) {
+  if (name == "future-return") return DatasetLabel::FutureReturn;
+  if (name == "cost-to-go") return DatasetLabel::CostToGo;
+  throw ParameterError("label", name, "one of: future-return, cost-to-go");
+}
 
 void DatasetParams::validate() const {
   requireInRange("maps", maps, 1, 1000000);
@@ -322,10 +492,28 @@ void DatasetParams::validate() const {
   validateStateSize(d);
   oracle.validate();
   planner.validate();
-  if (planner.name == "nearest") {
+  if (label == DatasetLabel::FutureReturn &&
+      (planner.name == "nearest" || planner.name == "learned" || planner.isLookahead())) {
     throw ParameterError("planner", planner.name,
                          "a frontier planner (paper, cost-utility, max-gain)");
   }
+  if (label == DatasetLabel::CostToGo) {
+    rollout_base.validate();
+    if (rollout_base.isLookahead() || rollout_base.needsModel()) {
+      throw ParameterError("rollout base", rollout_base.name, "a classic planner without a model");
+    }
+    requireInRange("rollout horizon", rollout_horizon, 0, 1 << 30);
+    requireInRange("rollout seeds", rollout_seeds, 1, 64);
+    if ((planner.name == "learned") != !planner_model.empty()) {
+      throw ParameterError("planner model", planner_model.empty() ? "none" : planner_model.string(),
+                           "a cost-to-go model exactly when the collecting planner is learned");
+    }
+  } else if (!planner_model.empty()) {
+    throw ParameterError("planner model", planner_model.string(),
+                         "none for future-return labels (the planner runs with gamma = 0)");
+  }
+  requireInRange("shard count", shard_count, 1, 1000000);
+  requireInRange("shard index", shard_index, 1, shard_count);
   requireInRange("every", every, 1, 1000000);
   requireInRange("jobs", jobs, 1, 256);
   std::visit([](const auto& g) { g.validate(); }, generator);
@@ -379,6 +567,7 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
   std::vector<DatasetMapReport> reports(static_cast<std::size_t>(params.maps));
   std::vector<int> todo;
   for (int j = 0; j < params.maps; ++j) {
+    if (!inDatasetShard(j, params.shard_index, params.shard_count)) continue;
     const fs::path info = shards / (shardName(j) + ".json");
     if (fs::exists(info)) {
       reports[static_cast<std::size_t>(j)] = readShardReport(readJson(info));
@@ -389,7 +578,7 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
   }
   std::mutex mutex;
   std::size_t done = summary.maps_resumed;
-  const auto total = static_cast<std::size_t>(params.maps);
+  const std::size_t total = summary.maps_resumed + todo.size();
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
@@ -423,7 +612,64 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
     summary.samples += r.samples;
     seconds += r.seconds;
   }
+  if (params.shard_count > 1) {
+    // One shard of K: its maps are done; mergeDatasetShards finishes the dataset.
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return summary;
+  }
+  finalize(wanted, dir, shards, reports, seconds);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+DatasetSummary mergeDatasetShards(const std::vector<fs::path>& shard_dirs, const fs::path& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (shard_dirs.empty()) throw ParameterError("shards", "none", "at least one shard folder");
+  if (fs::exists(dir / "card.json")) {
+    throw Error(dir.string() + " already holds a finished dataset; merge into a new folder");
+  }
+  const Json params = readJson(shard_dirs.front() / "params.json");
+  const fs::path shards = dir / "shards";
+  fs::create_directories(shards);
+  std::map<int, DatasetMapReport> found;
+  for (const fs::path& from : shard_dirs) {
+    if (readJson(from / "params.json") != params) {
+      throw Error((from / "params.json").string() + ": made with other parameters than " +
+                  (shard_dirs.front() / "params.json").string());
+    }
+    for (const auto& entry : fs::directory_iterator(from / "shards")) {
+      const fs::path file = entry.path();
+      if (file.extension() != ".json") continue;
+      const DatasetMapReport r = readShardReport(readJson(file));
+      const std::string base = shardName(r.map);
+      for (const auto& part : fs::directory_iterator(from / "shards")) {
+        const std::string name = part.path().filename().string();
+        if (name.rfind(base + ".", 0) == 0 && name != base + ".json") {
+          fs::copy_file(part.path(), shards / name, fs::copy_options::overwrite_existing);
+        }
+      }
+      // The .json last: a map counts as present only with all of its arrays.
+      fs::copy_file(file, shards / file.filename(), fs::copy_options::overwrite_existing);
+      found[r.map] = r;
+    }
+  }
+  const int maps = params.at("maps").at("count").get<int>();
+  std::vector<DatasetMapReport> reports;
+  DatasetSummary summary;
+  double seconds = 0;
+  for (int j = 0; j < maps; ++j) {
+    const auto it = found.find(j);
+    if (it == found.end()) {
+      throw Error("map " + std::to_string(j) + " of " + std::to_string(maps) +
+                  " is in none of the shard folders; run its shard first");
+    }
+    reports.push_back(it->second);
+    summary.samples += it->second.samples;
+    seconds += it->second.seconds;
+  }
+  writeTextAtomically(dir / "params.json", params.dump(1) + "\n");
   finalize(params, dir, shards, reports, seconds);
+  summary.maps_resumed = reports.size();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }
@@ -442,6 +688,10 @@ Dataset loadDataset(const fs::path& dir) {
   Json card;
   try {
     card = Json::parse(data.card_text);
+    if (card.at("format").get<std::string>() == kCostToGoDatasetFormat) {
+      throw ParseError(card_path.string(),
+                       "a cost-to-go dataset: train it with scripts/train_cost_to_go.py");
+    }
     if (card.at("format").get<std::string>() != kFormat)
       throw ParseError(card_path.string(), "not a scout H3 dataset card");
     data.d = card.at("state").at("d").get<int>();

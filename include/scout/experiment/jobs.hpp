@@ -41,6 +41,8 @@ std::vector<Job> expandJobs(const ExperimentConfig& config);
 /// The canonical JSON of a planner and of a world, as in Job::params.
 std::string plannerParamsJson(const PlannerSpec& planner);
 std::string worldParamsJson(const WorldParams& world);
+/// The look-ahead parameters of a "bound" or "rollout" planner as JSON, as in Job::params.
+std::string lookaheadParamsJson(const PlannerConfig& config);
 
 /// Seeds (see config.hpp).
 std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index);

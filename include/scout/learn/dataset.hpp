@@ -41,6 +41,24 @@ inline constexpr std::uint64_t kTrainingBaseSeed = 91000001;
 /// Salt of the oracle's seeds ("ORCL").
 inline constexpr std::uint64_t kOracleSalt = 0x4f52434c;
 
+/// What a dataset's labels are.
+enum class DatasetLabel : std::uint8_t {
+  FutureReturn,  ///< the paper's H3 label V_T (oracle.hpp); states.npy
+  CostToGo,      ///< path steps plus the rollout's remaining steps (rollout.hpp); features.npy
+};
+const char* toString(DatasetLabel label) noexcept;
+/// Parses "future-return" or "cost-to-go"; throws ParameterError otherwise.
+DatasetLabel parseDatasetLabel(const std::string& name);
+
+/// Cost-to-go datasets (label = CostToGo) hold, instead of states.npy:
+///   features.npy     float32 [n, 392] CostToGoFeatures of each candidate
+///   labels.npy       float32 [n]      the rollout cost on the true map [steps]
+///   centred.npy      float32 [n]      label minus its decision's mean label
+///   decision_ids.npy int32 [n]        the decision, unique in the dataset
+///   map_ids.npy      int32 [n]
+/// Only decisions with at least two reachable candidates are recorded. The
+/// rollouts of decision q of an episode are seeded with
+/// deriveSeed(deriveSeed(episode_seed, kOracleSalt), q).
 struct DatasetParams {
   /// Map generator; its width and height are the training map size.
   MapGeneratorParams generator = RandomRectanglesParams{};
@@ -53,6 +71,20 @@ struct DatasetParams {
   PlannerConfig planner = defaultPlannerConfig("paper");
   int every = 2;  ///< record decisions q with q % every == 0, 1 .. 1000000
   int jobs = 1;   ///< maps generated in parallel, 1 .. 256 (data do not depend on it)
+  DatasetLabel label = DatasetLabel::FutureReturn;
+  /// Cost-to-go labels: the rolled-out base policy, its horizon (0 = to full
+  /// coverage) [steps] and seeds per candidate.
+  PlannerConfig rollout_base = defaultPlannerConfig("cost-utility");
+  int rollout_horizon = 0;
+  int rollout_seeds = 1;
+  /// The cost-to-go model of a "learned" collecting planner (DAgger); its
+  /// content hash goes into the card.
+  std::filesystem::path planner_model;
+  /// Shard I of K (1-based): only maps j with j % K == I - 1 are generated and
+  /// the folder is left unfinished for mergeDatasetShards. Not part of the
+  /// dataset's identity.
+  int shard_index = 1;
+  int shard_count = 1;
   void validate() const;
 };
 
@@ -84,6 +116,12 @@ using DatasetProgress =
 /// parameters, Error when `dir` holds a dataset made with other parameters.
 DatasetSummary generateDataset(const DatasetParams& params, const std::filesystem::path& dir,
                                const DatasetProgress& progress = {});
+
+/// Merges the folders of the shards 1 .. K of one dataset (same parameters,
+/// every map done) into the finished dataset in `dir`. Throws Error naming
+/// the folder that is missing maps or was made with other parameters.
+DatasetSummary mergeDatasetShards(const std::vector<std::filesystem::path>& shard_dirs,
+                                  const std::filesystem::path& dir);
 
 /// A finished dataset in memory.
 struct Dataset {

@@ -7,6 +7,9 @@
 /// with a model) | | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2         | 1 : 15 (the
 /// paper's baseline) | | max-gain     | maximum information gain: H1 only               | 1 : 0 |
 /// | nearest      | Yamauchi 1997: nearest frontier by path length  | - |
+/// | bound        | clairvoyant one-step rollout over a base policy (needs the true map) | 1 : 15 |
+/// | rollout      | the same rollout on maps hypothesised from a prior | 1 : 15 |
+/// | learned      | frontier planner ranking by a learned cost-to-go | 1 : 15 : 1 |
 
 #include <memory>
 #include <optional>
@@ -18,16 +21,52 @@
 
 namespace scout {
 
+/// The one-step look-ahead of the "bound" and "rollout" planners
+/// (rollout/rollout.hpp): every candidate of a decision of the base policy is
+/// scored by its path plus the base policy's remaining steps, simulated.
+struct LookaheadParams {
+  /// The base policy: a classic planner name (paper without a model,
+  /// cost-utility, max-gain, nearest) run with this config's frontier
+  /// parameters; it gives the candidates and is rolled out.
+  std::string base = "cost-utility";
+  /// Rollout length after the decision [steps], 0 .. 2^30; 0 = to full
+  /// coverage. A rollout cut at H steps is scored by extrapolation (rollout.hpp).
+  int horizon = 0;
+  int seeds = 1;    ///< rollout seeds per candidate and map (common random numbers), 1 .. 64
+  int samples = 4;  ///< "rollout": hypothesised maps per decision, 1 .. 64
+  /// "rollout": how unknown cells are filled: a generator name (its default
+  /// parameters at the map's size) or "free" (unknown as free).
+  std::string prior = "rectangles";
+  /// "rollout": per-decision time budget [ms], 0 .. 1e6; 0 = none. A budget
+  /// makes decisions depend on the machine's speed (not deterministic).
+  double budget_ms = 0;
+  int threads = 1;  ///< workers over candidates, 1 .. 256 (choices do not depend on it)
+  void validate() const;
+};
+
 struct PlannerConfig {
   std::string name = "paper";
   FrontierPlannerParams frontier;  ///< ignored by "nearest"
+  LookaheadParams lookahead;       ///< used by "bound" and "rollout" only
   void validate() const;
+  /// Whether this planner needs a FutureReturnModel: "learned" always, the
+  /// others when gamma > 0.
+  [[nodiscard]] bool needsModel() const noexcept;
+  /// "bound" and "rollout": the planner runs simulations (rollout/).
+  [[nodiscard]] bool isLookahead() const noexcept { return name == "bound" || name == "rollout"; }
 };
 
 std::vector<std::string> plannerNames();
 /// Defaults of a named planner; throws ParameterError for an unknown name.
 PlannerConfig defaultPlannerConfig(const std::string& name);
-/// Builds the planner. `h3` may be null when gamma is 0; it must outlive the planner.
+/// The classic planners and their base policies; the look-ahead planners
+/// ("bound", "rollout") are built by makeExplorationPlanner (rollout/), which
+/// can hand them a map. "learned" is the frontier planner with a cost-to-go
+/// model in the H3 slot (learn/cost_to_go_model.hpp).
+std::vector<std::string> classicPlannerNames();
+/// Builds the planner. `h3` may be null when gamma is 0; it must outlive the
+/// planner. Throws ParameterError for "bound" and "rollout" (they need
+/// makeExplorationPlanner).
 std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorModel& sensor,
                                      FutureReturnModel* h3 = nullptr);
 

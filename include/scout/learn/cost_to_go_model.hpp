@@ -1,0 +1,75 @@
+#pragma once
+/// The learned cost-to-go model of the "learned" planner: a small
+/// fully connected network over a candidate's CostToGoFeatures
+/// (cost_to_go_features.hpp) that predicts its centred cost-to-go, the total
+/// steps to full coverage after choosing it minus the mean of its decision's
+/// candidates [steps]. As a FutureReturnModel it writes H3 = -prediction, so
+/// the frontier planner with weights 0 : 0 : 1 picks the candidate predicted
+/// cheapest, and alpha, beta mix in H1 and H2.
+///
+/// File: JSON (format "scout-ctg", `scripts/train_cost_to_go.py` writes it):
+///   {"format": "scout-ctg", "version": 1, "features": 392,
+///    "input_mean": [F], "input_std": [F],
+///    "layers": [{"weight": [[out x in]], "bias": [out]}, ...],  ReLU between
+///    "output_scale": s, "output_shift": m, "card": {...how it was made}}
+/// The prediction is (network output) * s + m. The forward pass is scout's own
+/// (float accumulation in input order); referencePredict runs the same
+/// network in double precision on features computed by the reference path.
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "scout/heuristic/future_return.hpp"
+#include "scout/learn/cost_to_go_features.hpp"
+
+namespace scout::learn {
+
+inline constexpr const char* kCostToGoFormat = "scout-ctg";
+
+/// Whether `path` names a cost-to-go model (a ".json" file whose format is
+/// scout-ctg); false for anything else, without throwing.
+bool isCostToGoModelFile(const std::filesystem::path& path);
+
+class CostToGoModel final : public FutureReturnModel {
+ public:
+  struct Layer {
+    int inputs = 0;
+    int outputs = 0;
+    std::vector<float> weight;  ///< outputs x inputs, row-major
+    std::vector<float> bias;    ///< outputs
+  };
+
+  /// Reads and checks a model file. Throws ParseError naming the file and the
+  /// key for a malformed one.
+  static std::unique_ptr<CostToGoModel> load(const std::filesystem::path& path);
+
+  [[nodiscard]] std::string name() const override { return "cost-to-go:" + path_.filename().string(); }
+  void predict(const Belief& belief, std::span<const Candidate> candidates,
+               std::span<double> h3) override;
+  /// Predicted centred cost-to-go [steps] of ready-made feature rows.
+  void predictFeatures(std::span<const float> features, std::span<double> out);
+  /// The plain path: reference features, double-precision network, H3 as
+  /// predict() writes it.
+  void referencePredict(const Belief& belief, std::span<const Candidate> candidates,
+                        std::span<double> h3) const;
+
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  [[nodiscard]] const std::string& cardText() const noexcept { return card_text_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string card_text_;
+  std::vector<float> mean_;
+  std::vector<float> inv_std_;
+  std::vector<Layer> layers_;
+  double scale_ = 1;
+  double shift_ = 0;
+  CostToGoFeatures features_;
+  std::vector<float> buffer_;
+  std::vector<float> activations_[2];
+};
+
+}  // namespace scout::learn

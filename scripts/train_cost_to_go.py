@@ -1,0 +1,247 @@
+#!/usr/bin/python3
+"""Trains the learned planner's cost-to-go model from `scout dataset --label cost-to-go`
+folders and writes it as the JSON file that scout's own forward pass reads
+(include/scout/learn/cost_to_go_model.hpp).
+
+The network is a small MLP over the 392 CostToGoFeatures; its output, times
+`output_scale`, is the predicted centred cost-to-go [steps] (label minus the
+mean label of the candidate's decision). A planner only ranks the candidates of
+one decision, so every loss here looks at decisions:
+
+  regression  mean squared error on the centred labels (scaled to unit std)
+  listwise    ListNet: cross-entropy between softmax(-label / tau) and
+              softmax(-prediction) over each decision's candidates
+  pairwise    RankNet: logistic loss on every ordered pair of a decision whose
+              labels differ by more than `--margin` steps
+
+Validation holds out whole maps (every `--val-every`-th map of each dataset)
+and reports, besides the loss, the mean regret of the model's choice (its
+label minus the decision's best label [steps]) against that of a random
+choice and of the first candidate.
+
+Deterministic: one thread, seeded; the same data and options give the same file.
+"""
+
+import argparse
+import hashlib
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+
+FEATURES = 392
+
+
+def load(dirs):
+    xs, ys, ids, maps, cards = [], [], [], [], []
+    offset = 0
+    for k, d in enumerate(dirs):
+        card_path = os.path.join(d, "card.json")
+        if not os.path.exists(card_path):
+            sys.exit(f"{card_path}: no dataset card (an unfinished or missing dataset)")
+        with open(card_path, "rb") as f:
+            raw = f.read()
+        card = json.loads(raw)
+        if card.get("format") != "scout-ctg-dataset":
+            sys.exit(f"{card_path}: format is {card.get('format')!r}, expected 'scout-ctg-dataset'")
+        x = np.load(os.path.join(d, "features.npy"))
+        if x.ndim != 2 or x.shape[1] != FEATURES:
+            sys.exit(f"{d}/features.npy: shape {x.shape}, expected [n, {FEATURES}]")
+        y = np.load(os.path.join(d, "centred.npy"))
+        i = np.load(os.path.join(d, "decision_ids.npy")).astype(np.int64)
+        m = np.load(os.path.join(d, "map_ids.npy")).astype(np.int64)
+        if not (len(y) == len(i) == len(m) == len(x)):
+            sys.exit(f"{d}: arrays of different lengths")
+        xs.append(x)
+        ys.append(y)
+        ids.append(i + offset)
+        maps.append(m + 1_000_000 * k)
+        offset += int(i.max()) + 1 if len(i) else 0
+        cards.append({"folder": os.path.basename(os.path.normpath(d)),
+                      "card_fnv": hashlib.sha1(raw).hexdigest()[:16],
+                      "samples": int(len(y))})
+    return (np.concatenate(xs), np.concatenate(ys), np.concatenate(ids), np.concatenate(maps),
+            cards)
+
+
+def group(ids):
+    """Padded [D, N] index matrix of the decisions and its mask."""
+    order = np.argsort(ids, kind="stable")
+    sorted_ids = ids[order]
+    starts = np.flatnonzero(np.r_[True, sorted_ids[1:] != sorted_ids[:-1]])
+    ends = np.r_[starts[1:], len(ids)]
+    width = int((ends - starts).max())
+    index = np.zeros((len(starts), width), dtype=np.int64)
+    mask = np.zeros((len(starts), width), dtype=bool)
+    for r, (a, b) in enumerate(zip(starts, ends)):
+        index[r, : b - a] = order[a:b]
+        mask[r, : b - a] = True
+    return torch.from_numpy(index), torch.from_numpy(mask)
+
+
+def mlp(hidden):
+    layers, inputs = [], FEATURES
+    for h in hidden:
+        layers += [torch.nn.Linear(inputs, h), torch.nn.ReLU()]
+        inputs = h
+    layers.append(torch.nn.Linear(inputs, 1))
+    return torch.nn.Sequential(*layers)
+
+
+def decision_loss(kind, pred, target, mask, tau, margin):
+    """pred, target: [B, N] (target in scaled units), mask: [B, N]."""
+    big = torch.finfo(pred.dtype).max / 4
+    if kind == "regression":
+        return ((pred - target) ** 2)[mask].mean()
+    if kind == "listwise":
+        logp = torch.log_softmax(torch.where(mask, -pred, -big), dim=1)
+        q = torch.softmax(torch.where(mask, -target / tau, -big), dim=1)
+        return -(q * torch.where(mask, logp, torch.zeros_like(logp))).sum(dim=1).mean()
+    # pairwise: i should rank before j when target_i < target_j - margin
+    diff_t = target.unsqueeze(2) - target.unsqueeze(1)
+    pair = mask.unsqueeze(2) & mask.unsqueeze(1) & (diff_t < -margin)
+    diff_p = pred.unsqueeze(2) - pred.unsqueeze(1)
+    return torch.nn.functional.softplus(diff_p)[pair].mean()
+
+
+def regrets(pred, target, mask):
+    """Mean regret [target units] of argmin(pred), of a random pick and of candidate 0."""
+    big = torch.finfo(pred.dtype).max / 4
+    best = torch.where(mask, target, big).min(dim=1).values
+    pick = torch.where(mask, pred, big).argmin(dim=1)
+    chosen = target.gather(1, pick.unsqueeze(1)).squeeze(1)
+    rand = (torch.where(mask, target, torch.zeros_like(target)).sum(1) / mask.sum(1))
+    first = target[:, 0]
+    return ((chosen - best).mean().item(), (rand - best).mean().item(),
+            (first - best).mean().item())
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--data", nargs="+", required=True, help="cost-to-go dataset folders")
+    ap.add_argument("--out", required=True, help="model file to write (.json)")
+    ap.add_argument("--loss", choices=["regression", "listwise", "pairwise"], default="listwise")
+    ap.add_argument("--hidden", default="64,32", help="hidden widths, comma separated")
+    ap.add_argument("--epochs", type=int, default=30)
+    ap.add_argument("--batch", type=int, default=256, help="decisions per batch")
+    ap.add_argument("--lr", type=float, default=2e-3)
+    ap.add_argument("--weight-decay", type=float, default=1e-4)
+    ap.add_argument("--tau", type=float, default=0.25, help="listwise target temperature [label std]")
+    ap.add_argument("--margin", type=float, default=0.05, help="pairwise margin [label std]")
+    ap.add_argument("--val-every", type=int, default=5, help="every n-th map is validation")
+    ap.add_argument("--patience", type=int, default=6)
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    for name in ("epochs", "batch", "val_every", "patience"):
+        if getattr(args, name) < 1:
+            sys.exit(f"--{name.replace('_', '-')} = {getattr(args, name)}: expected at least 1")
+    if not args.out.endswith(".json"):
+        sys.exit(f"--out {args.out}: expected a .json file name")
+    try:
+        hidden = [int(h) for h in args.hidden.split(",") if h]
+    except ValueError:
+        sys.exit(f"--hidden {args.hidden}: expected comma-separated integers")
+    if not hidden or min(hidden) < 1 or max(hidden) > 4096:
+        sys.exit(f"--hidden {args.hidden}: expected widths in [1, 4096]")
+
+    t0 = time.time()
+    torch.set_num_threads(1)
+    torch.manual_seed(args.seed)
+    rng = np.random.default_rng(args.seed)
+    x, y, ids, maps, cards = load(args.data)
+    val = (maps % args.val_every) == 0
+    if val.all() or not val.any():
+        sys.exit("need maps for both training and validation (see --val-every)")
+    mean = x[~val].mean(axis=0)
+    std = x[~val].std(axis=0)
+    std = np.where(std < 1e-4, 1.0, std)
+    scale = float(y[~val].std()) or 1.0
+    xt = torch.from_numpy(((x - mean) / std).astype(np.float32))
+    yt = torch.from_numpy((y / scale).astype(np.float32))
+    tr = np.flatnonzero(~val)
+    va = np.flatnonzero(val)
+    train_index, train_mask = group(ids[tr])
+    train_index = torch.from_numpy(tr)[train_index]
+    val_index, val_mask = group(ids[va])
+    val_index = torch.from_numpy(va)[val_index]
+
+    net = mlp(hidden)
+    opt = torch.optim.Adam(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
+
+    def evaluate(index, mask):
+        with torch.no_grad():
+            pred = net(xt[index.reshape(-1)]).reshape(index.shape)
+            target = yt[index]
+            loss = decision_loss(args.loss, pred, target, mask, args.tau, args.margin).item()
+            r = regrets(pred, target, mask)
+        return loss, r
+
+    best = (float("inf"), None, -1)
+    history = []
+    for epoch in range(args.epochs):
+        perm = torch.from_numpy(rng.permutation(len(train_index)))
+        net.train()
+        for b in range(0, len(perm), args.batch):
+            sel = perm[b:b + args.batch]
+            index, mask = train_index[sel], train_mask[sel]
+            pred = net(xt[index.reshape(-1)]).reshape(index.shape)
+            loss = decision_loss(args.loss, pred, yt[index], mask, args.tau, args.margin)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        net.eval()
+        vloss, (regret, regret_random, regret_first) = evaluate(val_index, val_mask)
+        history.append({"epoch": epoch + 1, "val_loss": vloss, "val_regret_steps": regret * scale})
+        print(f"epoch {epoch + 1}: val loss {vloss:.4f}, regret {regret * scale:.2f} steps "
+              f"(random {regret_random * scale:.2f}, first {regret_first * scale:.2f})",
+              file=sys.stderr)
+        if regret < best[0]:
+            best = (regret, {k: v.clone() for k, v in net.state_dict().items()}, epoch + 1)
+        elif epoch + 1 - best[2] >= args.patience:
+            break
+    net.load_state_dict(best[1])
+    vloss, (regret, regret_random, regret_first) = evaluate(val_index, val_mask)
+
+    linears = [m for m in net if isinstance(m, torch.nn.Linear)]
+    model = {
+        "format": "scout-ctg",
+        "version": 1,
+        "features": FEATURES,
+        "input_mean": [float(v) for v in mean],
+        "input_std": [float(v) for v in std],
+        "layers": [{"weight": l.weight.detach().double().tolist(),
+                    "bias": l.bias.detach().double().tolist()} for l in linears],
+        "output_scale": scale,
+        "output_shift": 0.0,
+        "card": {
+            "made_by": "scripts/train_cost_to_go.py",
+            "datasets": cards,
+            "samples": int(len(y)),
+            "decisions": int(len(np.unique(ids))),
+            "validation": f"every {args.val_every}-th map",
+            "loss": args.loss, "hidden": hidden, "epochs_run": len(history),
+            "best_epoch": best[2], "lr": args.lr, "weight_decay": args.weight_decay,
+            "tau": args.tau, "margin": args.margin, "batch": args.batch, "seed": args.seed,
+            "label_std_steps": scale,
+            "val_loss": vloss,
+            "val_regret_steps": regret * scale,
+            "val_regret_random_steps": regret_random * scale,
+            "val_regret_first_steps": regret_first * scale,
+            "seconds": round(time.time() - t0, 1),
+        },
+    }
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(model, f, separators=(",", ":"))
+    os.replace(tmp, args.out)  # never a half-written model under the real name
+    print(json.dumps({k: model["card"][k] for k in
+                      ("samples", "decisions", "best_epoch", "val_regret_steps",
+                       "val_regret_random_steps", "val_regret_first_steps", "seconds")}))
+
+
+if __name__ == "__main__":
+    main()

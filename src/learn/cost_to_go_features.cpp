@@ -1,0 +1,171 @@
+#include "scout/learn/cost_to_go_features.hpp"
+
+#include <algorithm>
+
+#include "scout/core/error.hpp"
+
+namespace scout::learn {
+
+namespace {
+
+constexpr int kSide = kCostToGoViewSide;
+constexpr int kBlocks = kSide * kSide;
+
+struct Rect {
+  int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+  [[nodiscard]] int area() const { return (x1 - x0) * (y1 - y0); }
+};
+
+// Block (bx, by) of view v (0 local, 1 middle, 2 global) for point p.
+Rect block(int v, int bx, int by, Cell p, int width, int height) {
+  if (v == 2) {
+    return Rect{bx * width / kSide, by * height / kSide, (bx + 1) * width / kSide,
+                (by + 1) * height / kSide};
+  }
+  const int size = v == 0 ? 4 : 12;
+  const int x0 = p.x - size * kSide / 2 + bx * size;
+  const int y0 = p.y - size * kSide / 2 + by * size;
+  return Rect{x0, y0, x0 + size, y0 + size};
+}
+
+void scalars(const Belief& belief, const Candidate& c, std::size_t unknown_after, float* out) {
+  const int w = belief.width();
+  const int h = belief.height();
+  const double side = std::max(w, h);
+  const Cell a = c.path.empty() ? c.point : c.path.front();
+  out[0] = static_cast<float>(c.h1 / 100.0);
+  out[1] = static_cast<float>(c.h2 / side);
+  out[2] = static_cast<float>((c.point.x - a.x) / side);
+  out[3] = static_cast<float>((c.point.y - a.y) / side);
+  out[4] = static_cast<float>(static_cast<double>(c.point.x) / w);
+  out[5] = static_cast<float>(static_cast<double>(c.point.y) / h);
+  out[6] = static_cast<float>(static_cast<double>(unknown_after) / (static_cast<double>(w) * h));
+  out[7] = static_cast<float>(side / 100.0);
+}
+
+// Writes the two channels of one block from its counts.
+void writeBlock(float* view, int block_index, int area, int unknown, int occupied) {
+  const double a = area > 0 ? area : 1;
+  view[block_index] = area > 0 ? static_cast<float>(unknown / a) : 0.0f;
+  view[kBlocks + block_index] = area > 0 ? static_cast<float>(occupied / a) : 1.0f;
+}
+
+void requireFeatureSpace(std::size_t candidates, std::size_t values) {
+  requireSize("cost-to-go features", values, candidates * kCostToGoFeatures);
+}
+
+}  // namespace
+
+void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> candidates,
+                               std::span<float> out) {
+  requireFeatureSpace(candidates.size(), out.size());
+  const int w = belief.width();
+  const int h = belief.height();
+  const std::size_t stride = static_cast<std::size_t>(w) + 1;
+  unknown_.assign(stride * (static_cast<std::size_t>(h) + 1), 0);
+  occupied_.assign(unknown_.size(), 0);
+  const Mask& mask = belief.mask();
+  for (int y = 0; y < h; ++y) {
+    std::int32_t row_unknown = 0;
+    std::int32_t row_occupied = 0;
+    for (int x = 0; x < w; ++x) {
+      const Cell c{x, y};
+      row_unknown += mask(c) == 0;
+      row_occupied += belief.knownOccupied(c);
+      const std::size_t at = (static_cast<std::size_t>(y) + 1) * stride + x + 1;
+      unknown_[at] = unknown_[at - stride] + row_unknown;
+      occupied_[at] = occupied_[at - stride] + row_occupied;
+    }
+  }
+  const auto sum = [&](const std::vector<std::int32_t>& table, const Rect& r) {
+    const std::size_t x0 = static_cast<std::size_t>(std::clamp(r.x0, 0, w));
+    const std::size_t x1 = static_cast<std::size_t>(std::clamp(r.x1, 0, w));
+    const std::size_t y0 = static_cast<std::size_t>(std::clamp(r.y0, 0, h));
+    const std::size_t y1 = static_cast<std::size_t>(std::clamp(r.y1, 0, h));
+    if (x1 <= x0 || y1 <= y0) return std::pair<int, int>{0, 0};
+    const int inside = static_cast<int>((x1 - x0) * (y1 - y0));
+    return std::pair<int, int>{table[y1 * stride + x1] - table[y0 * stride + x1] -
+                                   table[y1 * stride + x0] + table[y0 * stride + x0],
+                               inside};
+  };
+  const std::size_t unknown_now = static_cast<std::size_t>(unknown_[stride * h + w]);
+  // The global view's blocks by column and row.
+  std::vector<int> column_block(static_cast<std::size_t>(w)), row_block(static_cast<std::size_t>(h));
+  for (int b = 0; b < kSide; ++b) {
+    for (int x = b * w / kSide; x < (b + 1) * w / kSide; ++x) column_block[static_cast<std::size_t>(x)] = b;
+    for (int y = b * h / kSide; y < (b + 1) * h / kSide; ++y) row_block[static_cast<std::size_t>(y)] = b;
+  }
+  int fresh[3][kBlocks];
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Candidate& c = candidates[i];
+    float* f = out.data() + i * kCostToGoFeatures;
+    scalars(belief, c, unknown_now - c.newly_explored.size(), f);
+    std::fill(&fresh[0][0], &fresh[0][0] + 3 * kBlocks, 0);
+    for (const std::uint32_t index : c.newly_explored) {
+      const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
+      const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
+      for (int v = 0; v < 2; ++v) {
+        const int size = v == 0 ? 4 : 12;
+        const int dx = x - (c.point.x - size * kSide / 2);
+        const int dy = y - (c.point.y - size * kSide / 2);
+        if (dx < 0 || dy < 0 || dx >= size * kSide || dy >= size * kSide) continue;
+        ++fresh[v][(dy / size) * kSide + dx / size];
+      }
+      ++fresh[2][row_block[static_cast<std::size_t>(y)] * kSide +
+                 column_block[static_cast<std::size_t>(x)]];
+    }
+    for (int v = 0; v < 3; ++v) {
+      float* view = f + kCostToGoScalars + v * 2 * kBlocks;
+      for (int by = 0; by < kSide; ++by) {
+        for (int bx = 0; bx < kSide; ++bx) {
+          const Rect r = block(v, bx, by, c.point, w, h);
+          const auto [unknown, inside] = sum(unknown_, r);
+          const int occupied = sum(occupied_, r).first;
+          const int b = by * kSide + bx;
+          writeBlock(view, b, r.area(), unknown - fresh[v][b], occupied + r.area() - inside);
+        }
+      }
+    }
+  }
+}
+
+void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> candidates,
+                               std::span<float> out) {
+  requireFeatureSpace(candidates.size(), out.size());
+  const int w = belief.width();
+  const int h = belief.height();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Candidate& c = candidates[i];
+    Mask temp = belief.mask();
+    for (const std::uint32_t index : c.newly_explored) temp[index] = 1;
+    std::size_t unknown_after = 0;
+    for (std::size_t k = 0; k < temp.size(); ++k) unknown_after += temp[k] == 0;
+    float* f = out.data() + i * kCostToGoFeatures;
+    scalars(belief, c, unknown_after, f);
+    for (int v = 0; v < 3; ++v) {
+      float* view = f + kCostToGoScalars + v * 2 * kBlocks;
+      for (int by = 0; by < kSide; ++by) {
+        for (int bx = 0; bx < kSide; ++bx) {
+          const Rect r = block(v, bx, by, c.point, w, h);
+          int unknown = 0;
+          int occupied = 0;
+          for (int y = r.y0; y < r.y1; ++y) {
+            for (int x = r.x0; x < r.x1; ++x) {
+              const Cell cell{x, y};
+              if (!temp.contains(cell)) {
+                ++occupied;
+              } else if (temp(cell) == 0) {
+                ++unknown;
+              } else if (belief.knownOccupied(cell)) {
+                ++occupied;
+              }
+            }
+          }
+          writeBlock(view, by * kSide + bx, r.area(), unknown, occupied);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace scout::learn

@@ -1,0 +1,173 @@
+#include "scout/learn/cost_to_go_model.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scout/core/error.hpp"
+
+namespace scout::learn {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+bool isCostToGoModelFile(const fs::path& path) {
+  if (path.extension() != ".json") return false;
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    const Json j = Json::parse(in);
+    return j.is_object() && j.value("format", "") == kCostToGoFormat;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+namespace {
+
+std::vector<float> floats(const Json& j, const std::string& file, const std::string& key,
+                          std::size_t expected) {
+  if (!j.is_array() || j.size() != expected) {
+    throw ParseError(file, key + ": expected an array of " + std::to_string(expected) + " numbers");
+  }
+  std::vector<float> out;
+  out.reserve(expected);
+  for (const Json& v : j) {
+    if (!v.is_number()) throw ParseError(file, key + ": expected numbers only");
+    out.push_back(v.get<float>());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw ParseError(file, "cannot open the cost-to-go model");
+  std::ostringstream text;
+  text << in.rdbuf();
+  Json j;
+  try {
+    j = Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw ParseError(file, "byte " + std::to_string(e.byte) + ": not valid JSON");
+  }
+  if (!j.is_object() || j.value("format", "") != kCostToGoFormat) {
+    throw ParseError(file, "format: expected \"" + std::string(kCostToGoFormat) + "\"");
+  }
+  if (j.value("version", 0) != 1) throw ParseError(file, "version: expected 1");
+  if (j.value("features", 0) != kCostToGoFeatures) {
+    throw ParseError(file, "features: expected " + std::to_string(kCostToGoFeatures));
+  }
+  auto model = std::make_unique<CostToGoModel>();
+  model->path_ = path;
+  model->mean_ = floats(j.value("input_mean", Json()), file, "input_mean", kCostToGoFeatures);
+  const std::vector<float> std_dev =
+      floats(j.value("input_std", Json()), file, "input_std", kCostToGoFeatures);
+  for (const float s : std_dev) {
+    if (!(s > 0)) throw ParseError(file, "input_std: expected positive numbers");
+    model->inv_std_.push_back(1.0f / s);
+  }
+  const Json& layers = j.value("layers", Json());
+  if (!layers.is_array() || layers.empty() || layers.size() > 8) {
+    throw ParseError(file, "layers: expected an array of 1 .. 8 layers");
+  }
+  int inputs = kCostToGoFeatures;
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const std::string key = "layers[" + std::to_string(l) + "]";
+    const Json& weight = layers[l].value("weight", Json());
+    if (!weight.is_array() || weight.empty() || weight.size() > 4096) {
+      throw ParseError(file, key + ".weight: expected 1 .. 4096 rows");
+    }
+    Layer layer;
+    layer.inputs = inputs;
+    layer.outputs = static_cast<int>(weight.size());
+    for (std::size_t r = 0; r < weight.size(); ++r) {
+      const std::vector<float> row = floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
+                                            static_cast<std::size_t>(inputs));
+      layer.weight.insert(layer.weight.end(), row.begin(), row.end());
+    }
+    layer.bias = floats(layers[l].value("bias", Json()), file, key + ".bias",
+                        static_cast<std::size_t>(layer.outputs));
+    inputs = layer.outputs;
+    model->layers_.push_back(std::move(layer));
+  }
+  if (inputs != 1) throw ParseError(file, "layers: the last layer must have 1 output");
+  const Json& scale = j.value("output_scale", Json());
+  const Json& shift = j.value("output_shift", Json());
+  if (!scale.is_number() || !shift.is_number()) {
+    throw ParseError(file, "output_scale, output_shift: expected numbers");
+  }
+  model->scale_ = scale.get<double>();
+  model->shift_ = shift.get<double>();
+  model->card_text_ = j.value("card", Json::object()).dump();
+  return model;
+}
+
+void CostToGoModel::predictFeatures(std::span<const float> features, std::span<double> out) {
+  requireSize("cost-to-go features", features.size(), out.size() * kCostToGoFeatures);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::vector<float>& x = activations_[0];
+    x.resize(kCostToGoFeatures);
+    const float* row = features.data() + i * kCostToGoFeatures;
+    for (int k = 0; k < kCostToGoFeatures; ++k) {
+      x[static_cast<std::size_t>(k)] = (row[k] - mean_[static_cast<std::size_t>(k)]) *
+                                       inv_std_[static_cast<std::size_t>(k)];
+    }
+    for (std::size_t l = 0; l < layers_.size(); ++l) {
+      const Layer& layer = layers_[l];
+      const std::vector<float>& in = activations_[l % 2];
+      std::vector<float>& next = activations_[(l + 1) % 2];
+      next.resize(static_cast<std::size_t>(layer.outputs));
+      const bool last = l + 1 == layers_.size();
+      for (int o = 0; o < layer.outputs; ++o) {
+        const float* wrow = layer.weight.data() + static_cast<std::size_t>(o) * layer.inputs;
+        float acc = 0;
+        for (int k = 0; k < layer.inputs; ++k) acc += wrow[k] * in[static_cast<std::size_t>(k)];
+        acc += layer.bias[static_cast<std::size_t>(o)];
+        next[static_cast<std::size_t>(o)] = last ? acc : std::max(acc, 0.0f);
+      }
+    }
+    out[i] = static_cast<double>(activations_[layers_.size() % 2][0]) * scale_ + shift_;
+  }
+}
+
+void CostToGoModel::predict(const Belief& belief, std::span<const Candidate> candidates,
+                            std::span<double> h3) {
+  requireSize("H3 outputs", h3.size(), candidates.size());
+  buffer_.resize(candidates.size() * kCostToGoFeatures);
+  features_.compute(belief, candidates, buffer_);
+  predictFeatures(buffer_, h3);
+  for (double& v : h3) v = -v;
+}
+
+void CostToGoModel::referencePredict(const Belief& belief, std::span<const Candidate> candidates,
+                                     std::span<double> h3) const {
+  requireSize("H3 outputs", h3.size(), candidates.size());
+  std::vector<float> features(candidates.size() * kCostToGoFeatures);
+  referenceCostToGoFeatures(belief, candidates, features);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    std::vector<double> x(kCostToGoFeatures);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      x[k] = (static_cast<double>(features[i * kCostToGoFeatures + k]) - mean_[k]) *
+             static_cast<double>(inv_std_[k]);
+    }
+    for (std::size_t l = 0; l < layers_.size(); ++l) {
+      const Layer& layer = layers_[l];
+      std::vector<double> next(static_cast<std::size_t>(layer.outputs));
+      for (std::size_t o = 0; o < next.size(); ++o) {
+        double acc = layer.bias[o];
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          acc += static_cast<double>(layer.weight[o * x.size() + k]) * x[k];
+        }
+        next[o] = l + 1 == layers_.size() ? acc : std::max(acc, 0.0);
+      }
+      x = std::move(next);
+    }
+    h3[i] = -(x[0] * scale_ + shift_);
+  }
+}
+
+}  // namespace scout::learn

@@ -1,0 +1,46 @@
+#include "scout/rollout/clairvoyant_planner.hpp"
+
+#include "scout/core/error.hpp"
+
+namespace scout {
+
+PlannerConfig lookaheadBase(const PlannerConfig& config) {
+  config.validate();
+  PlannerConfig base = config;
+  base.name = config.lookahead.base;
+  return base;
+}
+
+std::size_t reachableCandidates(const Decision& decision) noexcept {
+  std::size_t n = 0;
+  for (const Candidate& c : decision.candidates) n += c.reachable;
+  return n;
+}
+
+ClairvoyantPlanner::ClairvoyantPlanner(const PlannerConfig& config, const SensorModel& sensor,
+                                       const OccupancyGrid& truth)
+    : truth_(truth),
+      connectivity_(config.frontier.evaluator.connectivity),
+      base_(makePlanner(lookaheadBase(config), sensor)),
+      rollouts_(lookaheadBase(config), sensor, config.lookahead.horizon, config.lookahead.seeds,
+                config.lookahead.threads) {}
+
+void ClairvoyantPlanner::decide(const PlanningContext& context, Decision& out) {
+  base_->decide(context, out);
+  if (reachableCandidates(out) < 2) return;
+  if (!truth_.contains(context.agent)) {
+    throw ParameterError("agent", "outside the map", "a cell of the planner's true map");
+  }
+  // C is the same from any cell of R; a new component means a new episode.
+  if (target_.reachable.size() == 0 || !target_.reachable(context.agent)) {
+    target_ = coverageTarget(truth_, context.agent, connectivity_);
+  }
+  const std::uint64_t seed = context.rng.bits();
+  costs_.resize(out.candidates.size());
+  rollouts_.evaluate(RolloutMap{truth_, target_}, context.belief, context.agent, out.candidates,
+                     seed, costs_);
+  out.chosen = cheapestCandidate(out.candidates, costs_, out.chosen);
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) out.candidates[i].score = -costs_[i].cost;
+}
+
+}  // namespace scout

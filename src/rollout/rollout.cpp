@@ -1,0 +1,150 @@
+#include "scout/rollout/rollout.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/episode/exploration.hpp"
+
+namespace scout {
+
+struct RolloutEvaluator::Worker {
+  std::unique_ptr<Planner> planner;
+  Decision decision;
+  std::uint64_t decisions = 0;
+};
+
+RolloutEvaluator::RolloutEvaluator(const PlannerConfig& base, const SensorModel& sensor,
+                                   int horizon, int seeds, int threads)
+    : base_(base), footprint_(sensor), horizon_(horizon), seeds_(seeds), threads_(threads) {
+  requireInRange("horizon", horizon, 0, 1 << 30);
+  requireInRange("rollout seeds", seeds, 1, 64);
+  requireInRange("rollout threads", threads, 1, 256);
+  base_.validate();
+  if (base_.isLookahead() || base_.needsModel()) {
+    throw ParameterError("base", base_.name, "a classic planner without a model");
+  }
+  for (int w = 0; w < threads; ++w) {
+    auto worker = std::make_unique<Worker>();
+    worker->planner = makePlanner(base_, sensor);
+    workers_.push_back(std::move(worker));
+  }
+}
+
+RolloutEvaluator::~RolloutEvaluator() = default;
+
+std::uint64_t RolloutEvaluator::simulatedDecisions() const noexcept {
+  std::uint64_t total = 0;
+  for (const auto& w : workers_) total += w->decisions;
+  return total;
+}
+
+double RolloutEvaluator::rolloutOnce(const RolloutMap& world, const Belief& belief, Cell agent,
+                                     std::span<const Cell> path, std::uint64_t rollout_seed,
+                                     std::size_t worker, std::int64_t* simulated_steps) {
+  Worker& w = *workers_.at(worker);
+  Exploration run(world.map, world.target, footprint_, belief, agent);
+  const std::size_t covered_at_start = run.covered();
+  const std::int64_t cap = horizon_ > 0 ? horizon_
+                                        : std::int64_t{20} * world.map.width() * world.map.height();
+  Rng rng(rollout_seed);
+  if (!path.empty()) run.follow(path, cap);
+  while (!run.done() && run.steps() < cap) {
+    w.planner->decide(PlanningContext{run.belief(), run.agent(), rng}, w.decision);
+    ++w.decisions;
+    const Candidate* best = w.decision.best();
+    if (best == nullptr) break;  // stuck: extrapolated like a cut rollout
+    run.follow(best->path, cap);
+  }
+  const double s = static_cast<double>(run.steps());
+  if (simulated_steps != nullptr) *simulated_steps = run.steps();
+  if (run.done()) return s;
+  const double unexplored = static_cast<double>(world.target.coverable_count - run.covered());
+  const double gained = static_cast<double>(run.covered() - covered_at_start);
+  return s + unexplored * std::max(s, 1.0) / std::max(gained, 1.0);
+}
+
+void RolloutEvaluator::evaluate(const RolloutMap& world, const Belief& belief, Cell agent,
+                                std::span<const Candidate> candidates, std::uint64_t seed,
+                                std::span<RolloutCost> costs) {
+  requireSize("rollout costs", costs.size(), candidates.size());
+  const std::size_t n = candidates.size();
+  const std::size_t seeds = static_cast<std::size_t>(seeds_);
+  std::vector<double> cost(n * seeds, 0.0);
+  std::vector<std::int64_t> steps(n * seeds, 0);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  const auto work = [&](std::size_t worker) {
+    try {
+      for (std::size_t t = next.fetch_add(1); t < n * seeds; t = next.fetch_add(1)) {
+        const Candidate& c = candidates[t / seeds];
+        if (!c.reachable) continue;
+        cost[t] = rolloutOnce(world, belief, agent, c.path, deriveSeed(seed, t % seeds), worker,
+                              &steps[t]);
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      next.store(n * seeds);
+    }
+  };
+  const std::size_t helpers = std::min(workers_.size(), n * seeds) - 1;
+  std::vector<std::thread> threads;
+  for (std::size_t h = 0; h < helpers; ++h) {
+    try {
+      threads.emplace_back(work, h + 1);
+    } catch (const std::system_error&) {
+      break;  // fewer threads: the remaining work runs on those that started
+    }
+  }
+  work(0);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  for (std::size_t i = 0; i < n; ++i) {
+    RolloutCost& out = costs[i];
+    out = RolloutCost{};
+    if (!candidates[i].reachable) {
+      out.cost = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    for (std::size_t m = 0; m < seeds; ++m) {
+      const std::size_t t = i * seeds + m;
+      out.cost += cost[t];
+      out.steps += static_cast<double>(steps[t]);
+      // A rollout is cut when its cost exceeds its simulated steps.
+      out.cut = out.cut || cost[t] > static_cast<double>(steps[t]);
+    }
+    out.cost /= static_cast<double>(seeds);
+    out.steps /= static_cast<double>(seeds);
+  }
+}
+
+int cheapestCandidate(std::span<const Candidate> candidates, std::span<const RolloutCost> costs,
+                      int preferred) {
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const auto better = [&](int i) {
+    const double c = costs[static_cast<std::size_t>(i)].cost;
+    return candidates[static_cast<std::size_t>(i)].reachable && std::isfinite(c) && c < best_cost;
+  };
+  if (preferred >= 0 && static_cast<std::size_t>(preferred) < candidates.size() &&
+      better(preferred)) {
+    best = preferred;
+    best_cost = costs[static_cast<std::size_t>(preferred)].cost;
+  }
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    if (better(i)) {
+      best = i;
+      best_cost = costs[static_cast<std::size_t>(i)].cost;
+    }
+  }
+  return best;
+}
+
+}  // namespace scout

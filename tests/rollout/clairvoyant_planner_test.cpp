@@ -1,0 +1,79 @@
+#include "scout/rollout/clairvoyant_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scout/core/error.hpp"
+#include "scout/episode/episode.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/rollout/planner_factory.hpp"
+
+namespace scout {
+namespace {
+
+struct Map {
+  OccupancyGrid truth;
+  Cell start;
+};
+
+Map randomMap(int side, std::uint64_t seed) {
+  RandomRectanglesParams g;
+  g.width = g.height = side;
+  Map m{generateRandomRectangles(g, seed), {}};
+  m.start = *drawStartCell(m.truth, deriveSeed(seed, kStartCellSalt));
+  return m;
+}
+
+EpisodeRecord runBound(const Map& m, int threads, std::uint64_t seed) {
+  PlannerConfig config = defaultPlannerConfig("bound");
+  config.lookahead.threads = threads;
+  auto planner = makeExplorationPlanner(config, SensorModel{}, PlannerResources{nullptr, &m.truth});
+  EpisodeParams ep;
+  ep.seed = seed;
+  return runEpisode(m.truth, m.start, *planner, ep);
+}
+
+TEST(ClairvoyantPlanner, ChoicesDoNotDependOnTheThreadCount) {
+  const Map m = randomMap(24, 4);
+  const EpisodeRecord one = runBound(m, 1, 11);
+  const EpisodeRecord three = runBound(m, 3, 11);
+  ASSERT_TRUE(one.success);
+  EXPECT_EQ(one.trajectory, three.trajectory);
+}
+
+TEST(ClairvoyantPlanner, PicksTheCheapestRolloutOfTheBaseDecision) {
+  // Replays the bound's first decision by hand: the base decision with the same
+  // RNG stream, then every candidate's rollout cost on the truth.
+  const Map m = randomMap(20, 9);
+  PlannerConfig config = defaultPlannerConfig("bound");
+  ClairvoyantPlanner bound(config, SensorModel{}, m.truth);
+  Belief belief(20, 20);
+  belief.scan(m.truth, m.start, Footprint(SensorModel{}));
+  Rng rng_a(5);
+  const Decision chosen = bound.decide(PlanningContext{belief, m.start, rng_a});
+
+  Rng rng_b(5);
+  auto base = makePlanner(defaultPlannerConfig("cost-utility"), SensorModel{});
+  const Decision d = base->decide(PlanningContext{belief, m.start, rng_b});
+  ASSERT_EQ(d.candidates.size(), chosen.candidates.size());
+  const std::uint64_t seed = rng_b.bits();
+  const CoverageTarget target = coverageTarget(m.truth, m.start, Connectivity::Four);
+  RolloutEvaluator rollouts(defaultPlannerConfig("cost-utility"), SensorModel{}, 0, 1, 1);
+  std::vector<RolloutCost> costs(d.candidates.size());
+  rollouts.evaluate(RolloutMap{m.truth, target}, belief, m.start, d.candidates, seed, costs);
+  EXPECT_EQ(chosen.chosen, cheapestCandidate(d.candidates, costs, d.chosen));
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    if (d.candidates[i].reachable) {
+      EXPECT_LE(costs[static_cast<std::size_t>(chosen.chosen)].cost, costs[i].cost);
+    }
+  }
+}
+
+TEST(ClairvoyantPlanner, NeedsTheTrueMap) {
+  EXPECT_THROW(makeExplorationPlanner(defaultPlannerConfig("bound"), SensorModel{}),
+               ParameterError);
+  EXPECT_THROW(makePlanner(defaultPlannerConfig("bound"), SensorModel{}), ParameterError);
+}
+
+}  // namespace
+}  // namespace scout

@@ -1,0 +1,156 @@
+// The rollout evaluator against a brute-force simulation written out here
+// (no Exploration, the base policy on its reference evaluation), and its
+// independence of the thread count.
+#include "scout/rollout/rollout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/grid/motion.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/planner/frontier_planner.hpp"
+
+namespace scout {
+namespace {
+
+// The state of a decision partway through a cost-utility episode.
+struct DecisionState {
+  OccupancyGrid truth;
+  CoverageTarget target;
+  Belief belief;
+  Cell agent;
+  Decision decision;
+};
+
+DecisionState stateAfter(int side, std::uint64_t seed, int decisions) {
+  RandomRectanglesParams g;
+  g.width = g.height = side;
+  DecisionState s{generateRandomRectangles(g, seed), {}, Belief(side, side), {}, {}};
+  s.agent = *drawStartCell(s.truth, deriveSeed(seed, kStartCellSalt));
+  s.target = coverageTarget(s.truth, s.agent, Connectivity::Four);
+  const SensorModel sensor;
+  const Footprint footprint(sensor);
+  s.belief.scan(s.truth, s.agent, footprint);
+  auto planner = makePlanner(defaultPlannerConfig("cost-utility"), sensor);
+  Rng rng(seed);
+  for (int q = 0; q <= decisions; ++q) {
+    planner->decide(PlanningContext{s.belief, s.agent, rng}, s.decision);
+    if (q == decisions || s.decision.best() == nullptr) break;
+    for (const Cell next : s.decision.best()->path) {
+      if (s.belief.knownOccupied(next)) break;
+      s.agent = next;
+      s.belief.scan(s.truth, s.agent, footprint);
+    }
+  }
+  return s;
+}
+
+// Brute force: step the candidate's path on a belief copy, then the base
+// policy (reference evaluation, a fresh planner) until C is covered or the
+// horizon; cut rollouts extrapolated as rollout.hpp says.
+double bruteForceCost(const DecisionState& s, const std::vector<Cell>& path, std::uint64_t seed,
+                      int horizon) {
+  const SensorModel sensor;
+  const Footprint footprint(sensor);
+  Belief belief = s.belief;
+  Cell agent = s.agent;
+  const auto covered = [&] { return coveredCount(belief.mask(), s.target); };
+  const std::size_t at_start = covered();
+  const std::int64_t cap = horizon > 0 ? horizon : 20 * s.truth.width() * s.truth.height();
+  std::int64_t steps = 0;
+  const auto walk = [&](const std::vector<Cell>& cells) {
+    for (const Cell next : cells) {
+      const auto passable = [&](Cell c) {
+        return belief.mask().contains(c) && !belief.knownOccupied(c);
+      };
+      if (!canStep(passable, agent, next - agent)) return;
+      agent = next;
+      ++steps;
+      belief.scan(s.truth, agent, footprint);
+      if (covered() == s.target.coverable_count || steps >= cap) return;
+    }
+  };
+  walk(path);
+  PlannerConfig base = defaultPlannerConfig("cost-utility");
+  base.frontier.reference = true;
+  auto planner = makePlanner(base, sensor);
+  Rng rng(seed);
+  while (covered() < s.target.coverable_count && steps < cap) {
+    const Decision d = planner->decide(PlanningContext{belief, agent, rng});
+    if (d.best() == nullptr) break;
+    walk(d.best()->path);
+  }
+  const double st = static_cast<double>(steps);
+  if (covered() == s.target.coverable_count) return st;
+  const double unexplored = static_cast<double>(s.target.coverable_count - covered());
+  return st + unexplored * std::max(st, 1.0) / std::max(double(covered() - at_start), 1.0);
+}
+
+TEST(RolloutEvaluator, EqualsBruteForceOnTinyMaps) {
+  int compared = 0;
+  for (const std::uint64_t seed : {3u, 8u, 21u}) {
+    for (const int horizon : {0, 25}) {
+      const DecisionState s = stateAfter(16, seed, 2);
+      ASSERT_GE(s.decision.candidates.size(), 2U);
+      RolloutEvaluator rollouts(defaultPlannerConfig("cost-utility"), SensorModel{}, horizon, 2, 1);
+      std::vector<RolloutCost> costs(s.decision.candidates.size());
+      rollouts.evaluate(RolloutMap{s.truth, s.target}, s.belief, s.agent, s.decision.candidates,
+                        seed * 7, costs);
+      for (std::size_t i = 0; i < costs.size(); ++i) {
+        const Candidate& c = s.decision.candidates[i];
+        if (!c.reachable) {
+          EXPECT_TRUE(std::isinf(costs[i].cost));
+          continue;
+        }
+        const double expected = (bruteForceCost(s, c.path, deriveSeed(seed * 7, 0), horizon) +
+                                 bruteForceCost(s, c.path, deriveSeed(seed * 7, 1), horizon)) /
+                                2;
+        EXPECT_DOUBLE_EQ(costs[i].cost, expected) << "seed " << seed << " candidate " << i;
+        EXPECT_EQ(costs[i].cut, horizon > 0 && costs[i].cost > costs[i].steps);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 12);
+}
+
+TEST(RolloutEvaluator, CostsDoNotDependOnThreads) {
+  const DecisionState s = stateAfter(30, 5, 3);
+  std::vector<std::vector<RolloutCost>> runs;
+  for (const int threads : {1, 2, 5}) {
+    RolloutEvaluator rollouts(defaultPlannerConfig("cost-utility"), SensorModel{}, 0, 3, threads);
+    auto& costs = runs.emplace_back(s.decision.candidates.size());
+    rollouts.evaluate(RolloutMap{s.truth, s.target}, s.belief, s.agent, s.decision.candidates, 99,
+                      costs);
+  }
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i].cost, runs[1][i].cost);
+    EXPECT_EQ(runs[0][i].cost, runs[2][i].cost);
+  }
+}
+
+TEST(RolloutEvaluator, RefusesBadParameters) {
+  EXPECT_THROW(RolloutEvaluator(defaultPlannerConfig("cost-utility"), SensorModel{}, -1, 1, 1),
+               ParameterError);
+  EXPECT_THROW(RolloutEvaluator(defaultPlannerConfig("cost-utility"), SensorModel{}, 0, 0, 1),
+               ParameterError);
+  EXPECT_THROW(RolloutEvaluator(defaultPlannerConfig("bound"), SensorModel{}, 0, 1, 1),
+               ParameterError);
+}
+
+TEST(CheapestCandidate, TiesGoToThePreferredThenTheLowerIndex) {
+  std::vector<Candidate> c(4);
+  for (Candidate& x : c) x.reachable = true;
+  c[0].reachable = false;
+  std::vector<RolloutCost> costs{{1, 1, false}, {5, 5, false}, {3, 3, false}, {3, 3, false}};
+  EXPECT_EQ(cheapestCandidate(c, costs, -1), 2);  // 0 is unreachable
+  EXPECT_EQ(cheapestCandidate(c, costs, 3), 3);   // a tie keeps the preferred one
+  EXPECT_EQ(cheapestCandidate(c, costs, 1), 2);
+}
+
+}  // namespace
+}  // namespace scout
