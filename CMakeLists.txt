@@ -57,7 +57,12 @@ add_library(scout_core
   src/planner/planner_registry.cpp
   src/episode/episode.cpp
   src/episode/replay.cpp
+  src/episode/exploration.cpp
   src/episode/stepper.cpp
+  src/rollout/rollout.cpp
+  src/rollout/clairvoyant_planner.cpp
+  src/rollout/rollout_planner.cpp
+  src/rollout/planner_factory.cpp
 )
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
@@ -128,6 +133,8 @@ add_library(scout_learn_core
   src/learn/oracle_reference.cpp
   src/learn/npy.cpp
   src/learn/dataset.cpp
+  src/learn/cost_to_go_features.cpp
+  src/learn/cost_to_go_model.cpp
 )
 add_library(scout::learn_core ALIAS scout_learn_core)
 target_link_libraries(scout_learn_core PUBLIC scout_core
@@ -154,10 +161,12 @@ add_library(scout_run
 )
 add_library(scout::run ALIAS scout_run)
 target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn nlohmann_json::nlohmann_json
-                      PRIVATE $<BUILD_INTERFACE:scout_warnings>)
-# `scout run --planner paper` (and scout.run_episode) use the shipped H3 model when it is there.
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_experiment)
+# `scout run --planner paper` (and scout.run_episode) use the shipped H3 model when
+# it is there, `--planner learned` the shipped cost-to-go model.
 target_compile_definitions(scout_run PRIVATE
-  SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
+  SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt"
+  SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
 
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
@@ -183,7 +192,8 @@ if(SCOUT_BUILD_CLI)
                                       nlohmann_json::nlohmann_json)
   # `scout run --planner paper` uses the shipped H3 model when it is there.
   target_compile_definitions(scout PRIVATE
-    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
+    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt"
+    SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
 endif()
 
 if(SCOUT_BUILD_TESTS)

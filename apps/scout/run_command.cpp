@@ -20,6 +20,7 @@
 #include "scout/io/map_file.hpp"
 #include "scout/learn/model.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/run/episode_output.hpp"
 #include "scout/run/run_params.hpp"
 #include "scout/viz/episode_frame.hpp"
@@ -167,16 +168,17 @@ void run(const RunOptions& o, int& exit_code) {
 
   std::vector<std::string> names =
       o.compare.empty() ? std::vector<std::string>{params.planner} : o.compare;
-  const std::unique_ptr<learn::LearnedModel> model = run::loadRunModel(params, names);
+  const run::RunModel model = run::loadRunModel(params, names);
   std::vector<PlannedRun> runs;
   for (const std::string& name : names) {
-    runs.push_back({run::plannerConfig(params, name, model != nullptr), {}, nullptr});
+    runs.push_back({run::plannerConfig(params, name, model.model != nullptr), {}, nullptr});
   }
 
   const bool live = !o.quiet && isatty(STDERR_FILENO);
   bool all_succeeded = true;
   for (PlannedRun& r : runs) {
-    auto planner = makePlanner(r.config, ep.sensor, model.get());
+    auto planner =
+        makeExplorationPlanner(r.config, ep.sensor, PlannerResources{model.model.get(), &truth});
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
@@ -186,7 +188,7 @@ void run(const RunOptions& o, int& exit_code) {
   if (!o.out.empty()) {
     for (const PlannedRun& r : runs) {
       const nlohmann::ordered_json planner_json =
-          run::plannerJson(r.config, model ? model->path().string() : "", model ? model->d() : 0);
+          run::plannerJson(r.config, model.model ? model.path : "", model.d);
       const nlohmann::ordered_json parameters = run::runParametersJson(
           map_json, params, truth, start, given.has_value(), ep, planner_json);
       const std::filesystem::path dir = runs.size() == 1
@@ -222,7 +224,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
       ->each([o](const std::string&) { o->episode_seed_given = true; });
   cmd->add_option("--start", o->start, "Start cell X,Y (default: drawn by the start-cell rule)");
-  cmd->add_option("--planner", o->params.planner, "paper, cost-utility, max-gain or nearest")
+  cmd->add_option("--planner", o->params.planner,
+                  "paper, cost-utility, max-gain, nearest, bound, rollout or learned")
       ->capture_default_str();
   cmd->add_option("--compare", o->compare, "Run these planners on the same map and start")
       ->expected(2, 8);
@@ -246,6 +249,22 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--reference", o->params.reference,
                 "Use the reference evaluation (slow, same result)");
+  LookaheadParams& l = o->params.lookahead;
+  cmd->add_option("--base", l.base, "bound, rollout: the base policy rolled out")
+      ->capture_default_str();
+  cmd->add_option("--horizon", l.horizon, "bound, rollout: rollout length [steps] (0: to the end)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-seeds", l.seeds, "bound, rollout: rollouts per candidate and map")
+      ->capture_default_str();
+  cmd->add_option("--samples", l.samples, "rollout: hypothesised maps per decision")
+      ->capture_default_str();
+  cmd->add_option("--prior", l.prior, "rollout: unknown cells from a generator's sample, or free")
+      ->capture_default_str();
+  cmd->add_option("--budget-ms", l.budget_ms,
+                  "rollout: time budget per decision [ms] (0: none; a budget is not deterministic)")
+      ->capture_default_str();
+  cmd->add_option("--rollout-threads", l.threads, "bound, rollout: threads over candidates")
+      ->capture_default_str();
   cmd->add_option("-r,--radius", o->params.radius, "Sensor radius r [cells]")
       ->capture_default_str();
   cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square or circle")

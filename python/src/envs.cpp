@@ -68,14 +68,15 @@ class EnvCore {
     params.seed = seed;
     EpisodeParams episode = setup_->episode;
     episode.seed = params.episode_seed.value_or(seed);
-    OccupancyGrid truth = grid_ ? *grid_ : generateMap(run::toGeneratorParams(map_), seed);
-    if (truth.width() != width_ || truth.height() != height_) {
+    stepper_.reset();
+    planner_.reset();
+    truth_ = grid_ ? *grid_ : generateMap(run::toGeneratorParams(map_), seed);
+    if (truth_.width() != width_ || truth_.height() != height_) {
       throw Error("the generated map has another size than the environment's");
     }
-    const Cell start = run::runStart(truth, start_, seed);
-    stepper_.reset();
-    planner_ = setup_->makePlanner();
-    stepper_ = std::make_unique<EpisodeStepper>(std::move(truth), start, *planner_, episode);
+    const Cell start = run::runStart(truth_, start_, seed);
+    planner_ = setup_->makePlanner(truth_);
+    stepper_ = std::make_unique<EpisodeStepper>(truth_, start, *planner_, episode);
     reward_ = 0;
     invalid_ = false;
     action_capped_ = false;
@@ -200,6 +201,7 @@ class EnvCore {
   int width_ = 0;
   int height_ = 0;
   std::optional<Cell> start_;
+  OccupancyGrid truth_;  // the episode's map; the planner and the stepper look at it
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<EpisodeStepper> stepper_;
   std::vector<std::size_t> shown_;
@@ -230,6 +232,9 @@ EnvOptions takeEnvOptions(py::dict& kwargs, const std::shared_ptr<PlannerSetup>&
     PyDict_DelItemString(kwargs.ptr(), "step_cost");
   }
   o.max_candidates = setup->config.name == "nearest" ? 1 : setup->config.frontier.sampling.n;
+  // A look-ahead planner's candidates are its base policy's.
+  if (setup->config.isLookahead() && setup->config.lookahead.base == "nearest")
+    o.max_candidates = 1;
   if (kwargs.contains("max_candidates")) {
     o.max_candidates = kwargs["max_candidates"].cast<int>();
     PyDict_DelItemString(kwargs.ptr(), "max_candidates");

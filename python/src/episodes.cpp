@@ -9,6 +9,7 @@
 #include "scout/core/error.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/run/episode_output.hpp"
 #include "setup.hpp"
 
@@ -34,19 +35,19 @@ bool take(py::dict& kwargs, const char* key, T& out) {
 }  // namespace
 
 std::string PlannerSetup::modelPath() const {
-  if (file_model) return file_model->path().string();
+  if (file_model.model) return file_model.path;
   if (python_model) return python_model->name();
   return "";
 }
 
 int PlannerSetup::modelD() const {
-  if (file_model) return file_model->d();
+  if (file_model.model) return file_model.d;
   if (python_model) return python_model->d();
   return 0;
 }
 
-std::unique_ptr<Planner> PlannerSetup::makePlanner() const {
-  return scout::makePlanner(config, episode.sensor, h3());
+std::unique_ptr<Planner> PlannerSetup::makePlanner(const OccupancyGrid& truth) const {
+  return makeExplorationPlanner(config, episode.sensor, PlannerResources{h3(), &truth});
 }
 
 void refuseUnknown(const py::dict& kwargs, const char* function, const char* accepted) {
@@ -81,6 +82,13 @@ std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::
   take(kwargs, "max_steps", p.max_steps);
   take(kwargs, "no_model", p.no_model);
   take(kwargs, "state_size", p.state_size);
+  take(kwargs, "base", p.lookahead.base);
+  take(kwargs, "horizon", p.lookahead.horizon);
+  take(kwargs, "rollout_seeds", p.lookahead.seeds);
+  take(kwargs, "samples", p.lookahead.samples);
+  take(kwargs, "prior", p.lookahead.prior);
+  take(kwargs, "budget_ms", p.lookahead.budget_ms);
+  take(kwargs, "rollout_threads", p.lookahead.threads);
   py::object model = py::none();
   if (kwargs.contains("model")) {
     model = kwargs["model"];
@@ -147,8 +155,9 @@ run::PictureOptions takePictures(py::dict& kwargs) {
 
 constexpr const char* kRunParameters =
     "episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, reference, radius, sensor, "
-    "occlusion, connectivity, replan, max_steps, model, no_model, state_size, out, snapshots, "
-    "overlay, scale, gif, gif_every";
+    "occlusion, connectivity, replan, max_steps, model, no_model, state_size, base, horizon, "
+    "rollout_seeds, samples, prior, budget_ms, rollout_threads, out, snapshots, overlay, scale, "
+    "gif, gif_every";
 
 }  // namespace
 
@@ -264,7 +273,7 @@ void initEpisodes(py::module_& m) {
         result->parameters = run::runParametersJson(
             map_json, setup->params, result->truth, start_cell, given.has_value(), setup->episode,
             run::plannerJson(setup->config, setup->modelPath(), setup->modelD()));
-        auto planner_object = setup->makePlanner();
+        auto planner_object = setup->makePlanner(result->truth);
         {
           py::gil_scoped_release release;
           InterruptObserver observer(&result->trace);
@@ -279,7 +288,7 @@ void initEpisodes(py::module_& m) {
       "Runs one episode, as `scout run` does, on a (height, width) uint8 map (1 free,\n"
       "2 occupied; 0 unknown reads as occupied).\n\n"
       "start: (x, y) [cells], default the start-cell rule with `seed`.\n"
-      "planner: paper, cost-utility, max-gain or nearest.\n"
+      "planner: paper, cost-utility, max-gain, nearest, bound, rollout or learned.\n"
       "seed: the map seed: start cell and, unless episode_seed, frontier sampling.\n"
       "Keywords (scout run's options): episode_seed, alpha, beta, gamma, delta (weights),\n"
       "N, k (frontier points per decision, of which the nearest k), filter_mask\n"
@@ -288,7 +297,9 @@ void initEpisodes(py::module_& m) {
       "[steps] (0: 20 W H), model (a model file, or a callable float32 [n, 2, 50, 50]\n"
       "-> [n]; paper then defaults to gamma 1), no_model, state_size d [cells] (0: the\n"
       "card's; 40 for a callable), out (folder for summary.json, trajectory.csv, PNGs\n"
-      "and the GIF), snapshots, overlay, scale, gif, gif_every.\n"
+      "and the GIF), snapshots, overlay, scale, gif, gif_every; for bound / rollout:\n"
+      "base, horizon [steps], rollout_seeds, samples, prior, budget_ms [ms],\n"
+      "rollout_threads.\n"
       "Releases the GIL while it runs; Ctrl-C raises KeyboardInterrupt within 50 ms\n"
       "of a step. Raises ValueError with the CLI's message for a bad parameter.");
 }

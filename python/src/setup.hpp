@@ -8,7 +8,6 @@
 
 #include "common.hpp"
 #include "python_h3.hpp"
-#include "scout/learn/model.hpp"
 #include "scout/run/run_params.hpp"
 
 namespace scout::python {
@@ -18,21 +17,24 @@ struct PlannerSetup {
   run::RunParams params;
   EpisodeParams episode;
   PlannerConfig config;
-  std::unique_ptr<learn::LearnedModel> file_model;
+  run::RunModel file_model;  ///< a model file (H3, or "learned"'s cost-to-go)
   std::unique_ptr<PythonFutureReturn> python_model;
 
   [[nodiscard]] FutureReturnModel* h3() const {
-    return file_model ? static_cast<FutureReturnModel*>(file_model.get()) : python_model.get();
+    return file_model.model ? file_model.model.get() : python_model.get();
   }
   [[nodiscard]] std::string modelPath() const;
   [[nodiscard]] int modelD() const;
-  [[nodiscard]] std::unique_ptr<Planner> makePlanner() const;
+  /// Any registered planner; `truth` (which "bound" looks at) must outlive it.
+  [[nodiscard]] std::unique_ptr<Planner> makePlanner(const OccupancyGrid& truth) const;
 };
 
 /// Takes the run parameters out of `kwargs` (what is left is the caller's):
 /// episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, reference,
 /// radius, sensor, occlusion, connectivity, replan, max_steps, model,
-/// no_model, state_size. A wrongly typed value raises TypeError.
+/// no_model, state_size, and for "bound" / "rollout" base, horizon,
+/// rollout_seeds, samples, prior, budget_ms, rollout_threads. A wrongly typed
+/// value raises TypeError.
 std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::uint64_t seed,
                                                py::dict& kwargs);
 

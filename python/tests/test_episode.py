@@ -23,6 +23,8 @@ CASES = [
     (["--size", 40, "--seed", 8, "--max-steps", 50], dict(seed=8, max_steps=50)),
     (["--size", 40, "--seed", 9, "--start", "3,4", "--planner", "max-gain"],
      dict(seed=9, start=(3, 4), planner="max-gain")),
+    (["--size", 24, "--seed", 3, "--planner", "bound", "--horizon", 20],
+     dict(seed=3, planner="bound", horizon=20)),
 ]
 
 
@@ -30,6 +32,8 @@ CASES = [
 def test_run_episode_equals_scout_run(cli_args, kwargs, tmp_path, scout_exe):
     summary = cli_summary(scout_exe, tmp_path / "cli", *cli_args)
     size = int(cli_args[cli_args.index("--size") + 1])
+    if kwargs.get("planner") == "bound":
+        assert summary["planner"]["lookahead"]["horizon"] == 20
     grid = scout.generate("rectangles", size=size, seed=kwargs["seed"])
     if "start" in kwargs and kwargs["start"] == (3, 4):
         grid[4, 3] = scout.FREE

@@ -5,7 +5,9 @@
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/experiment/jobs.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
 
 namespace scout::run {
@@ -18,6 +20,7 @@ Connectivity parseConnectivity(int connectivity) {
 
 PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool have_model) {
   PlannerConfig config = defaultPlannerConfig(name);
+  config.lookahead = o.lookahead;
   HeuristicWeights& w = config.frontier.evaluator.weights;
   if (have_model && name == "paper") w.gamma = 1;
   if (!std::isnan(o.alpha)) w.alpha = o.alpha;
@@ -51,26 +54,33 @@ EpisodeParams episodeParams(const RunParams& o) {
   return ep;
 }
 
-std::optional<std::filesystem::path> runModelPath(const RunParams& o,
-                                                  const std::vector<std::string>& planners) {
-  if (!o.model.empty()) return std::filesystem::path(o.model);
-#ifdef SCOUT_DEFAULT_MODEL
-  if (!o.no_model && std::isnan(o.gamma) &&
-      std::find(planners.begin(), planners.end(), "paper") != planners.end() &&
-      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
-    return std::filesystem::path(SCOUT_DEFAULT_MODEL);
+RunModel loadRunModel(const RunParams& o, const std::vector<std::string>& planners) {
+  const auto named = [&planners](const char* name) {
+    return std::find(planners.begin(), planners.end(), name) != planners.end();
+  };
+  const bool learned = named("learned");
+  RunModel out;
+  out.path = o.model;
+#ifdef SCOUT_DEFAULT_COST_TO_GO_MODEL
+  if (out.path.empty() && learned && std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+    out.path = SCOUT_DEFAULT_COST_TO_GO_MODEL;
   }
-#else
-  (void)planners;
 #endif
-  return std::nullopt;
-}
-
-std::unique_ptr<learn::LearnedModel> loadRunModel(const RunParams& o,
-                                                  const std::vector<std::string>& planners) {
-  const auto path = runModelPath(o, planners);
-  if (!path) return nullptr;
-  return learn::loadModel(*path, {o.state_size, 1});
+#ifdef SCOUT_DEFAULT_MODEL
+  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && named("paper") &&
+      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
+    out.path = SCOUT_DEFAULT_MODEL;
+  }
+#endif
+  if (out.path.empty()) return out;
+  if (learned) {
+    out.model = learn::CostToGoModel::load(out.path);
+    return out;
+  }
+  auto h3 = learn::loadModel(out.path, {o.state_size, 1});
+  out.d = h3->d();
+  out.model = std::move(h3);
+  return out;
 }
 
 PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int scale, bool gif,
@@ -105,7 +115,10 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& mo
     j["reference_evaluation"] = c.frontier.reference;
     if (w.gamma != 0 && !model_path.empty()) {
       j["h3_model"] = model_path;
-      j["h3_model_d"] = model_d;
+      if (model_d != 0) j["h3_model_d"] = model_d;
+    }
+    if (c.isLookahead()) {
+      j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
     }
   }
   return j;

@@ -3,17 +3,19 @@
 /// itself (a learning agent, the Python ExplorationEnv).
 ///
 /// decide() runs the planner and keeps its decision; follow(i) then walks
-/// candidate i's path exactly as runEpisode walks the planner's choice (a scan
-/// after every step; stop at a newly seen obstacle, at full coverage, at the
-/// step cap, or after one step in receding-horizon mode). Always following
-/// decision().chosen therefore gives runEpisode's trajectory and record (a test
-/// checks it). goTo(target) is the second kind of action: a shortest path on
-/// the belief (unknown as free) to any cell, walked by the same rule.
+/// candidate i's path with Exploration::follow, as runEpisode walks the
+/// planner's choice (a scan after every step; stop at a newly seen obstacle, at
+/// full coverage, at the step cap, or after one step in receding-horizon mode).
+/// Always following decision().chosen therefore gives runEpisode's trajectory
+/// and record (a test checks it). goTo(target) is the second kind of action: a
+/// shortest path on the belief (unknown as free) to any cell, walked the same way.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "scout/episode/episode.hpp"
+#include "scout/episode/exploration.hpp"
 #include "scout/search/astar.hpp"
 
 namespace scout {
@@ -21,15 +23,18 @@ namespace scout {
 class EpisodeStepper {
  public:
   /// Starts the episode (first scan) at `start`. Throws ParameterError for bad
-  /// parameters or a start cell that is not free. `planner` must outlive the
-  /// stepper; the truth map is copied.
-  EpisodeStepper(OccupancyGrid truth, Cell start, Planner& planner, const EpisodeParams& params);
+  /// parameters or a start cell that is not free. `truth` and `planner` must
+  /// outlive the stepper.
+  EpisodeStepper(const OccupancyGrid& truth, Cell start, Planner& planner,
+                 const EpisodeParams& params);
+  EpisodeStepper(const EpisodeStepper&) = delete;
+  EpisodeStepper& operator=(const EpisodeStepper&) = delete;
 
   /// True once every cell of C is explored, the step cap is reached or a
   /// decision found no reachable frontier.
   [[nodiscard]] bool done() const noexcept { return done_; }
   /// Every cell of C explored.
-  [[nodiscard]] bool success() const noexcept { return covered_ >= coverable_; }
+  [[nodiscard]] bool success() const noexcept { return world_->done(); }
   /// The step cap ended the episode.
   [[nodiscard]] bool capped() const noexcept { return capped_; }
 
@@ -49,12 +54,12 @@ class EpisodeStepper {
   /// outside the map, known occupied, unreachable or the agent's own cell.
   std::int64_t goTo(Cell target);
 
-  [[nodiscard]] const Belief& belief() const noexcept { return belief_; }
-  [[nodiscard]] Cell agent() const noexcept { return agent_; }
+  [[nodiscard]] const Belief& belief() const noexcept { return world_->belief(); }
+  [[nodiscard]] Cell agent() const noexcept { return world_->agent(); }
   [[nodiscard]] const OccupancyGrid& truth() const noexcept { return truth_; }
   /// Explored cells of C now [cells], and |C| [cells].
-  [[nodiscard]] std::size_t covered() const noexcept { return covered_; }
-  [[nodiscard]] std::size_t coverable() const noexcept { return coverable_; }
+  [[nodiscard]] std::size_t covered() const noexcept { return world_->covered(); }
+  [[nodiscard]] std::size_t coverable() const noexcept { return target_.coverable_count; }
   /// The record so far; success, failure and wall time are final once done().
   [[nodiscard]] const EpisodeRecord& record() const noexcept { return record_; }
 
@@ -63,16 +68,13 @@ class EpisodeStepper {
   void note();
   void finish();
 
-  OccupancyGrid truth_;
+  const OccupancyGrid& truth_;
   Planner& planner_;
   EpisodeParams params_;
   CoverageTarget target_;
   Footprint footprint_;
-  Belief belief_;
+  std::optional<Exploration> world_;
   Rng rng_;
-  Cell agent_;
-  std::size_t covered_ = 0;
-  std::size_t coverable_ = 0;
   std::array<std::size_t, 4> milestone_{};
   std::int64_t cap_ = 0;
   EpisodeRecord record_;

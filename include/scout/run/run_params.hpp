@@ -19,10 +19,6 @@
 #include "scout/planner/planner_registry.hpp"
 #include "scout/run/episode_output.hpp"
 
-namespace scout::learn {
-class LearnedModel;
-}
-
 namespace scout::run {
 
 inline constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
@@ -58,14 +54,11 @@ PlannerConfig plannerConfig(const RunParams& params, const std::string& name, bo
 /// The episode's sensor, motion, execution mode, step cap and seed, validated.
 EpisodeParams episodeParams(const RunParams& params);
 
-/// The H3 model file of a run over `planners`: params.model, or for "paper"
-/// (unless gamma or no_model says otherwise) the shipped default model when it
-/// exists; std::nullopt for none.
-std::optional<std::filesystem::path> runModelPath(const RunParams& params,
-                                                  const std::vector<std::string>& planners);
-/// runModelPath, loaded and checked (state size params.state_size); null for none.
-std::unique_ptr<learn::LearnedModel> loadRunModel(const RunParams& params,
-                                                  const std::vector<std::string>& planners);
+/// The model of a run over `planners`, loaded and checked before any episode:
+/// params.model; else for "learned" the shipped cost-to-go model, for "paper"
+/// (unless gamma or no_model says otherwise) the shipped H3 model, when they
+/// exist. H3 files are checked against params.state_size.
+RunModel loadRunModel(const RunParams& params, const std::vector<std::string>& planners);
 
 /// Picture options of `scout run --out`, validated: snapshot list ("0,c25,end"),
 /// overlay, scale [pixels per cell] 0 .. 64, gif, gif_every [steps] 0 .. 2^30.
@@ -73,7 +66,7 @@ PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int sc
                               int gif_every);
 
 /// The "planner" object of summary.json. `model_path` / `model_d` describe the
-/// H3 model in use ("" / 0 for none).
+/// model in use ("" / 0 for none; d 0 for a model without a state size).
 nlohmann::ordered_json plannerJson(const PlannerConfig& config, const std::string& model_path,
                                    int model_d);
 
