@@ -42,6 +42,15 @@ struct RunParams {
   std::string model;              ///< H3 model file ("" : the default rule)
   bool no_model = false;          ///< do not load the shipped model
   int state_size = 0;             ///< H3 state size d [cells], 0: the model card's
+  LookaheadParams lookahead;      ///< "bound" and "rollout" only
+};
+
+/// The model of a run: H3 for the paper planner, or the "learned" planner's
+/// cost-to-go model; null for none.
+struct RunModel {
+  std::unique_ptr<FutureReturnModel> model;
+  std::string path;
+  int d = 0;  ///< H3 state size [cells]; 0 for a cost-to-go model
 };
 
 /// Throws ParameterError unless connectivity is 4 or 8.
