@@ -109,6 +109,7 @@ add_library(scout_experiment
   src/experiment/report.cpp
   src/experiment/paper.cpp
   src/experiment/learned.cpp
+  src/experiment/beyond.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io

@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_OUT ?= demo
 
-.PHONY: all deps configure build test demo bench clean format model
+.PHONY: all deps configure build test demo bench clean format model model-learned
 
 all: build
 
@@ -31,9 +31,16 @@ demo: build
 model: build
 	./scripts/make_model.sh $(BUILD_DIR)
 
+# The learned planner's model (models/cost_to_go.json): cost-to-go datasets,
+# two DAgger rounds, training, a development check after each round
+# (scripts/make_learned_model.sh; about 15 minutes on two cores).
+model-learned: build
+	./scripts/make_learned_model.sh $(BUILD_DIR)
+
 bench: build
 	$(BUILD_DIR)/bench/scout_bench --benchmark_min_time=0.2
 	$(BUILD_DIR)/bench/scout_bench_planner
+	$(BUILD_DIR)/bench/scout_bench_rollout
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

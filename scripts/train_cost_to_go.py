@@ -17,7 +17,7 @@ one decision, so every loss here looks at decisions:
 Validation holds out whole maps (every `--val-every`-th map of each dataset)
 and reports, besides the loss, the mean regret of the model's choice (its
 label minus the decision's best label [steps]) against that of a random
-choice and of the first candidate.
+choice and of cost-utility 1:15's choice.
 
 Deterministic: one thread, seeded; the same data and options give the same file.
 """
@@ -107,16 +107,18 @@ def decision_loss(kind, pred, target, mask, tau, margin):
     return torch.nn.functional.softplus(diff_p)[pair].mean()
 
 
-def regrets(pred, target, mask):
-    """Mean regret [target units] of argmin(pred), of a random pick and of candidate 0."""
+def regrets(pred, target, mask, cost_utility):
+    """Mean regret [target units] of argmin(pred), of a random pick and of the
+    cost-utility 1:15 choice (argmin of cost_utility)."""
     big = torch.finfo(pred.dtype).max / 4
     best = torch.where(mask, target, big).min(dim=1).values
-    pick = torch.where(mask, pred, big).argmin(dim=1)
-    chosen = target.gather(1, pick.unsqueeze(1)).squeeze(1)
+
+    def regret_of(score):
+        pick = torch.where(mask, score, big).argmin(dim=1)
+        return (target.gather(1, pick.unsqueeze(1)).squeeze(1) - best).mean().item()
+
     rand = (torch.where(mask, target, torch.zeros_like(target)).sum(1) / mask.sum(1))
-    first = target[:, 0]
-    return ((chosen - best).mean().item(), (rand - best).mean().item(),
-            (first - best).mean().item())
+    return regret_of(pred), (rand - best).mean().item(), regret_of(cost_utility)
 
 
 def main():
@@ -135,6 +137,8 @@ def main():
     ap.add_argument("--val-every", type=int, default=5, help="every n-th map is validation")
     ap.add_argument("--patience", type=int, default=6)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--inputs", default="scalars,local,middle,global",
+                    help="feature groups the network sees (the others get zero weights)")
     args = ap.parse_args()
     for name in ("epochs", "batch", "val_every", "patience"):
         if getattr(args, name) < 1:
@@ -148,6 +152,15 @@ def main():
     if not hidden or min(hidden) < 1 or max(hidden) > 4096:
         sys.exit(f"--hidden {args.hidden}: expected widths in [1, 4096]")
 
+    groups = {"scalars": range(0, 8), "local": range(8, 136), "middle": range(136, 264),
+              "global": range(264, 392)}
+    inputs = [g for g in args.inputs.split(",") if g]
+    if not inputs or any(g not in groups for g in inputs):
+        sys.exit(f"--inputs {args.inputs}: expected a comma-separated subset of "
+                 + ",".join(groups))
+    unused = np.ones(FEATURES, dtype=bool)
+    for g in inputs:
+        unused[list(groups[g])] = False
     t0 = time.time()
     torch.set_num_threads(1)
     torch.manual_seed(args.seed)
@@ -161,6 +174,10 @@ def main():
     std = np.where(std < 1e-4, 1.0, std)
     scale = float(y[~val].std()) or 1.0
     xt = torch.from_numpy(((x - mean) / std).astype(np.float32))
+    xt[:, torch.from_numpy(unused)] = 0
+    # The cost-utility 1:15 score from the features (h1 = 100 f0, h2 = L f1, L = 100 f7),
+    # negated so that lower is better like a cost.
+    cu = torch.from_numpy((-(100 * x[:, 0] - 15 * x[:, 1] * 100 * x[:, 7])).astype(np.float32))
     yt = torch.from_numpy((y / scale).astype(np.float32))
     tr = np.flatnonzero(~val)
     va = np.flatnonzero(val)
@@ -177,7 +194,7 @@ def main():
             pred = net(xt[index.reshape(-1)]).reshape(index.shape)
             target = yt[index]
             loss = decision_loss(args.loss, pred, target, mask, args.tau, args.margin).item()
-            r = regrets(pred, target, mask)
+            r = regrets(pred, target, mask, cu[index])
         return loss, r
 
     best = (float("inf"), None, -1)
@@ -194,19 +211,32 @@ def main():
             loss.backward()
             opt.step()
         net.eval()
-        vloss, (regret, regret_random, regret_first) = evaluate(val_index, val_mask)
+        vloss, (regret, regret_random, regret_cu) = evaluate(val_index, val_mask)
         history.append({"epoch": epoch + 1, "val_loss": vloss, "val_regret_steps": regret * scale})
         print(f"epoch {epoch + 1}: val loss {vloss:.4f}, regret {regret * scale:.2f} steps "
-              f"(random {regret_random * scale:.2f}, first {regret_first * scale:.2f})",
+              f"(random {regret_random * scale:.2f}, cost-utility {regret_cu * scale:.2f})",
               file=sys.stderr)
         if regret < best[0]:
             best = (regret, {k: v.clone() for k, v in net.state_dict().items()}, epoch + 1)
         elif epoch + 1 - best[2] >= args.patience:
             break
     net.load_state_dict(best[1])
-    vloss, (regret, regret_random, regret_first) = evaluate(val_index, val_mask)
+    vloss, (regret, regret_random, regret_cu) = evaluate(val_index, val_mask)
+
+    # The planner mixes the model with cost-utility: it maximises
+    # H1 - 15 H2 - gamma * prediction. Validation regret of that choice per gamma.
+    mix = {}
+    with torch.no_grad():
+        pred = net(xt[val_index.reshape(-1)]).reshape(val_index.shape) * scale
+        for gamma in (0, 0.5, 1, 2, 4, 8, 16, 1e6):
+            score = cu[val_index] + gamma * pred
+            mix[str(gamma)] = regrets(score, yt[val_index], val_mask, cu[val_index])[0] * scale
+    print("validation regret of H1 - 15 H2 - gamma * prediction [steps]: " +
+          ", ".join(f"gamma {g}: {r:.2f}" for g, r in mix.items()), file=sys.stderr)
 
     linears = [m for m in net if isinstance(m, torch.nn.Linear)]
+    with torch.no_grad():
+        linears[0].weight[:, torch.from_numpy(unused)] = 0  # the inputs it never saw
     model = {
         "format": "scout-ctg",
         "version": 1,
@@ -223,14 +253,15 @@ def main():
             "samples": int(len(y)),
             "decisions": int(len(np.unique(ids))),
             "validation": f"every {args.val_every}-th map",
-            "loss": args.loss, "hidden": hidden, "epochs_run": len(history),
+            "loss": args.loss, "hidden": hidden, "inputs": inputs, "epochs_run": len(history),
             "best_epoch": best[2], "lr": args.lr, "weight_decay": args.weight_decay,
             "tau": args.tau, "margin": args.margin, "batch": args.batch, "seed": args.seed,
             "label_std_steps": scale,
             "val_loss": vloss,
             "val_regret_steps": regret * scale,
             "val_regret_random_steps": regret_random * scale,
-            "val_regret_first_steps": regret_first * scale,
+            "val_regret_cost_utility_steps": regret_cu * scale,
+            "val_regret_mixed_steps": mix,
             "seconds": round(time.time() - t0, 1),
         },
     }
@@ -240,7 +271,7 @@ def main():
     os.replace(tmp, args.out)  # never a half-written model under the real name
     print(json.dumps({k: model["card"][k] for k in
                       ("samples", "decisions", "best_epoch", "val_regret_steps",
-                       "val_regret_random_steps", "val_regret_first_steps", "seconds")}))
+                       "val_regret_random_steps", "val_regret_cost_utility_steps", "seconds")}))
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/beyond.hpp"
 #include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/experiment/runner.hpp"
@@ -514,6 +515,68 @@ void mapSizesCommand(const LearnedCli& o) {
              rows, e.map_set, out, quickNote(o, "3 maps per side x 1 episode"), t0);
 }
 
+struct BeyondCli {
+  bool quick = false;
+  std::string db;
+  int jobs = defaultJobs();
+  std::string config = defaultBeyondConfig().string();
+  std::string work = "build/reproduce-cache";
+  std::string out;
+  bool quiet = false;
+};
+
+// `reproduce beyond` and `reproduce bound`: configs/beyond.toml, run, tables.
+void beyondCommand(const BeyondCli& o, bool bound_only) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BeyondDesign design;
+  design.quick = o.quick;
+  design.bound_only = bound_only;
+  const ExperimentConfig config = beyondConfig(o.config, design);
+  const Database db(o.db);
+  const auto t1 = std::chrono::steady_clock::now();
+  const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
+  const double run_s = secondsSince(t1);
+  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
+  const Report report = buildReport(store);
+  std::cout << config.name << "\n\n";
+  if (bound_only) {
+    std::cout << "Clairvoyant one-step rollout over cost-utility 1:15 (random rectangles, "
+                 "evaluation seed 20241201), S against cost-utility 1:15 on the same maps and "
+                 "episodes:\n\n"
+              << boundTable(report, config);
+  } else {
+    std::cout << "S % against cost-utility 1:15 (and, last column, against the nearest "
+                 "frontier), 95 % interval over maps (paired), Wilcoxon p, maps:\n\n"
+              << beyondTables(report, config);
+  }
+  std::printf("\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
+              "all%s\n",
+              run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+              o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
+                        "NOT the design of the README's table"
+                      : "");
+  if (!bound_only) {
+    const std::string out =
+        !o.out.empty() ? o.out
+                       : (std::filesystem::path(o.work) / (o.quick ? "beyond-quick" : "beyond"))
+                             .string();
+    const WrittenReport written = writeReport(report, out);
+    std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
+                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+  }
+}
+
+void addBeyondOptions(CLI::App& cmd, BeyondCli& o) {
+  cmd.add_flag("--quick", o.quick, "1 map per set and size, 1 episode, short rollouts (tests)");
+  cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
+  cmd.add_option("-j,--jobs", o.jobs, "Worker threads")->capture_default_str();
+  cmd.add_option("--config", o.config, "The experiment")->capture_default_str();
+  cmd.add_option("--work", o.work, "Folder of the report when --out is not given")
+      ->capture_default_str();
+  cmd.add_option("--out", o.out, "Write the full report (tables, s_vs_size plot) here");
+  cmd.add_flag("-q,--quiet", o.quiet, "No progress");
+}
+
 void addLearnedOptions(CLI::App& cmd, LearnedCli& o) {
   cmd.add_flag("--quick", o.quick, "A small version for tests (under 3 minutes)");
   cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
@@ -593,6 +656,20 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   learned("delta", "H4 weight delta = 10 .. 30 with H3", deltaCommand);
   learned("map-sizes", "S for L = 50 / 75 / 100 / 150 with H3 and H3 + H4, table and plot",
           mapSizesCommand);
+
+  for (const bool bound_only : {false, true}) {
+    auto o = std::make_shared<BeyondCli>();
+    CLI::App* sub = cmd->add_subcommand(
+        bound_only ? "bound" : "beyond",
+        bound_only ? "The clairvoyant rollout bound against cost-utility at L = 50 .. 150"
+                   : "Beyond the paper: bound, rollout, learned and paper planners, 3 map "
+                     "families, L = 50 .. 150");
+    addBeyondOptions(*sub, *o);
+    sub->callback([o, bound_only, &exit_code] {
+      beyondCommand(*o, bound_only);
+      exit_code = 0;
+    });
+  }
 }
 
 }  // namespace scout::cli

@@ -154,6 +154,24 @@ void ExperimentConfig::validate() const {
       throw ParameterError("planner " + p.label + " baseline", p.baseline,
                            "the label of a planner of this experiment");
     }
+    const PlannerSpec& b = planners[static_cast<std::size_t>(plannerIndex(p.baseline))];
+    for (const MapSetSpec& set : map_sets) {
+      if (p.runsOn(set.name) && !b.runsOn(set.name)) {
+        throw ParameterError("planner " + p.label + " baseline", p.baseline,
+                             "a planner that runs on every map set this one runs on (" +
+                                 set.name + ")");
+      }
+    }
+  }
+  for (const PlannerSpec& p : planners) {
+    for (const std::string& set_name : p.map_sets) {
+      const bool known = std::any_of(map_sets.begin(), map_sets.end(),
+                                     [&](const MapSetSpec& s) { return s.name == set_name; });
+      if (!known) {
+        throw ParameterError("planner " + p.label + " map_sets", set_name,
+                             "the name of a map set of this experiment");
+      }
+    }
   }
 }
 
@@ -544,6 +562,13 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   l.threads = r.integerIn("rollout_threads", l.threads, 1, 256);
   f.evaluator.connectivity = connectivity;
   if (auto b = r.string("baseline")) spec.baseline = *b;
+  if (const toml::array* sets = r.array("map_sets")) {
+    for (const toml::node& n : *sets) {
+      const auto name = n.value<std::string>();
+      if (!name) r.fail("map_sets", "expected an array of map set names");
+      spec.map_sets.push_back(*name);
+    }
+  }
   r.finish();
   try {
     spec.config.validate();
@@ -738,6 +763,11 @@ std::string configToToml(const ExperimentConfig& c) {
       }
     }
     if (!p.baseline.empty()) t.insert("baseline", p.baseline);
+    if (!p.map_sets.empty()) {
+      toml::array names;
+      for (const std::string& set_name : p.map_sets) names.push_back(set_name);
+      t.insert("map_sets", names);
+    }
     planners.push_back(t);
   }
   root.insert("planners", planners);

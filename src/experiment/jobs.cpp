@@ -161,6 +161,7 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
     }
     for (const MapEntry& m : maps) {
       for (std::size_t p = 0; p < config.planners.size(); ++p) {
+        if (!config.planners[p].runsOn(set.name)) continue;
         for (int e = 0; e < episodes; ++e) {
           Job job;
           job.set_index = s;

@@ -19,7 +19,7 @@ endif()
 
 # Experiments with H3 models need libtorch for inference.
 if(SCOUT_WITH_TORCH)
-  target_sources(scout_experiment_tests PRIVATE learned_test.cpp)
+  target_sources(scout_experiment_tests PRIVATE learned_test.cpp beyond_test.cpp)
 endif()
 
 # The quick variant of every learned `scout reproduce` target (each well under
@@ -43,4 +43,12 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/rebuilds_stale_model.cmake)
   set_tests_properties(scout_reproduce_rebuilds_stale_model PROPERTIES
                        TIMEOUT 180 FIXTURES_REQUIRED "reproduce_cache;reproduce_state_size")
+  # Beyond the paper: the tables are parsed, and the exit status counts.
+  foreach(target beyond bound)
+    add_test(NAME scout_reproduce_quick_${target}
+             COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
+                     -DTARGET=${target} -P ${CMAKE_CURRENT_SOURCE_DIR}/beyond_quick.cmake)
+    set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
+                         TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache)
+  endforeach()
 endif()

@@ -234,3 +234,79 @@ TEST(ConfigTest, ShippedConfigsParse) {
 
 }  // namespace
 }  // namespace scout::experiment
+
+namespace scout::experiment {
+namespace {
+
+constexpr const char* kLookahead = R"(name = "la"
+episodes = 2
+[[map_sets]]
+name = "big"
+generator = "rectangles"
+sizes = [20]
+count = 3
+base_seed = 5
+[[map_sets]]
+name = "small"
+generator = "rectangles"
+sizes = [20]
+count = 1
+base_seed = 5
+episodes = 1
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+[[planners]]
+name = "b"
+planner = "bound"
+horizon = 40
+rollout_seeds = 2
+baseline = "cu"
+map_sets = ["small"]
+[[planners]]
+name = "r"
+planner = "rollout"
+samples = 3
+prior = "free"
+baseline = "cu"
+map_sets = ["small"]
+)";
+
+TEST(ConfigTest, PlannersRestrictedToMapSetsRunOnlyThere) {
+  const ExperimentConfig c = parseExperimentConfig(kLookahead, "la.toml", ".");
+  EXPECT_EQ(c.planners[1].config.lookahead.horizon, 40);
+  EXPECT_EQ(c.planners[1].config.lookahead.seeds, 2);
+  EXPECT_EQ(c.planners[2].config.lookahead.samples, 3);
+  EXPECT_EQ(c.planners[2].config.lookahead.prior, "free");
+  std::size_t small = 0, big = 0;
+  for (const Job& j : expandJobs(c)) {
+    if (j.planner != "cu") {
+      EXPECT_EQ(j.map_set, "small") << j.key;
+    }
+    (j.map_set == "small" ? small : big) += 1;
+  }
+  EXPECT_EQ(big, 6U);    // 3 maps x 2 episodes, cu only
+  EXPECT_EQ(small, 3U);  // 1 map x 1 episode, three planners
+  // The same config read back from its TOML gives the same jobs.
+  const ExperimentConfig again = parseExperimentConfig(configToToml(c), "again.toml", ".");
+  EXPECT_EQ(expandJobs(again).size(), expandJobs(c).size());
+  EXPECT_EQ(plannerParamsJson(again.planners[1]), plannerParamsJson(c.planners[1]));
+}
+
+TEST(ConfigTest, MapSetRestrictionsAreChecked) {
+  std::string text = kLookahead;
+  text.replace(text.find("map_sets = [\"small\"]\n[[planners]]"), 20, "map_sets = [\"tiny\"] ");
+  EXPECT_THROW(parseExperimentConfig(text, "la.toml", "."), Error);
+  // A baseline must run wherever its planner runs.
+  std::string inverted = kLookahead;
+  inverted.replace(inverted.find("name = \"cu\"\nplanner = \"cost-utility\"\n"),
+                   std::string("name = \"cu\"\nplanner = \"cost-utility\"\n").size(),
+                   "name = \"cu\"\nplanner = \"cost-utility\"\nmap_sets = [\"big\"]\n");
+  EXPECT_THROW(parseExperimentConfig(inverted, "la.toml", "."), Error);
+  std::string bad_prior = kLookahead;
+  bad_prior.replace(bad_prior.find("prior = \"free\""), 14, "prior = \"lava\"");
+  EXPECT_THROW(parseExperimentConfig(bad_prior, "la.toml", "."), ParseError);
+}
+
+}  // namespace
+}  // namespace scout::experiment

@@ -16,6 +16,7 @@
 /// starts and sampling streams (paired comparisons). Map sets used for training
 /// (issue 5) and for evaluation must have different base seeds.
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -95,6 +96,13 @@ struct PlannerSpec {
   PlannerConfig config;
   std::string baseline;  ///< label of the planner S is computed against ("" = none)
   ModelSpec model;
+  /// The map sets it runs on; empty = all. Lets costly planners (the rollout
+  /// bound) run on a smaller set beside the others' full design.
+  std::vector<std::string> map_sets;
+  [[nodiscard]] bool runsOn(const std::string& map_set) const {
+    return map_sets.empty() ||
+           std::find(map_sets.begin(), map_sets.end(), map_set) != map_sets.end();
+  }
 };
 
 /// Loads the planner's model once to check it before any job runs (the file

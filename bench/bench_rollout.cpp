@@ -1,0 +1,105 @@
+// Beyond the paper: cost-to-go labels per second (the rollout oracle on the
+// true map), and decisions of the learned planner (the shipped cost-to-go
+// model) and of the clairvoyant bound, on the paper's 50 x 50 maps.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "scout/episode/episode.hpp"
+#include "scout/grid/random_rectangles.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
+#include "scout/rollout/planner_factory.hpp"
+#include "scout/rollout/rollout.hpp"
+
+namespace {
+
+using namespace scout;
+
+struct Recorded {
+  Belief belief;
+  Cell agent;
+  std::vector<Candidate> candidates;
+};
+
+class Recorder final : public EpisodeObserver {
+ public:
+  void onDecision(const Decision& d, const Belief& b, Cell agent, std::int64_t) override {
+    if (count_++ % 5 != 0 || d.candidates.size() < 2) return;
+    decisions.push_back({b, agent, d.candidates});
+  }
+  std::vector<Recorded> decisions;
+
+ private:
+  int count_ = 0;
+};
+
+struct Episode {
+  OccupancyGrid truth;
+  Cell start;
+};
+
+Episode paperMap(std::uint64_t seed) {
+  Episode e{generateRandomRectangles(RandomRectanglesParams{}, seed), {}};
+  e.start = *drawStartCell(e.truth, deriveSeed(seed, kStartCellSalt));
+  return e;
+}
+
+// Cost-to-go labels of the recorded decisions of a cost-utility episode: every
+// candidate rolled out to full coverage on the truth; arg: threads.
+void BM_CostToGoLabels(benchmark::State& state) {
+  const Episode e = paperMap(11);
+  auto planner = makePlanner(defaultPlannerConfig("cost-utility"), SensorModel{});
+  Recorder recorder;
+  runEpisode(e.truth, e.start, *planner, EpisodeParams{}, &recorder);
+  const CoverageTarget target = coverageTarget(e.truth, e.start, Connectivity::Four);
+  RolloutEvaluator rollouts(defaultPlannerConfig("cost-utility"), SensorModel{}, 0, 1,
+                            static_cast<int>(state.range(0)));
+  std::size_t next = 0;
+  std::int64_t labels = 0;
+  std::vector<RolloutCost> costs;
+  for (auto _ : state) {
+    const Recorded& r = recorder.decisions[next++ % recorder.decisions.size()];
+    costs.resize(r.candidates.size());
+    rollouts.evaluate(RolloutMap{e.truth, target}, r.belief, r.agent, r.candidates, next, costs);
+    benchmark::DoNotOptimize(costs.data());
+    labels += static_cast<std::int64_t>(r.candidates.size());
+  }
+  state.counters["labels/s"] =
+      benchmark::Counter(static_cast<double>(labels), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CostToGoLabels)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Whole episodes; counters give the mean time per decision. Arg 0: cost-utility
+// 1:15, arg 1: learned (the shipped cost-to-go model), arg 2: the bound.
+void BM_Decision(benchmark::State& state) {
+  const Episode e = paperMap(1);
+  std::unique_ptr<learn::CostToGoModel> model;
+  PlannerConfig config = defaultPlannerConfig("cost-utility");
+  if (state.range(0) == 1) {
+    if (!std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+      state.SkipWithError("no shipped cost-to-go model (make model-learned)");
+      return;
+    }
+    model = learn::CostToGoModel::load(SCOUT_DEFAULT_COST_TO_GO_MODEL);
+    config = defaultPlannerConfig("learned");
+  } else if (state.range(0) == 2) {
+    config = defaultPlannerConfig("bound");
+  }
+  auto planner = makeExplorationPlanner(config, SensorModel{}, {model.get(), &e.truth});
+  std::uint64_t seed = 0;
+  std::int64_t decisions = 0;
+  double decision_time = 0;
+  for (auto _ : state) {
+    EpisodeParams ep;
+    ep.seed = ++seed;
+    const EpisodeRecord r = runEpisode(e.truth, e.start, *planner, ep);
+    decisions += r.decisions;
+    decision_time += r.decision_time_s;
+  }
+  state.counters["us/decision"] = decision_time * 1e6 / static_cast<double>(decisions);
+}
+BENCHMARK(BM_Decision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Decision)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace

@@ -1,0 +1,33 @@
+# `scout reproduce TARGET --quick` (TARGET = beyond or bound) exits 0 and prints
+# a complete table: every family / side row with a number where the planner ran.
+execute_process(COMMAND ${SCOUT} reproduce ${TARGET} --quick -q --work ${CACHE}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "scout reproduce ${TARGET} --quick failed (${rc}):\n${err}\n${out}")
+endif()
+set(number "[-+]?[0-9]+(\\.[0-9]+)?")
+if(TARGET STREQUAL "bound")
+  foreach(side 50 75 100 150)
+    if(NOT out MATCHES "\n\\| ${side} \\| 1 \\| [^|]+ \\| ${number} \\| ${number} \\| ${number} \\(1 map\\)|\n\\| ${side} \\| 1 \\| [^|]+ \\| ${number} \\| ${number} \\| ${number} \\[")
+      message(FATAL_ERROR "no bound row for L = ${side}:\n${out}")
+    endif()
+  endforeach()
+else()
+  foreach(family rect rooms maze)
+    if(NOT out MATCHES "\\*\\*${family}\\*\\*")
+      message(FATAL_ERROR "no table for ${family}:\n${out}")
+    endif()
+  endforeach()
+  # 12 rows (3 families x 4 sides), each with the cost-utility mu and a learned S.
+  string(REGEX MATCHALL "\n\\| (50|75|100|150) \\| ${number} \\| [^|]+ \\| [^|]+ \\| ${number} \\(1 map\\) \\|" rows "${out}")
+  list(LENGTH rows count)
+  if(NOT count EQUAL 12)
+    message(FATAL_ERROR "expected 12 rows with a learned S, found ${count}:\n${out}")
+  endif()
+  # The bound ran on the random maps of every side, the rollout planner on L = 50.
+  string(REGEX MATCHALL "\n\\| (50|75|100|150) \\| ${number} \\| ${number} \\(1 map\\)" bound_rows "${out}")
+  list(LENGTH bound_rows bound_count)
+  if(bound_count LESS 6)
+    message(FATAL_ERROR "expected the bound on at least 6 rows, found ${bound_count}:\n${out}")
+  endif()
+endif()

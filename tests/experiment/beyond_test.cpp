@@ -1,0 +1,76 @@
+#include "scout/experiment/beyond.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scout/core/error.hpp"
+
+namespace scout::experiment {
+namespace {
+
+TEST(BeyondConfig, QuickKeepsEveryFamilyAndSideWithOneMap) {
+  const ExperimentConfig full = beyondConfig(defaultBeyondConfig(), {});
+  const ExperimentConfig quick = beyondConfig(defaultBeyondConfig(), {true, false});
+  ASSERT_EQ(quick.map_sets.size(), full.map_sets.size());
+  for (std::size_t i = 0; i < quick.map_sets.size(); ++i) {
+    EXPECT_EQ(quick.map_sets[i].sizes, full.map_sets[i].sizes);
+    EXPECT_EQ(quick.map_sets[i].count, 1);
+    EXPECT_EQ(quick.episodesFor(quick.map_sets[i]), 1);
+  }
+  EXPECT_EQ(full.episodesFor(full.map_sets[0]), 10);
+  EXPECT_EQ(full.map_sets[0].count, 20);
+  for (const PlannerSpec& p : quick.planners) {
+    if (p.config.isLookahead()) {
+      EXPECT_EQ(p.config.lookahead.horizon, 30) << p.label;
+    }
+  }
+}
+
+TEST(BeyondConfig, BoundOnlyRunsTheBaselineAndTheBoundOnRandomMaps) {
+  const ExperimentConfig c = beyondConfig(defaultBeyondConfig(), {false, true});
+  for (const MapSetSpec& s : c.map_sets) EXPECT_EQ(s.name.rfind("rect-la-", 0), 0U) << s.name;
+  ASSERT_GE(c.planners.size(), 2U);
+  for (const PlannerSpec& p : c.planners) {
+    EXPECT_TRUE(p.label == "cu-1:15" || p.config.name == "bound") << p.label;
+  }
+}
+
+GroupStats row(const std::string& set, int side, const std::string& planner, double mu,
+               double s) {
+  GroupStats g;
+  g.map_set = set;
+  g.map_group = std::to_string(side) + "x" + std::to_string(side);
+  g.planner = planner;
+  g.episodes = 10;
+  g.maps = 5;
+  g.mu = mu;
+  if (planner != "cu-1:15") {
+    g.baseline = "cu-1:15";
+    g.pairs = 5;
+    g.improvement.s = s;
+    g.improvement.lo = s - 1;
+    g.improvement.hi = s + 1;
+    g.wilcoxon.p = 0.0625;
+  }
+  return g;
+}
+
+TEST(BeyondTables, PrintEveryPlannerWhereItRanAndRefuseMissingRows) {
+  ExperimentConfig c = beyondConfig(defaultBeyondConfig(), {true, false});
+  c.map_sets.resize(2);  // rect and rect-la-50
+  c.map_sets[0].sizes = {{50, 50}};
+  Report r;
+  r.rows = {row("rect", 50, "cu-1:15", 700, 0), row("rect", 50, "learned", 690, 1.43),
+            row("rect", 50, "paper-1:12:1:20", 710, -1.25),
+            row("rect-la-50", 50, "cu-1:15", 705, 0), row("rect-la-50", 50, "bound", 560, 20.5)};
+  const std::string table = beyondTables(r, c);
+  EXPECT_NE(table.find("| 50 | 700.0 | +20.50 [+19.50, +21.50], p 0.062 (5) | - | "
+                       "+1.43 [+0.43, +2.43], p 0.062 (5) | -1.25 [-2.25, -0.25], p 0.062 (5) "
+                       "| +6.5 | - |"),
+            std::string::npos)
+      << table;
+  r.rows.erase(r.rows.begin() + 1);  // no learned row
+  EXPECT_THROW(beyondTables(r, c), Error);
+}
+
+}  // namespace
+}  // namespace scout::experiment
