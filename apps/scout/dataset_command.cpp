@@ -2,14 +2,15 @@
 // runs on generated training maps; resumable, with a progress line per map.
 #include <chrono>
 #include <filesystem>
-#include <tuple>
 #include <iostream>
 #include <memory>
 #include <thread>
+#include <tuple>
 
 #include "commands.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/beyond.hpp"
 #include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/learn/dataset.hpp"
@@ -46,13 +47,21 @@ struct DatasetOptions {
 
 void refuseEvaluationSeeds(std::uint64_t base) {
   using namespace scout::experiment;
+  const auto in = [base](std::uint64_t first, int count) {
+    return base >= first && base < first + static_cast<std::uint64_t>(count);
+  };
   if (base == kParamsEvaluationSeed || base == kMapSizesEvaluationSeed ||
-      (base >= kCalibrationSeed && base < kCalibrationSeed + 100)) {
+      in(kCalibrationSeed, 100) || in(kBeyondEvaluationSeed, kBeyondFamilies) ||
+      in(kBeyondDevelopmentSeed, kBeyondFamilies)) {
     throw ParameterError(
         "--base-seed", std::to_string(base),
-        "a seed no evaluation config uses (" + std::to_string(kParamsEvaluationSeed) + ", " +
-            std::to_string(kMapSizesEvaluationSeed) + " and " + std::to_string(kCalibrationSeed) +
-            " .. " + std::to_string(kCalibrationSeed + 99) + " are evaluation seeds)");
+        "a seed no evaluation or development config uses (" +
+            std::to_string(kParamsEvaluationSeed) + ", " + std::to_string(kMapSizesEvaluationSeed) +
+            ", " + std::to_string(kCalibrationSeed) + " .. " +
+            std::to_string(kCalibrationSeed + 99) + ", " + std::to_string(kBeyondEvaluationSeed) +
+            " .. " + std::to_string(kBeyondEvaluationSeed + kBeyondFamilies - 1) + " and " +
+            std::to_string(kBeyondDevelopmentSeed) + " .. " +
+            std::to_string(kBeyondDevelopmentSeed + kBeyondFamilies - 1) + " are taken)");
   }
 }
 

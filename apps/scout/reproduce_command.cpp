@@ -371,17 +371,41 @@ ParamsExperiment learnedMaps(const LearnedCli& o) {
   return e;
 }
 
+struct RunAndReport {
+  RunSummary run;
+  double run_seconds = 0;
+  Report report;
+  Report against;  ///< with every planner against `against_baseline` (when given)
+};
+
+// Runs the experiment into `db` (a temporary file when empty) and reports it,
+// also against `against_baseline` when that is not empty.
+RunAndReport runAndReport(const ExperimentConfig& config, const std::string& db_path, int jobs,
+                          bool quiet, const std::string& against_baseline = "") {
+  const Database db(db_path);
+  const auto t0 = std::chrono::steady_clock::now();
+  RunAndReport out;
+  out.run = runExperiment(config, runOptions(db.path(), jobs, quiet));
+  out.run_seconds = secondsSince(t0);
+  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
+  out.report = buildReport(store);
+  if (!against_baseline.empty()) {
+    ReportOptions options;
+    options.baseline = against_baseline;
+    out.against = buildReport(store, options);
+  }
+  return out;
+}
+
 // Runs the experiment, prints the table and writes the report when asked.
 void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::string& title,
                 const std::vector<LearnedRow>& rows, const std::string& map_set,
                 const std::string& out, const std::string& note,
                 std::chrono::steady_clock::time_point t0) {
-  const Database db(o.db);
-  const auto t1 = std::chrono::steady_clock::now();
-  const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
-  const double run_s = secondsSince(t1);
-  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
-  const Report report = buildReport(store);
+  const RunAndReport done = runAndReport(config, o.db, o.jobs, o.quiet);
+  const RunSummary& run = done.run;
+  const double run_s = done.run_seconds;
+  const Report& report = done.report;
   std::cout << title << "\n\n" << learnedTable(report, map_set, rows);
   std::printf(
       "\nS: (mu_baseline - mu) / mu_baseline * 100 against the row's baseline, 95 %% interval "
@@ -532,12 +556,8 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
   design.quick = o.quick;
   design.bound_only = bound_only;
   const ExperimentConfig config = beyondConfig(o.config, design);
-  const Database db(o.db);
-  const auto t1 = std::chrono::steady_clock::now();
-  const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
-  const double run_s = secondsSince(t1);
-  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
-  const Report report = buildReport(store);
+  const auto [run, run_s, report, against_nearest] =
+      runAndReport(config, o.db, o.jobs, o.quiet, bound_only ? "" : "nearest");
   std::cout << config.name << "\n\n";
   if (bound_only) {
     std::cout << "Clairvoyant one-step rollout over cost-utility 1:15 (random rectangles, "
@@ -547,20 +567,21 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
   } else {
     std::cout << "S % against cost-utility 1:15 (and, last column, against the nearest "
                  "frontier), 95 % interval over maps (paired), Wilcoxon p, maps:\n\n"
-              << beyondTables(report, config);
+              << beyondTables(report, against_nearest, config);
   }
-  std::printf("\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
-              "all%s\n",
-              run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
-              o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
-                        "NOT the design of the README's table"
-                      : "");
+  std::printf(
+      "\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
+      "all%s\n",
+      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+      o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
+                "NOT the design of the README's table"
+              : "");
   if (!bound_only) {
     const std::string out =
-        !o.out.empty() ? o.out
-                       : (std::filesystem::path(o.work) / (o.quick ? "beyond-quick" : "beyond"))
-                             .string();
-    const WrittenReport written = writeReport(report, out);
+        !o.out.empty()
+            ? o.out
+            : (std::filesystem::path(o.work) / (o.quick ? "beyond-quick" : "beyond")).string();
+    const WrittenReport written = writeReport(report, out, beyondPlotOptions());
     std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
                 written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
   }

@@ -16,14 +16,14 @@
 #include "episode_output.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/jobs.hpp"
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
-#include "scout/experiment/jobs.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
-#include "scout/rollout/planner_factory.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/viz/episode_frame.hpp"
 
 namespace scout::cli {
@@ -180,7 +180,8 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const RunModel& model
       j["h3_model"] = model.path;
       if (model.d != 0) j["h3_model_d"] = model.d;
     }
-    if (c.isLookahead()) j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
+    if (c.isLookahead())
+      j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
   }
   return j;
 }

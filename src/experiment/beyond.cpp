@@ -14,9 +14,7 @@ namespace {
 constexpr const char* kBaseline = "cu-1:15";
 const std::vector<std::string> kFamilies{"rect", "rooms", "maze"};
 
-bool startsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
+bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 std::string sideGroup(int side) { return std::to_string(side) + "x" + std::to_string(side); }
 
@@ -58,8 +56,8 @@ const MapSetSpec* findSet(const ExperimentConfig& config, const std::string& nam
   return nullptr;
 }
 
-const GroupStats& requireRow(const Report& report, const std::string& set,
-                             const std::string& group, const std::string& planner) {
+const GroupStats& requireRow(const Report& report, const std::string& set, const std::string& group,
+                             const std::string& planner) {
   const GroupStats* g = findRow(report, set, group, planner);
   if (g == nullptr || g->episodes == 0) {
     throw Error("the results have no row for planner " + planner + " on " + set + "/" + group);
@@ -125,7 +123,8 @@ ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDes
   return config;
 }
 
-std::string beyondTables(const Report& report, const ExperimentConfig& config) {
+std::string beyondTables(const Report& report, const Report& against_nearest,
+                         const ExperimentConfig& config) {
   std::ostringstream out;
   for (const std::string& family : kFamilies) {
     const MapSetSpec* set = findSet(config, family);
@@ -148,14 +147,26 @@ std::string beyondTables(const Report& report, const ExperimentConfig& config) {
       if (!std::isnan(published)) std::snprintf(paper, sizeof paper, "%+.1f", published);
       std::string bound_cell = comparison(bound);
       if (bound != nullptr && bound_label != "bound") bound_cell += ", " + boundName(bound_label);
-      out << "| " << size.width << " | " << mu << " | " << bound_cell << " | " << comparison(rollout) << " | "
+      out << "| " << size.width << " | " << mu << " | " << bound_cell << " | "
+          << comparison(rollout) << " | "
           << comparison(&requireRow(report, family, group, "learned")) << " | "
           << comparison(findRow(report, family, group, "paper-1:12:1:20")) << " | " << paper
-          << " | " << comparison(findRow(report, family, group, "learned-vs-nearest")) << " |\n";
+          << " | " << comparison(findRow(against_nearest, family, group, "learned")) << " |\n";
     }
     out << "\n";
   }
   return out.str();
+}
+
+PlotOptions beyondPlotOptions() {
+  PlotOptions plots;
+  std::string published = "rect:";
+  for (const PaperMapSizePoint& p : kPaperMapSizes) {
+    published += (published.back() == ':' ? "" : ",") + std::to_string(p.side) + "=" +
+                 std::to_string(p.s_h3_h4);
+  }
+  plots.extra_args = {"--panels", "--published", published};
+  return plots;
 }
 
 std::string boundTable(const Report& report, const ExperimentConfig& config) {
@@ -172,13 +183,15 @@ std::string boundTable(const Report& report, const ExperimentConfig& config) {
       const GroupStats& base = requireRow(report, set.name, group, kBaseline);
       const int planner = config.plannerIndex(label);
       const int horizon =
-          planner < 0 ? 0 : config.planners[static_cast<std::size_t>(planner)].config.lookahead.horizon;
+          planner < 0 ? 0
+                      : config.planners[static_cast<std::size_t>(planner)].config.lookahead.horizon;
       char row[256];
-      std::snprintf(row, sizeof row, "| %d | %zu | %s | %.1f | %.1f | %+.2f [%+.2f, %+.2f] | %.2g |\n",
-                    size.width, bound->pairs,
-                    horizon == 0 ? "to full coverage" : (std::to_string(horizon) + " steps").c_str(),
-                    base.mu, bound->mu, bound->improvement.s, bound->improvement.lo,
-                    bound->improvement.hi, bound->wilcoxon.p);
+      std::snprintf(
+          row, sizeof row, "| %d | %zu | %s | %.1f | %.1f | %+.2f [%+.2f, %+.2f] | %.2g |\n",
+          size.width, bound->pairs,
+          horizon == 0 ? "to full coverage" : (std::to_string(horizon) + " steps").c_str(), base.mu,
+          bound->mu, bound->improvement.s, bound->improvement.lo, bound->improvement.hi,
+          bound->wilcoxon.p);
       out << row;
     }
   }

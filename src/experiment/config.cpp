@@ -157,9 +157,9 @@ void ExperimentConfig::validate() const {
     const PlannerSpec& b = planners[static_cast<std::size_t>(plannerIndex(p.baseline))];
     for (const MapSetSpec& set : map_sets) {
       if (p.runsOn(set.name) && !b.runsOn(set.name)) {
-        throw ParameterError("planner " + p.label + " baseline", p.baseline,
-                             "a planner that runs on every map set this one runs on (" +
-                                 set.name + ")");
+        throw ParameterError(
+            "planner " + p.label + " baseline", p.baseline,
+            "a planner that runs on every map set this one runs on (" + set.name + ")");
       }
     }
   }

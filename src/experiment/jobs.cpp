@@ -80,7 +80,6 @@ Json lookaheadJson(const PlannerConfig& c) {
   return j;
 }
 
-
 Json plannerJson(const PlannerSpec& p) {
   Json j;
   j["label"] = p.label;
@@ -110,7 +109,9 @@ Json plannerJson(const PlannerSpec& p) {
 
 }  // namespace
 
-std::string lookaheadParamsJson(const PlannerConfig& config) { return lookaheadJson(config).dump(); }
+std::string lookaheadParamsJson(const PlannerConfig& config) {
+  return lookaheadJson(config).dump();
+}
 std::string plannerParamsJson(const PlannerSpec& planner) { return plannerJson(planner).dump(); }
 std::string worldParamsJson(const WorldParams& world) { return worldJson(world).dump(); }
 

@@ -508,10 +508,12 @@ WrittenReport writeReport(const Report& report, const std::filesystem::path& dir
         "tables are written";
     return written;
   }
-  const int rc =
-      runProcess({python, script.string(), "--summary", (dir / "summary.csv").string(), "--bands",
-                  (dir / "coverage_bands.csv").string(), "--out", dir.string()},
-                 false);
+  std::vector<std::string> args{python,      script.string(),
+                                "--summary", (dir / "summary.csv").string(),
+                                "--bands",   (dir / "coverage_bands.csv").string(),
+                                "--out",     dir.string()};
+  args.insert(args.end(), plots.extra_args.begin(), plots.extra_args.end());
+  const int rc = runProcess(args, false);
   if (rc != 0) {
     written.plot_message = "plots failed: " + python + " " + script.string() + " exited with " +
                            std::to_string(rc) + "; the tables are written";

@@ -1,7 +1,5 @@
 #include "scout/experiment/runner.hpp"
 
-#include "scout/rollout/planner_factory.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -24,6 +22,7 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout::experiment {
 

@@ -90,10 +90,13 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   };
   const std::size_t unknown_now = static_cast<std::size_t>(unknown_[stride * h + w]);
   // The global view's blocks by column and row.
-  std::vector<int> column_block(static_cast<std::size_t>(w)), row_block(static_cast<std::size_t>(h));
+  std::vector<int> column_block(static_cast<std::size_t>(w)),
+      row_block(static_cast<std::size_t>(h));
   for (int b = 0; b < kSide; ++b) {
-    for (int x = b * w / kSide; x < (b + 1) * w / kSide; ++x) column_block[static_cast<std::size_t>(x)] = b;
-    for (int y = b * h / kSide; y < (b + 1) * h / kSide; ++y) row_block[static_cast<std::size_t>(y)] = b;
+    for (int x = b * w / kSide; x < (b + 1) * w / kSide; ++x)
+      column_block[static_cast<std::size_t>(x)] = b;
+    for (int y = b * h / kSide; y < (b + 1) * h / kSide; ++y)
+      row_block[static_cast<std::size_t>(y)] = b;
   }
   int fresh[3][kBlocks];
   for (std::size_t i = 0; i < candidates.size(); ++i) {

@@ -85,8 +85,9 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
     layer.inputs = inputs;
     layer.outputs = static_cast<int>(weight.size());
     for (std::size_t r = 0; r < weight.size(); ++r) {
-      const std::vector<float> row = floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
-                                            static_cast<std::size_t>(inputs));
+      const std::vector<float> row =
+          floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
+                 static_cast<std::size_t>(inputs));
       layer.weight.insert(layer.weight.end(), row.begin(), row.end());
     }
     layer.bias = floats(layers[l].value("bias", Json()), file, key + ".bias",
@@ -113,8 +114,8 @@ void CostToGoModel::predictFeatures(std::span<const float> features, std::span<d
     x.resize(kCostToGoFeatures);
     const float* row = features.data() + i * kCostToGoFeatures;
     for (int k = 0; k < kCostToGoFeatures; ++k) {
-      x[static_cast<std::size_t>(k)] = (row[k] - mean_[static_cast<std::size_t>(k)]) *
-                                       inv_std_[static_cast<std::size_t>(k)];
+      x[static_cast<std::size_t>(k)] =
+          (row[k] - mean_[static_cast<std::size_t>(k)]) * inv_std_[static_cast<std::size_t>(k)];
     }
     for (std::size_t l = 0; l < layers_.size(); ++l) {
       const Layer& layer = layers_[l];

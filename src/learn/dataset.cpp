@@ -18,12 +18,12 @@
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
-#include "scout/rollout/planner_factory.hpp"
-#include "scout/rollout/rollout.hpp"
 #include "scout/learn/cost_to_go_features.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/npy.hpp"
 #include "scout/learn/state.hpp"
+#include "scout/rollout/planner_factory.hpp"
+#include "scout/rollout/rollout.hpp"
 
 namespace scout::learn {
 
@@ -118,8 +118,9 @@ Json paramsJson(const DatasetParams& p) {
                     {"k", p.rollout_base.frontier.sampling.k},
                     {"horizon", p.rollout_horizon},
                     {"seeds", p.rollout_seeds},
-                    {"seed_rule", "decision q: deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q); "
-                                  "rollout m: deriveSeed(that, m)"}};
+                    {"seed_rule",
+                     "decision q: deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q); "
+                     "rollout m: deriveSeed(that, m)"}};
     if (!p.planner_model.empty()) {
       j["planner"]["model"] = {{"file", p.planner_model.filename().string()},
                                {"fnv1a64", fnv1aHex(readText(p.planner_model))}};
@@ -297,7 +298,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       const std::unique_ptr<CostToGoModel> model =
           p.planner_model.empty() ? nullptr : CostToGoModel::load(p.planner_model);
       for (int e = 0; e < p.episodes; ++e) {
-        auto planner = makeExplorationPlanner(config, ep.sensor, PlannerResources{model.get(), &truth});
+        auto planner =
+            makeExplorationPlanner(config, ep.sensor, PlannerResources{model.get(), &truth});
         ep.seed = episodeSeed(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
@@ -408,8 +410,8 @@ void finalize(const Json& params, const fs::path& dir, const fs::path& shards,
   }
   std::vector<std::unique_ptr<NpyWriter>> writers;
   for (const Column& c : columns) {
-    writers.push_back(std::make_unique<NpyWriter>(dir / (std::string(c.name) + ".npy"), c.type,
-                                                  c.row_shape));
+    writers.push_back(
+        std::make_unique<NpyWriter>(dir / (std::string(c.name) + ".npy"), c.type, c.row_shape));
   }
   NpyWriter ids(dir / "map_ids.npy", NpyType::Int32, {});
   std::vector<float> all;

@@ -50,8 +50,8 @@ double RolloutEvaluator::rolloutOnce(const RolloutMap& world, const Belief& beli
   Worker& w = *workers_.at(worker);
   Exploration run(world.map, world.target, footprint_, belief, agent);
   const std::size_t covered_at_start = run.covered();
-  const std::int64_t cap = horizon_ > 0 ? horizon_
-                                        : std::int64_t{20} * world.map.width() * world.map.height();
+  const std::int64_t cap =
+      horizon_ > 0 ? horizon_ : std::int64_t{20} * world.map.width() * world.map.height();
   Rng rng(rollout_seed);
   if (!path.empty()) run.follow(path, cap);
   while (!run.done() && run.steps() < cap) {

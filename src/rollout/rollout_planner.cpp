@@ -51,8 +51,8 @@ void RolloutPlanner::decide(const PlanningContext& context, Decision& out) {
   sum_.assign(n, RolloutCost{});
   int used = 0;
   for (int k = 0; k < params_.samples; ++k) {
-    const OccupancyGrid map =
-        hypothesiseMap(context.belief, params_.prior, deriveSeed(seed, static_cast<std::uint64_t>(k)));
+    const OccupancyGrid map = hypothesiseMap(context.belief, params_.prior,
+                                             deriveSeed(seed, static_cast<std::uint64_t>(k)));
     const CoverageTarget target = coverageTarget(map, context.agent, connectivity_);
     rollouts_.evaluate(RolloutMap{map, target}, context.belief, context.agent, out.candidates,
                        deriveSeed(seed, kRolloutSalt + static_cast<std::uint64_t>(k)), costs_);

@@ -34,8 +34,7 @@ TEST(BeyondConfig, BoundOnlyRunsTheBaselineAndTheBoundOnRandomMaps) {
   }
 }
 
-GroupStats row(const std::string& set, int side, const std::string& planner, double mu,
-               double s) {
+GroupStats row(const std::string& set, int side, const std::string& planner, double mu, double s) {
   GroupStats g;
   g.map_set = set;
   g.map_group = std::to_string(side) + "x" + std::to_string(side);
@@ -62,14 +61,17 @@ TEST(BeyondTables, PrintEveryPlannerWhereItRanAndRefuseMissingRows) {
   r.rows = {row("rect", 50, "cu-1:15", 700, 0), row("rect", 50, "learned", 690, 1.43),
             row("rect", 50, "paper-1:12:1:20", 710, -1.25),
             row("rect-la-50", 50, "cu-1:15", 705, 0), row("rect-la-50", 50, "bound", 560, 20.5)};
-  const std::string table = beyondTables(r, c);
+  Report nearest;
+  nearest.rows = {row("rect", 50, "learned", 690, -2.5)};
+  nearest.rows[0].baseline = "nearest";
+  const std::string table = beyondTables(r, nearest, c);
   EXPECT_NE(table.find("| 50 | 700.0 | +20.50 [+19.50, +21.50], p 0.062 (5) | - | "
                        "+1.43 [+0.43, +2.43], p 0.062 (5) | -1.25 [-2.25, -0.25], p 0.062 (5) "
-                       "| +6.5 | - |"),
+                       "| +6.5 | -2.50 [-3.50, -1.50], p 0.062 (5) |"),
             std::string::npos)
       << table;
   r.rows.erase(r.rows.begin() + 1);  // no learned row
-  EXPECT_THROW(beyondTables(r, c), Error);
+  EXPECT_THROW(beyondTables(r, nearest, c), Error);
 }
 
 }  // namespace

@@ -32,9 +32,10 @@ DatasetParams tinyCostToGo() {
 class CostToGoDataset : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("scout_ctg_dataset_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ =
+        fs::temp_directory_path() /
+        ("scout_ctg_dataset_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
   }
   void TearDown() override { fs::remove_all(root_); }
@@ -98,8 +99,8 @@ TEST_F(CostToGoDataset, ShardsMergeIntoTheSameFiles) {
   EXPECT_THROW(mergeDatasetShards({shards[0], shards[2]}, root_ / "partial"), Error);
   EXPECT_FALSE(fs::exists(root_ / "partial" / "card.json"));
   mergeDatasetShards(shards, root_ / "merged");
-  for (const char* f : {"features.npy", "labels.npy", "centred.npy", "decision_ids.npy",
-                        "map_ids.npy"}) {
+  for (const char* f :
+       {"features.npy", "labels.npy", "centred.npy", "decision_ids.npy", "map_ids.npy"}) {
     EXPECT_EQ(bytes(root_ / "all" / f), bytes(root_ / "merged" / f)) << f;
   }
 }

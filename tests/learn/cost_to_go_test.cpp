@@ -80,10 +80,12 @@ fs::path writeRandomModel(const fs::path& dir, std::uint64_t seed) {
   for (const int outputs : {16, 8, 1}) {
     std::vector<std::vector<float>> weight(static_cast<std::size_t>(outputs));
     for (auto& row : weight) {
-      for (int k = 0; k < inputs; ++k) row.push_back(static_cast<float>(rng.uniformReal(-0.3, 0.3)));
+      for (int k = 0; k < inputs; ++k)
+        row.push_back(static_cast<float>(rng.uniformReal(-0.3, 0.3)));
     }
     std::vector<float> bias;
-    for (int o = 0; o < outputs; ++o) bias.push_back(static_cast<float>(rng.uniformReal(-0.1, 0.1)));
+    for (int o = 0; o < outputs; ++o)
+      bias.push_back(static_cast<float>(rng.uniformReal(-0.1, 0.1)));
     j["layers"].push_back({{"weight", weight}, {"bias", bias}});
     inputs = outputs;
   }

@@ -10,6 +10,7 @@
 /// planners run). The table reads the rows it needs by those names and by the
 /// planner labels of the config (kBeyondPlanners).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,12 +24,20 @@ namespace scout::experiment {
 /// cost-utility 1:15 on its random maps (SPEC.md, map sizes).
 double paperPublishedS(int side);
 
+/// Seed ranges of the learned planner (configs/README.md, "Seed ranges"):
+/// training maps 92000001 + r (DAgger round r), development maps 62000001 ..
+/// 62000003 (rectangles, rooms, maze), evaluation maps 20241201 .. 20241203.
+inline constexpr std::uint64_t kBeyondTrainingSeed = 92000001;
+inline constexpr std::uint64_t kBeyondDevelopmentSeed = 62000001;
+inline constexpr std::uint64_t kBeyondEvaluationSeed = 20241201;
+inline constexpr int kBeyondFamilies = 3;
+
 /// configs/beyond.toml of the source tree.
 std::filesystem::path defaultBeyondConfig();
 
 /// How much of configs/beyond.toml to run.
 struct BeyondDesign {
-  bool quick = false;     ///< one map per set and size, one episode, short rollouts
+  bool quick = false;       ///< one map per set and size, one episode, short rollouts
   bool bound_only = false;  ///< only cu-1:15 and the bound on the random-map *-la-* sets
   void validate() const {}
 };
@@ -41,9 +50,15 @@ ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDes
 /// [%] with its 95 % interval, Wilcoxon p and maps for the bound, the rollout
 /// planner, the learned planner and the paper's planner (against 1:15), the
 /// paper's published S, and the learned planner against the nearest frontier.
-/// "-" where a planner did not run. Throws Error when a full-design row is
-/// missing.
-std::string beyondTables(const Report& report, const ExperimentConfig& config);
+/// "-" where a planner did not run. `against_nearest` is the same results
+/// reported with the nearest frontier as every planner's baseline
+/// (ReportOptions::baseline). Throws Error when a full-design row is missing.
+std::string beyondTables(const Report& report, const Report& against_nearest,
+                         const ExperimentConfig& config);
+
+/// Plot options that add beyond_s_vs_size.png (a panel per family, the
+/// paper's published S on the random maps) to writeReport's plots.
+PlotOptions beyondPlotOptions();
 
 /// Only the bound's rows of the random maps (`scout reproduce bound`).
 std::string boundTable(const Report& report, const ExperimentConfig& config);

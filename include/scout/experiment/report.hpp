@@ -97,6 +97,8 @@ struct PlotOptions {
   /// Python interpreter; "" = $SCOUT_PYTHON, else the first of python3 and
   /// /usr/bin/python3 that can import matplotlib.
   std::string python;
+  /// More arguments for the script (e.g. "--panels").
+  std::vector<std::string> extra_args;
 };
 
 struct WrittenReport {

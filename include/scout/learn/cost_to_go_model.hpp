@@ -46,7 +46,9 @@ class CostToGoModel final : public FutureReturnModel {
   /// key for a malformed one.
   static std::unique_ptr<CostToGoModel> load(const std::filesystem::path& path);
 
-  [[nodiscard]] std::string name() const override { return "cost-to-go:" + path_.filename().string(); }
+  [[nodiscard]] std::string name() const override {
+    return "cost-to-go:" + path_.filename().string();
+  }
   void predict(const Belief& belief, std::span<const Candidate> candidates,
                std::span<double> h3) override;
   /// Predicted centred cost-to-go [steps] of ready-made feature rows.

@@ -13,7 +13,7 @@ namespace scout {
 
 /// What a planner may be handed besides its config; each must outlive it.
 struct PlannerResources {
-  FutureReturnModel* h3 = nullptr;        ///< H3, or the cost-to-go model of "learned"
+  FutureReturnModel* h3 = nullptr;       ///< H3, or the cost-to-go model of "learned"
   const OccupancyGrid* truth = nullptr;  ///< the true map: "bound" needs it
 };
 

@@ -33,9 +33,9 @@ namespace scout {
 
 /// The outcome of a candidate's rollouts.
 struct RolloutCost {
-  double cost = 0;      ///< mean estimated total steps from the decision [steps]
-  double steps = 0;     ///< mean steps actually simulated [steps]
-  bool cut = false;     ///< some rollout stopped before covering C
+  double cost = 0;   ///< mean estimated total steps from the decision [steps]
+  double steps = 0;  ///< mean steps actually simulated [steps]
+  bool cut = false;  ///< some rollout stopped before covering C
 };
 
 /// A map to roll out on with its coverage target.
