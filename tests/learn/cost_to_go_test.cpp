@@ -2,6 +2,7 @@
 // recorded decisions, and malformed model files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -126,6 +127,27 @@ TEST_F(CostToGoModelTest, FastInferenceEqualsThePlainReference) {
   });
   EXPECT_GT(decisions, 10U);
   EXPECT_GT(largest, 1.0);  // the outputs are not all near zero
+}
+
+TEST(ShippedCostToGoModel, FastInferenceEqualsThePlainReference) {
+  const fs::path shipped = fs::path(SCOUT_SOURCE_DIR) / "models" / "cost_to_go.json";
+  ASSERT_TRUE(isCostToGoModelFile(shipped)) << shipped;
+  const auto model = CostToGoModel::load(shipped);
+  std::size_t decisions = 0;
+  std::size_t differ = 0;  // decisions where the model's ranking is not constant
+  forEachDecision(60, 45, 31, [&](const Belief& b, const Decision& d) {
+    std::vector<double> fast(d.candidates.size()), plain(d.candidates.size());
+    model->predict(b, d.candidates, fast);
+    model->referencePredict(b, d.candidates, plain);
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      ASSERT_NEAR(fast[i], plain[i], 1e-3 * (1 + std::abs(plain[i])));
+    }
+    differ += *std::max_element(fast.begin(), fast.end()) >
+              *std::min_element(fast.begin(), fast.end()) + 1;
+    ++decisions;
+  });
+  EXPECT_GT(decisions, 10U);
+  EXPECT_GT(differ, decisions / 2);
 }
 
 TEST_F(CostToGoModelTest, MalformedFilesNameTheKey) {
