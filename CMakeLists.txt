@@ -51,6 +51,7 @@ add_library(scout_core
   src/frontier/sampling.cpp
   src/frontier/frontier_tracker.cpp
   src/heuristic/evaluator.cpp
+  src/heuristic/pocket_filter.cpp
   src/planner/frontier_planner.cpp
   src/planner/nearest_frontier.cpp
   src/planner/planner_registry.cpp
@@ -104,6 +105,7 @@ add_library(scout_experiment
   src/experiment/report.cpp
   src/experiment/paper.cpp
   src/experiment/learned.cpp
+  src/experiment/h4.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io
@@ -156,6 +158,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/path_command.cpp
     apps/scout/experiment_command.cpp
     apps/scout/reproduce_command.cpp
+    apps/scout/reproduce_h4.cpp
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
   )

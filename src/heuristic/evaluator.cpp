@@ -1,6 +1,7 @@
 #include "scout/heuristic/evaluator.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "scout/core/error.hpp"
 #include "scout/grid/motion.hpp"
@@ -16,19 +17,12 @@ void HeuristicWeights::validate() const {
   requireInRange("delta", delta, 0.0, 1e6);
 }
 
-void PocketFilterParams::validate() const {
-  for (std::size_t i = 0; i < sizes.size(); ++i) {
-    const std::string n = std::to_string(i + 1);
-    requireInRange("filter " + n + " size", sizes[i], 1, 63);
-    if (sizes[i] % 2 == 0) {
-      throw ParameterError("filter " + n + " size", std::to_string(sizes[i]), "an odd number");
-    }
-    requireInRange("filter " + n + " threshold", thresholds[i], 0, sizes[i] * sizes[i] - 1);
-  }
-}
-
 void EvaluatorParams::validate() const {
   weights.validate();
+  if (static_cast<int>(filter_mask) > static_cast<int>(PocketFilterMask::TempWithoutPoint)) {
+    throw ParameterError("filter_mask", std::to_string(static_cast<int>(filter_mask)),
+                         "one of: current, temp, temp-without-point");
+  }
   if (weights.delta > 0) filters.validate();
 }
 
@@ -60,6 +54,18 @@ void finishScores(const EvaluatorParams& params, FutureReturnModel* h3, const Be
   for (Candidate& c : out) c.score = score(params.weights, c);
 }
 
+// Side of the square that bounds the footprint [cells]: 2r + 1.
+int footprintSide(const Footprint& footprint) {
+  int reach = 0;
+  for (const Cell o : footprint.offsets()) reach = std::max({reach, std::abs(o.x), std::abs(o.y)});
+  return 2 * reach + 1;
+}
+
+std::array<bool, 3> filtersInUse(const EvaluatorParams& params, const Footprint& footprint) {
+  if (params.weights.delta == 0) return {true, true, true};
+  return activeFilters(params.filters, footprintSide(footprint));
+}
+
 void checkModel(const EvaluatorParams& params, const FutureReturnModel* h3) {
   if (params.weights.gamma != 0 && h3 == nullptr) {
     throw ParameterError("gamma", std::to_string(params.weights.gamma),
@@ -77,6 +83,7 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
       search_(search::SearchOptions{params.connectivity}) {
   params_.validate();
   checkModel(params_, h3_);
+  active_filters_ = filtersInUse(params_, footprint_);
   if (!footprint_.model().occlusion) {
     const auto& offsets = footprint_.offsets();
     const auto inFootprint = [&offsets](Cell o) {
@@ -112,8 +119,9 @@ void CandidateEvaluator::updatePassability(const Belief& belief) {
 
 // Stamps and lists the cells the path explores for the first time. The first
 // step scans the whole footprint; later ones, without occlusion, only the
-// leading edge, since the rest was seen from the previous cell.
-void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen) {
+// leading edge, since the rest was seen from the previous cell. Returns where
+// in c.newly_explored the cells first seen from the path's last cell begin.
+std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen) {
   const Mask& mask = belief.mask();
   const Grid<CellState>& known = belief.map();
   const int w = mask.width();
@@ -125,8 +133,10 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint
     c.newly_explored.push_back(static_cast<std::uint32_t>(j));
   };
   const auto blocked = [&known](Cell v) { return known(v) == CellState::Occupied; };
+  std::size_t last_begin = 0;
   for (std::size_t s = 0; s < c.path.size(); ++s) {
     const Cell step = c.path[s];
+    last_begin = c.newly_explored.size();
     if (s == 0 || leading_edge_.empty()) {
       footprint_.forEachVisible(w, h, step, blocked, visit);
       continue;
@@ -137,6 +147,7 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint
       if (v.x >= 0 && v.y >= 0 && v.x < w && v.y < h) visit(v);
     }
   }
+  return last_begin;
 }
 
 int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,
@@ -148,8 +159,12 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
   updatePassability(belief);
   if (stamp_.width() != mask.width() || stamp_.height() != mask.height()) {
     stamp_ = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
+    point_stamp_ = stamp_;
     generation_ = 0;
   }
+  const Grid<CellState>& known = belief.map();
+  const PocketFilterMask filter_mask = params_.filter_mask;
+  const bool free_only = params_.filters.counts == PocketFilterCounts::ExploredFree;
   search_.run(passable_, agent, points);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (search_.length(i) < 0) continue;
@@ -165,18 +180,30 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
     c.h2 = search::pathLength(agent, c.path);
     if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 candidates
       stamp_.fill(0);
+      point_stamp_.fill(0);
       generation_ = 1;
     }
     const std::uint32_t gen = generation_;
-    sweepPath(belief, c, gen);
+    const std::size_t last_begin = sweepPath(belief, c, gen);
+    if (params_.weights.delta != 0 && filter_mask == PocketFilterMask::TempWithoutPoint) {
+      for (std::size_t k = last_begin; k < c.newly_explored.size(); ++k) {
+        point_stamp_[c.newly_explored[k]] = gen;
+      }
+    }
     std::sort(c.newly_explored.begin(), c.newly_explored.end());
     c.h1 = static_cast<double>(c.newly_explored.size());
     if (params_.weights.delta != 0) {
-      const bool temp = params_.filter_mask == PocketFilterMask::Temp;
-      c.h4 = pocketFilter(params_.filters, mask.width(), mask.height(), c.point, [&](Cell v) {
+      // Explored in the chosen mask: the current one, temp_mask (the stamps of
+      // this candidate), or temp_mask less what only the point itself sees.
+      const auto counts = [&](Cell v) {
         const std::size_t j = mask.index(v);
-        return mask[j] != 0 || (temp && stamp_[j] == gen);
-      });
+        const bool explored =
+            mask[j] != 0 || (filter_mask != PocketFilterMask::Current && stamp_[j] == gen &&
+                             (filter_mask == PocketFilterMask::Temp || point_stamp_[j] != gen));
+        return explored && (!free_only || known[j] != CellState::Occupied);
+      };
+      c.h4 = pocketFilter(params_.filters, active_filters_, mask.width(), mask.height(), c.point,
+                          counts, !free_only);
     }
   }
   out.resize(used);
@@ -194,6 +221,8 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
   const search::PassabilityGrid passable =
       search::makePassability(belief.map(), search::UnknownPolicy::Free);
   search::AStar astar(search::SearchOptions{params.connectivity});
+  const std::array<bool, 3> active = filtersInUse(params, footprint);
+  const bool free_only = params.filters.counts == PocketFilterCounts::ExploredFree;
   for (const Cell point : points) {
     search::PathResult found = astar.find(passable, agent, point);
     if (!found.found()) continue;
@@ -209,9 +238,23 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
     }
     c.h1 = static_cast<double>(c.newly_explored.size());
     if (params.weights.delta != 0) {
-      const Mask& filtered = params.filter_mask == PocketFilterMask::Temp ? temp : mask;
-      c.h4 = pocketFilter(params.filters, mask.width(), mask.height(), point,
-                          [&filtered](Cell v) { return filtered(v) != 0; });
+      // temp_mask without the point's own scan: every step of the path but the last.
+      Mask before;
+      const Mask* filtered = &mask;
+      if (params.filter_mask == PocketFilterMask::Temp) filtered = &temp;
+      if (params.filter_mask == PocketFilterMask::TempWithoutPoint) {
+        before = mask;
+        for (std::size_t s = 0; s + 1 < c.path.size(); ++s) {
+          predictScan(before, belief.map(), c.path[s], footprint);
+        }
+        filtered = &before;
+      }
+      c.h4 = pocketFilter(
+          params.filters, active, mask.width(), mask.height(), point,
+          [&](Cell v) {
+            return (*filtered)(v) != 0 && (!free_only || belief.map()(v) != CellState::Occupied);
+          },
+          !free_only);
     }
   }
   std::vector<double> buffer;

@@ -153,6 +153,7 @@ struct Variant {
   SensorModel sensor;
   PocketFilterMask filter_mask;
   bool structured;
+  PocketFilterReading reading{};  ///< only its filter options are used (the mask is above)
 };
 
 class FastEqualsReference : public ::testing::TestWithParam<Variant> {};
@@ -175,6 +176,10 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
     PlannerConfig config = defaultPlannerConfig("paper");
     config.frontier.evaluator.connectivity = v.connectivity;
     config.frontier.evaluator.filter_mask = v.filter_mask;
+    config.frontier.evaluator.filters.combine = v.reading.combine;
+    config.frontier.evaluator.filters.set = v.reading.set;
+    config.frontier.evaluator.filters.counts = v.reading.counts;
+    config.frontier.evaluator.filters.compare = v.reading.compare;
     config.frontier.evaluator.weights = {1, 12, 0.5, 20};
     auto planner = makePlanner(config, v.sensor, &model);
     EpisodeParams ep;
@@ -194,38 +199,83 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, FastEqualsReference,
-                         ::testing::Values(Variant{"paper",
-                                                   Connectivity::Four,
-                                                   {SensorShape::Square, 3, false},
-                                                   PocketFilterMask::Current,
-                                                   false},
-                                           Variant{"rooms",
-                                                   Connectivity::Four,
-                                                   {SensorShape::Square, 3, false},
-                                                   PocketFilterMask::Current,
-                                                   true},
-                                           Variant{"eight",
-                                                   Connectivity::Eight,
-                                                   {SensorShape::Square, 2, false},
-                                                   PocketFilterMask::Temp,
-                                                   false},
-                                           Variant{"circle-occluded",
-                                                   Connectivity::Four,
-                                                   {SensorShape::Circle, 3, true},
-                                                   PocketFilterMask::Temp,
-                                                   true},
-                                           Variant{"r1",
-                                                   Connectivity::Four,
-                                                   {SensorShape::Square, 1, false},
-                                                   PocketFilterMask::Temp,
-                                                   false}),
-                         [](const ::testing::TestParamInfo<Variant>& param_info) {
-                           std::string s = param_info.param.label;
-                           for (char& c : s)
-                             if (c == '-') c = '_';
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Variants, FastEqualsReference,
+    ::testing::Values(Variant{"paper",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::Current,
+                              false},
+                      Variant{"rooms",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::Current,
+                              true},
+                      Variant{"eight",
+                              Connectivity::Eight,
+                              {SensorShape::Square, 2, false},
+                              PocketFilterMask::Temp,
+                              false},
+                      Variant{"circle-occluded",
+                              Connectivity::Four,
+                              {SensorShape::Circle, 3, true},
+                              PocketFilterMask::Temp,
+                              true},
+                      Variant{"r1",
+                              Connectivity::Four,
+                              {SensorShape::Square, 1, false},
+                              PocketFilterMask::Temp,
+                              false},
+                      // The other readings of H4 (issue 10).
+                      Variant{"without_point_all",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::TempWithoutPoint,
+                              false,
+                              {PocketFilterMask::TempWithoutPoint, PocketFilterCombine::All}},
+                      Variant{"free_gt_count",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::Current,
+                              true,
+                              {PocketFilterMask::Current, PocketFilterCombine::Count,
+                               PocketFilterSet::All, PocketFilterCounts::ExploredFree,
+                               PocketFilterCompare::Above}},
+                      Variant{"temp_free_fraction",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::Temp,
+                              false,
+                              {PocketFilterMask::Temp, PocketFilterCombine::Fraction,
+                               PocketFilterSet::All, PocketFilterCounts::ExploredFree}},
+                      Variant{"temp_larger",
+                              Connectivity::Four,
+                              {SensorShape::Square, 3, false},
+                              PocketFilterMask::Temp,
+                              true,
+                              {PocketFilterMask::Temp, PocketFilterCombine::Any,
+                               PocketFilterSet::LargerThanFootprint}},
+                      Variant{"without_point_eight_r2",
+                              Connectivity::Eight,
+                              {SensorShape::Square, 2, false},
+                              PocketFilterMask::TempWithoutPoint,
+                              false,
+                              {PocketFilterMask::TempWithoutPoint, PocketFilterCombine::Count,
+                               PocketFilterSet::LargerThanFootprint, PocketFilterCounts::Explored,
+                               PocketFilterCompare::Above}},
+                      Variant{"without_point_occluded",
+                              Connectivity::Four,
+                              {SensorShape::Circle, 3, true},
+                              PocketFilterMask::TempWithoutPoint,
+                              true,
+                              {PocketFilterMask::TempWithoutPoint, PocketFilterCombine::Fraction,
+                               PocketFilterSet::All, PocketFilterCounts::ExploredFree}}),
+    [](const ::testing::TestParamInfo<Variant>& param_info) {
+      std::string s = param_info.param.label;
+      for (char& c : s)
+        if (c == '-') c = '_';
+      return s;
+    });
 
 TEST(Evaluator, PathLengthsEqualPerCandidateAStar) {
   RandomRectanglesParams p;

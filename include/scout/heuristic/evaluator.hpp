@@ -30,8 +30,8 @@ struct HeuristicWeights {
 
 struct EvaluatorParams {
   HeuristicWeights weights;
-  PocketFilterParams filters;
-  PocketFilterMask filter_mask = PocketFilterMask::Current;
+  PocketFilterParams filters;  ///< sizes, thresholds and the reading's filter options
+  PocketFilterMask filter_mask = PocketFilterMask::Current;  ///< the mask H4 reads
   Connectivity connectivity = Connectivity::Four;
   void validate() const;
 };
@@ -57,7 +57,7 @@ class CandidateEvaluator {
 
  private:
   void updatePassability(const Belief& belief);
-  void sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation);
+  std::size_t sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation);
 
   EvaluatorParams params_;
   Footprint footprint_;
@@ -69,7 +69,10 @@ class CandidateEvaluator {
   std::uint64_t passable_identity_ = 0;
   std::size_t passable_log_position_ = 0;
   Grid<std::uint32_t> stamp_;
+  // Cells first seen from a candidate's own point (for temp-without-point).
+  Grid<std::uint32_t> point_stamp_;
   std::uint32_t generation_ = 0;
+  std::array<bool, 3> active_filters_{true, true, true};
   std::vector<double> h3_buffer_;
   /// Without occlusion, a step along direction d (index (dy+1)*3 + dx+1) sees
   /// only these offsets for the first time: the footprint's leading edge.
