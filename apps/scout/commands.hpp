@@ -11,6 +11,8 @@ void addPathCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addExperimentCommand(CLI::App& app, int& exit_code);
 void addReproduceCommand(CLI::App& app, int& exit_code);
+/// `scout reproduce h4`, registered by addReproduceCommand on its subcommand.
+void addReproduceH4Command(CLI::App& reproduce, int& exit_code);
 void addDatasetCommand(CLI::App& app, int& exit_code);
 void addTrainCommand(CLI::App& app, int& exit_code);
 

@@ -593,6 +593,7 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   learned("delta", "H4 weight delta = 10 .. 30 with H3", deltaCommand);
   learned("map-sizes", "S for L = 50 / 75 / 100 / 150 with H3 and H3 + H4, table and plot",
           mapSizesCommand);
+  addReproduceH4Command(*cmd, exit_code);
 }
 
 }  // namespace scout::cli

@@ -41,6 +41,10 @@ struct RunOptions {
   int n = 15;
   int k = 12;
   std::string filter_mask = "current";
+  std::string filter_combine = "any";
+  std::string filter_set = "all";
+  std::string filter_counts = "explored";
+  std::string filter_compare = "ge";
   bool reference = false;
   int radius = 3;
   std::string sensor = "square";
@@ -122,13 +126,12 @@ PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool h
   if (!std::isnan(o.gamma)) w.gamma = o.gamma;
   if (!std::isnan(o.delta)) w.delta = o.delta;
   config.frontier.sampling = {o.n, o.k};
-  if (o.filter_mask == "current") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Current;
-  } else if (o.filter_mask == "temp") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Temp;
-  } else {
-    throw ParameterError("--filter-mask", o.filter_mask, "one of: current, temp");
-  }
+  EvaluatorParams& e = config.frontier.evaluator;
+  e.filter_mask = parsePocketFilterMask(o.filter_mask, "--filter-mask");
+  e.filters.combine = parsePocketFilterCombine(o.filter_combine, "--filter-combine");
+  e.filters.set = parsePocketFilterSet(o.filter_set, "--filter-set");
+  e.filters.counts = parsePocketFilterCounts(o.filter_counts, "--filter-counts");
+  e.filters.compare = parsePocketFilterCompare(o.filter_compare, "--filter-compare");
   config.frontier.evaluator.connectivity =
       o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
   config.frontier.reference = o.reference;
@@ -147,8 +150,12 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const learn::LearnedM
     j["delta"] = w.delta;
     j["N"] = c.frontier.sampling.n;
     j["k"] = c.frontier.sampling.k;
-    j["filter_mask"] =
-        c.frontier.evaluator.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_mask"] = toString(c.frontier.evaluator.filter_mask);
+    const PocketFilterParams& f = c.frontier.evaluator.filters;
+    j["filter_combine"] = toString(f.combine);
+    j["filter_set"] = toString(f.set);
+    j["filter_counts"] = toString(f.counts);
+    j["filter_compare"] = toString(f.compare);
     j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
     j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
     j["reference_evaluation"] = c.frontier.reference;
@@ -347,7 +354,21 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("-N,--N", o->n, "Frontier points per decision")->capture_default_str();
   cmd->add_option("-k,--k", o->k, "Of which the nearest k")->capture_default_str();
-  cmd->add_option("--filter-mask", o->filter_mask, "H4 on the current mask or temp_mask")
+  cmd->add_option("--filter-mask", o->filter_mask,
+                  "H4 reads: current, temp (temp_mask) or temp-without-point")
+      ->capture_default_str();
+  cmd->add_option("--filter-combine", o->filter_combine,
+                  "H4 = any filter fires, all fire, their count, or count / filters in use: "
+                  "any, all, count, fraction")
+      ->capture_default_str();
+  cmd->add_option("--filter-set", o->filter_set,
+                  "H4 filters: all three, or larger (only those larger than the footprint)")
+      ->capture_default_str();
+  cmd->add_option("--filter-counts", o->filter_counts,
+                  "A window cell counts when explored, or free (explored and not occupied)")
+      ->capture_default_str();
+  cmd->add_option("--filter-compare", o->filter_compare,
+                  "A filter fires at sum >= xi (ge) or sum > xi (gt, the paper's words)")
       ->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
   cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();

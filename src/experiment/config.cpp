@@ -505,9 +505,34 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   }
   f.sampling.n = r.integerIn("N", f.sampling.n, 1, 4096);
   f.sampling.k = r.integerIn("k", f.sampling.k, 0, 4096);
-  f.evaluator.filter_mask = r.oneOf("filter_mask", "current", {"current", "temp"}) == "temp"
-                                ? PocketFilterMask::Temp
-                                : PocketFilterMask::Current;
+  // H4 readings: one key each, or all five at once as filter_reading.
+  PocketFilterParams& filters = f.evaluator.filters;
+  if (auto reading = r.string("filter_reading")) {
+    for (const char* key :
+         {"filter_mask", "filter_combine", "filter_set", "filter_counts", "filter_compare"}) {
+      if (r.has(key)) r.fail(key, "give either filter_reading or the single filter_* keys");
+    }
+    try {
+      const PocketFilterReading parsed = parseReading(*reading);
+      f.evaluator.filter_mask = parsed.mask;
+      filters.combine = parsed.combine;
+      filters.set = parsed.set;
+      filters.counts = parsed.counts;
+      filters.compare = parsed.compare;
+    } catch (const ParameterError& e) {
+      r.fail("filter_reading", e.what());
+    }
+  }
+  f.evaluator.filter_mask = parsePocketFilterMask(r.oneOf(
+      "filter_mask", toString(f.evaluator.filter_mask), {"current", "temp", "temp-without-point"}));
+  filters.combine = parsePocketFilterCombine(
+      r.oneOf("filter_combine", toString(filters.combine), {"any", "all", "count", "fraction"}));
+  filters.set =
+      parsePocketFilterSet(r.oneOf("filter_set", toString(filters.set), {"all", "larger"}));
+  filters.counts = parsePocketFilterCounts(
+      r.oneOf("filter_counts", toString(filters.counts), {"explored", "free"}));
+  filters.compare =
+      parsePocketFilterCompare(r.oneOf("filter_compare", toString(filters.compare), {"ge", "gt"}));
   const auto readTriple = [&](const std::string& key, std::array<int, 3>& out) {
     const toml::array* a = r.array(key);
     if (a == nullptr) return;
@@ -690,7 +715,17 @@ std::string configToToml(const ExperimentConfig& c) {
       t.insert("delta", e.weights.delta);
       t.insert("N", p.config.frontier.sampling.n);
       t.insert("k", p.config.frontier.sampling.k);
-      t.insert("filter_mask", e.filter_mask == PocketFilterMask::Temp ? "temp" : "current");
+      t.insert("filter_mask", toString(e.filter_mask));
+      const PocketFilterParams defaults;
+      if (e.filters.combine != defaults.combine) {
+        t.insert("filter_combine", toString(e.filters.combine));
+      }
+      if (e.filters.set != defaults.set) t.insert("filter_set", toString(e.filters.set));
+      if (e.filters.counts != defaults.counts)
+        t.insert("filter_counts", toString(e.filters.counts));
+      if (e.filters.compare != defaults.compare) {
+        t.insert("filter_compare", toString(e.filters.compare));
+      }
       t.insert("filter_sizes",
                toml::array{e.filters.sizes[0], e.filters.sizes[1], e.filters.sizes[2]});
       t.insert("filter_thresholds", toml::array{e.filters.thresholds[0], e.filters.thresholds[1],

@@ -78,9 +78,16 @@ Json plannerJson(const PlannerSpec& p) {
     j["delta"] = e.weights.delta;
     j["N"] = p.config.frontier.sampling.n;
     j["k"] = p.config.frontier.sampling.k;
-    j["filter_mask"] = e.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_mask"] = toString(e.filter_mask);
     j["filter_sizes"] = e.filters.sizes;
     j["filter_thresholds"] = e.filters.thresholds;
+    // The other H4 readings only when they differ from the default, so the
+    // params (and fingerprints) of jobs made before these options stay the same.
+    const PocketFilterParams defaults;
+    if (e.filters.combine != defaults.combine) j["filter_combine"] = toString(e.filters.combine);
+    if (e.filters.set != defaults.set) j["filter_set"] = toString(e.filters.set);
+    if (e.filters.counts != defaults.counts) j["filter_counts"] = toString(e.filters.counts);
+    if (e.filters.compare != defaults.compare) j["filter_compare"] = toString(e.filters.compare);
     j["reference"] = p.config.frontier.reference;
     // The file's name and content hash, not its folder: moving a checkout
     // keeps the jobs, retraining the model changes them.

@@ -7,6 +7,7 @@ scout_add_test_module(scout_experiment_tests
   runner_test.cpp
   report_test.cpp
   kill_test.cpp
+  h4_readings_test.cpp
 )
 find_package(SQLite3 REQUIRED)
 target_link_libraries(scout_experiment_tests PRIVATE scout_experiment SQLite::SQLite3
@@ -19,7 +20,7 @@ endif()
 
 # Experiments with H3 models need libtorch for inference.
 if(SCOUT_WITH_TORCH)
-  target_sources(scout_experiment_tests PRIVATE learned_test.cpp)
+  target_sources(scout_experiment_tests PRIVATE learned_test.cpp h4_test.cpp)
 endif()
 
 # The quick variant of every learned `scout reproduce` target (each well under
