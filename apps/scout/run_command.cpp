@@ -45,6 +45,7 @@ struct RunOptions {
   std::string filter_set = "all";
   std::string filter_counts = "explored";
   std::string filter_compare = "ge";
+  std::string filter_reading;  ///< all five at once; "" = the single flags
   bool reference = false;
   int radius = 3;
   std::string sensor = "square";
@@ -132,6 +133,14 @@ PlannerConfig plannerConfig(const RunOptions& o, const std::string& name, bool h
   e.filters.set = parsePocketFilterSet(o.filter_set, "--filter-set");
   e.filters.counts = parsePocketFilterCounts(o.filter_counts, "--filter-counts");
   e.filters.compare = parsePocketFilterCompare(o.filter_compare, "--filter-compare");
+  if (!o.filter_reading.empty()) {
+    const PocketFilterReading r = parseReading(o.filter_reading, "--filter-reading");
+    e.filter_mask = r.mask;
+    e.filters.combine = r.combine;
+    e.filters.set = r.set;
+    e.filters.counts = r.counts;
+    e.filters.compare = r.compare;
+  }
   config.frontier.evaluator.connectivity =
       o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
   config.frontier.reference = o.reference;
@@ -354,6 +363,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("-N,--N", o->n, "Frontier points per decision")->capture_default_str();
   cmd->add_option("-k,--k", o->k, "Of which the nearest k")->capture_default_str();
+  CLI::Option* reading =
+      cmd->add_option("--filter-reading", o->filter_reading,
+                      "All five H4 options at once, MASK.COMBINE.SET.COUNTS.COMPARE; the best on "
+                      "development maps: temp.any.larger.explored.ge (configs/README.md)");
   cmd->add_option("--filter-mask", o->filter_mask,
                   "H4 reads: current, temp (temp_mask) or temp-without-point")
       ->capture_default_str();
@@ -370,6 +383,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--filter-compare", o->filter_compare,
                   "A filter fires at sum >= xi (ge) or sum > xi (gt, the paper's words)")
       ->capture_default_str();
+  for (const char* single : {"--filter-mask", "--filter-combine", "--filter-set", "--filter-counts",
+                             "--filter-compare"}) {
+    reading->excludes(cmd->get_option(single));
+  }
   cmd->add_flag("--reference", o->reference, "Use the reference evaluation (slow, same result)");
   cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
   cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")

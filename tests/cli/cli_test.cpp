@@ -128,6 +128,19 @@ TEST_F(Cli, RunWritesEveryFileAndIsDeterministic) {
   EXPECT_EQ(rows, steps + 1);
 }
 
+// --filter-reading sets all five H4 options, and summary.json records them.
+TEST_F(Cli, RunFilterReadingSetsEveryOption) {
+  const Result r = scout("run --size 24 --seed 3 --no-model --quiet --no-gif --out " + path("h4") +
+                         " --filter-reading temp-without-point.fraction.larger.free.gt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto planner = nlohmann::json::parse(slurp(dir_ / "h4" / "summary.json"))["planner"];
+  EXPECT_EQ(planner["filter_mask"], "temp-without-point");
+  EXPECT_EQ(planner["filter_combine"], "fraction");
+  EXPECT_EQ(planner["filter_set"], "larger");
+  EXPECT_EQ(planner["filter_counts"], "free");
+  EXPECT_EQ(planner["filter_compare"], "gt");
+}
+
 TEST_F(Cli, RunCompareWritesTheSideBySideFigure) {
   const Result r =
       scout("run --size 24 --seed 5 --compare paper nearest --no-gif --quiet --out " + path("c"));
@@ -156,7 +169,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"--density-max 0.95", "density_max"},
                       BadRun{"--snapshots c150", "--snapshots"}, BadRun{"--gamma 1", "gamma"},
                       BadRun{"--sensor circle -r 1 --connectivity 8", "sensor radius r"},
-                      BadRun{"--map /nonexistent/map.png", "map"}),
+                      BadRun{"--map /nonexistent/map.png", "map"},
+                      BadRun{"--filter-combine most", "--filter-combine"},
+                      BadRun{"--filter-reading temp.any.larger", "--filter-reading"},
+                      BadRun{"--filter-reading temp.any.all.explored.ge --filter-set larger",
+                             "excludes"},
+                      BadRun{"-r 4 --filter-set larger", "filter_set"}),
     [](const ::testing::TestParamInfo<BadRun>& param_info) {
       std::string name;
       for (const char* c = param_info.param.args; *c != 0; ++c) {
