@@ -691,6 +691,7 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
       exit_code = 0;
     });
   }
+  addReproduceH4Command(*cmd, exit_code);
 }
 
 }  // namespace scout::cli
