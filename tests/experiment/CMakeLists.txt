@@ -48,7 +48,7 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
   foreach(target beyond bound)
     add_test(NAME scout_reproduce_quick_${target}
              COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
-                     -DTARGET=${target} -P ${CMAKE_CURRENT_SOURCE_DIR}/beyond_quick.cmake)
+                     -DWHICH=${target} -P ${CMAKE_CURRENT_SOURCE_DIR}/beyond_quick.cmake)
     set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
                          TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache)
   endforeach()

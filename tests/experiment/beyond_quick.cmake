@@ -1,12 +1,12 @@
-# `scout reproduce TARGET --quick` (TARGET = beyond or bound) exits 0 and prints
+# `scout reproduce TARGET --quick` (WHICH = beyond or bound) exits 0 and prints
 # a complete table: every family / side row with a number where the planner ran.
-execute_process(COMMAND ${SCOUT} reproduce ${TARGET} --quick -q --work ${CACHE}
+execute_process(COMMAND ${SCOUT} reproduce ${WHICH} --quick -q --work ${CACHE}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "scout reproduce ${TARGET} --quick failed (${rc}):\n${err}\n${out}")
+  message(FATAL_ERROR "scout reproduce ${WHICH} --quick failed (${rc}):\n${err}\n${out}")
 endif()
 set(number "[-+]?[0-9]+(\\.[0-9]+)?")
-if(TARGET STREQUAL "bound")
+if(WHICH STREQUAL "bound")
   foreach(side 50 75 100 150)
     if(NOT out MATCHES "\n\\| ${side} \\| 1 \\| [^|]+ \\| ${number} \\| ${number} \\| ${number} \\(1 map\\)|\n\\| ${side} \\| 1 \\| [^|]+ \\| ${number} \\| ${number} \\| ${number} \\[")
       message(FATAL_ERROR "no bound row for L = ${side}:\n${out}")
