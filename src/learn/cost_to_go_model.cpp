@@ -104,6 +104,15 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
   model->scale_ = scale.get<double>();
   model->shift_ = shift.get<double>();
   model->card_text_ = j.value("card", Json::object()).dump();
+  const Layer& first = model->layers_.front();
+  for (int k = 0; k < first.inputs; ++k) {
+    for (int o = 0; o < first.outputs; ++o) {
+      if (first.weight[static_cast<std::size_t>(o) * first.inputs + k] != 0.0f) {
+        model->used_inputs_.push_back(k);
+        break;
+      }
+    }
+  }
   return model;
 }
 
@@ -126,7 +135,13 @@ void CostToGoModel::predictFeatures(std::span<const float> features, std::span<d
       for (int o = 0; o < layer.outputs; ++o) {
         const float* wrow = layer.weight.data() + static_cast<std::size_t>(o) * layer.inputs;
         float acc = 0;
-        for (int k = 0; k < layer.inputs; ++k) acc += wrow[k] * in[static_cast<std::size_t>(k)];
+        if (l == 0 && !used_inputs_.empty()) {
+          // Inputs whose first-layer weights are all zero (feature groups the
+          // model was trained without) add nothing; they are skipped.
+          for (const int k : used_inputs_) acc += wrow[k] * in[static_cast<std::size_t>(k)];
+        } else {
+          for (int k = 0; k < layer.inputs; ++k) acc += wrow[k] * in[static_cast<std::size_t>(k)];
+        }
         acc += layer.bias[static_cast<std::size_t>(o)];
         next[static_cast<std::size_t>(o)] = last ? acc : std::max(acc, 0.0f);
       }

@@ -67,6 +67,7 @@ class CostToGoModel final : public FutureReturnModel {
   std::vector<float> mean_;
   std::vector<float> inv_std_;
   std::vector<Layer> layers_;
+  std::vector<int> used_inputs_;  // inputs with a non-zero first-layer weight
   double scale_ = 1;
   double shift_ = 0;
   CostToGoFeatures features_;
