@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "results_file.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/beyond.hpp"
 #include "scout/experiment/learned.hpp"
@@ -36,34 +37,6 @@ StartPolicy parseStart(const std::string& text) {
   if (text == "per-episode") return StartPolicy::PerEpisode;
   throw ParameterError("--start", text, "per-map or per-episode");
 }
-
-// A results database: the one asked for, else a temporary file removed on exit.
-class Database {
- public:
-  explicit Database(const std::string& path) : path_(path), temporary_(path.empty()) {
-    if (temporary_) {
-      path_ = std::filesystem::temp_directory_path() /
-              ("scout-reproduce-" + std::to_string(::getpid()) + ".sqlite");
-      removeFiles();
-    }
-  }
-  ~Database() {
-    if (temporary_) removeFiles();
-  }
-  Database(const Database&) = delete;
-  Database& operator=(const Database&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  void removeFiles() const {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"}) {
-      std::filesystem::remove(path_.string() + suffix, ec);
-    }
-  }
-  std::filesystem::path path_;
-  bool temporary_;
-};
 
 RunOptions runOptions(const std::filesystem::path& db, int jobs, bool quiet) {
   RunOptions options;
@@ -117,7 +90,7 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
   e.base_seed = o.seed;
   e.start = parseStart(o.start);
   const ExperimentConfig config = paramsExperimentConfig(e);
-  const Database db(o.db);
+  const ResultsFile db(o.db, "scout-reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
   const double seconds =
@@ -180,7 +153,7 @@ void calibrateCommand(const CalibrateCli& o) {
   calibration.base_seed = o.seed;
   calibration.start = parseStart(o.start);
   const ExperimentConfig config = calibrationConfig(calibration);
-  const Database db(o.db);
+  const ResultsFile db(o.db, "scout-reproduce");
   RunOptions options = runOptions(db.path(), o.jobs, o.quiet);
   // A calibration database grows as candidates are added to the grid.
   options.extend = true;
@@ -382,7 +355,7 @@ struct RunAndReport {
 // also against `against_baseline` when that is not empty.
 RunAndReport runAndReport(const ExperimentConfig& config, const std::string& db_path, int jobs,
                           bool quiet, const std::string& against_baseline = "") {
-  const Database db(db_path);
+  const ResultsFile db(db_path, "scout-reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   RunAndReport out;
   out.run = runExperiment(config, runOptions(db.path(), jobs, quiet));

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "results_file.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/h4.hpp"
 #include "scout/experiment/runner.hpp"
@@ -40,33 +41,6 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The results database asked for, else a temporary file removed on exit.
-class ResultsFile {
- public:
-  explicit ResultsFile(const std::string& path) : path_(path), temporary_(path.empty()) {
-    if (temporary_) {
-      path_ = std::filesystem::temp_directory_path() /
-              ("scout-reproduce-h4-" + std::to_string(::getpid()) + ".sqlite");
-      remove();
-    }
-  }
-  ~ResultsFile() {
-    if (temporary_) remove();
-  }
-  ResultsFile(const ResultsFile&) = delete;
-  ResultsFile& operator=(const ResultsFile&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  void remove() const {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"})
-      std::filesystem::remove(path_.string() + suffix, ec);
-  }
-  std::filesystem::path path_;
-  bool temporary_;
-};
-
 struct Ran {
   Report report;
   std::map<std::string, H4FireStats> fires;
@@ -78,7 +52,7 @@ struct Ran {
 
 Ran runAndCount(const H4Cli& o, const ExperimentConfig& config,
                 const std::function<bool(const PlannerSpec&)>& fire_planners = {}) {
-  const ResultsFile db(o.db);
+  const ResultsFile db(o.db, "scout-reproduce-h4");
   RunOptions options;
   options.db = db.path();
   options.jobs = o.jobs;
