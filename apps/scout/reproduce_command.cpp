@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "results_file.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/beyond.hpp"
 #include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/experiment/runner.hpp"
@@ -35,34 +37,6 @@ StartPolicy parseStart(const std::string& text) {
   if (text == "per-episode") return StartPolicy::PerEpisode;
   throw ParameterError("--start", text, "per-map or per-episode");
 }
-
-// A results database: the one asked for, else a temporary file removed on exit.
-class Database {
- public:
-  explicit Database(const std::string& path) : path_(path), temporary_(path.empty()) {
-    if (temporary_) {
-      path_ = std::filesystem::temp_directory_path() /
-              ("scout-reproduce-" + std::to_string(::getpid()) + ".sqlite");
-      removeFiles();
-    }
-  }
-  ~Database() {
-    if (temporary_) removeFiles();
-  }
-  Database(const Database&) = delete;
-  Database& operator=(const Database&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  void removeFiles() const {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"}) {
-      std::filesystem::remove(path_.string() + suffix, ec);
-    }
-  }
-  std::filesystem::path path_;
-  bool temporary_;
-};
 
 RunOptions runOptions(const std::filesystem::path& db, int jobs, bool quiet) {
   RunOptions options;
@@ -116,7 +90,7 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
   e.base_seed = o.seed;
   e.start = parseStart(o.start);
   const ExperimentConfig config = paramsExperimentConfig(e);
-  const Database db(o.db);
+  const ResultsFile db(o.db, "scout-reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
   const double seconds =
@@ -179,7 +153,7 @@ void calibrateCommand(const CalibrateCli& o) {
   calibration.base_seed = o.seed;
   calibration.start = parseStart(o.start);
   const ExperimentConfig config = calibrationConfig(calibration);
-  const Database db(o.db);
+  const ResultsFile db(o.db, "scout-reproduce");
   RunOptions options = runOptions(db.path(), o.jobs, o.quiet);
   // A calibration database grows as candidates are added to the grid.
   options.extend = true;
@@ -370,17 +344,41 @@ ParamsExperiment learnedMaps(const LearnedCli& o) {
   return e;
 }
 
+struct RunAndReport {
+  RunSummary run;
+  double run_seconds = 0;
+  Report report;
+  Report against;  ///< with every planner against `against_baseline` (when given)
+};
+
+// Runs the experiment into `db` (a temporary file when empty) and reports it,
+// also against `against_baseline` when that is not empty.
+RunAndReport runAndReport(const ExperimentConfig& config, const std::string& db_path, int jobs,
+                          bool quiet, const std::string& against_baseline = "") {
+  const ResultsFile db(db_path, "scout-reproduce");
+  const auto t0 = std::chrono::steady_clock::now();
+  RunAndReport out;
+  out.run = runExperiment(config, runOptions(db.path(), jobs, quiet));
+  out.run_seconds = secondsSince(t0);
+  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
+  out.report = buildReport(store);
+  if (!against_baseline.empty()) {
+    ReportOptions options;
+    options.baseline = against_baseline;
+    out.against = buildReport(store, options);
+  }
+  return out;
+}
+
 // Runs the experiment, prints the table and writes the report when asked.
 void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::string& title,
                 const std::vector<LearnedRow>& rows, const std::string& map_set,
                 const std::string& out, const std::string& note,
                 std::chrono::steady_clock::time_point t0) {
-  const Database db(o.db);
-  const auto t1 = std::chrono::steady_clock::now();
-  const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
-  const double run_s = secondsSince(t1);
-  const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
-  const Report report = buildReport(store);
+  const RunAndReport done = runAndReport(config, o.db, o.jobs, o.quiet);
+  const RunSummary& run = done.run;
+  const double run_s = done.run_seconds;
+  const Report& report = done.report;
   std::cout << title << "\n\n" << learnedTable(report, map_set, rows);
   std::printf(
       "\nS: (mu_baseline - mu) / mu_baseline * 100 against the row's baseline, 95 %% interval "
@@ -514,6 +512,65 @@ void mapSizesCommand(const LearnedCli& o) {
              rows, e.map_set, out, quickNote(o, "3 maps per side x 1 episode"), t0);
 }
 
+struct BeyondCli {
+  bool quick = false;
+  std::string db;
+  int jobs = defaultJobs();
+  std::string config = defaultBeyondConfig().string();
+  std::string work = "build/reproduce-cache";
+  std::string out;
+  bool quiet = false;
+};
+
+// `reproduce beyond` and `reproduce bound`: configs/beyond.toml, run, tables.
+void beyondCommand(const BeyondCli& o, bool bound_only) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BeyondDesign design;
+  design.quick = o.quick;
+  design.bound_only = bound_only;
+  const ExperimentConfig config = beyondConfig(o.config, design);
+  const auto [run, run_s, report, against_nearest] =
+      runAndReport(config, o.db, o.jobs, o.quiet, bound_only ? "" : "nearest");
+  std::cout << config.name << "\n\n";
+  if (bound_only) {
+    std::cout << "Clairvoyant one-step rollout over cost-utility 1:15 (random rectangles, "
+                 "evaluation seed 20241201), S against cost-utility 1:15 on the same maps and "
+                 "episodes:\n\n"
+              << boundTable(report, config);
+  } else {
+    std::cout << "S % against cost-utility 1:15 (and, last column, against the nearest "
+                 "frontier), 95 % interval over maps (paired), Wilcoxon p, maps:\n\n"
+              << beyondTables(report, against_nearest, config);
+  }
+  std::printf(
+      "\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
+      "all%s\n",
+      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+      o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
+                "NOT the design of the README's table"
+              : "");
+  if (!bound_only) {
+    const std::string out =
+        !o.out.empty()
+            ? o.out
+            : (std::filesystem::path(o.work) / (o.quick ? "beyond-quick" : "beyond")).string();
+    const WrittenReport written = writeReport(report, out, beyondPlotOptions());
+    std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
+                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+  }
+}
+
+void addBeyondOptions(CLI::App& cmd, BeyondCli& o) {
+  cmd.add_flag("--quick", o.quick, "1 map per set and size, 1 episode, short rollouts (tests)");
+  cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
+  cmd.add_option("-j,--jobs", o.jobs, "Worker threads")->capture_default_str();
+  cmd.add_option("--config", o.config, "The experiment")->capture_default_str();
+  cmd.add_option("--work", o.work, "Folder of the report when --out is not given")
+      ->capture_default_str();
+  cmd.add_option("--out", o.out, "Write the full report (tables, s_vs_size plot) here");
+  cmd.add_flag("-q,--quiet", o.quiet, "No progress");
+}
+
 void addLearnedOptions(CLI::App& cmd, LearnedCli& o) {
   cmd.add_flag("--quick", o.quick, "A small version for tests (under 3 minutes)");
   cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
@@ -593,6 +650,21 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   learned("delta", "H4 weight delta = 10 .. 30 with H3", deltaCommand);
   learned("map-sizes", "S for L = 50 / 75 / 100 / 150 with H3 and H3 + H4, table and plot",
           mapSizesCommand);
+
+  for (const bool bound_only : {false, true}) {
+    auto o = std::make_shared<BeyondCli>();
+    CLI::App* sub = cmd->add_subcommand(
+        bound_only ? "bound" : "beyond",
+        bound_only ? "The clairvoyant rollout bound against cost-utility at L = 50 .. 150"
+                   : "Beyond the paper: bound, rollout, learned and paper planners, 3 map "
+                     "families, L = 50 .. 150");
+    addBeyondOptions(*sub, *o);
+    sub->callback([o, bound_only, &exit_code] {
+      beyondCommand(*o, bound_only);
+      exit_code = 0;
+    });
+  }
+  addReproduceH4Command(*cmd, exit_code);
 }
 
 }  // namespace scout::cli

@@ -245,8 +245,30 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("-N,--N", o->params.n, "Frontier points per decision")->capture_default_str();
   cmd->add_option("-k,--k", o->params.k, "Of which the nearest k")->capture_default_str();
-  cmd->add_option("--filter-mask", o->params.filter_mask, "H4 on the current mask or temp_mask")
+  CLI::Option* reading =
+      cmd->add_option("--filter-reading", o->params.filter_reading,
+                      "All five H4 options at once, MASK.COMBINE.SET.COUNTS.COMPARE; the best on "
+                      "development maps: temp.any.larger.explored.ge (configs/README.md)");
+  cmd->add_option("--filter-mask", o->params.filter_mask,
+                  "H4 reads: current, temp (temp_mask) or temp-without-point")
       ->capture_default_str();
+  cmd->add_option("--filter-combine", o->params.filter_combine,
+                  "H4 = any filter fires, all fire, their count, or count / filters in use: "
+                  "any, all, count, fraction")
+      ->capture_default_str();
+  cmd->add_option("--filter-set", o->params.filter_set,
+                  "H4 filters: all three, or larger (only those larger than the footprint)")
+      ->capture_default_str();
+  cmd->add_option("--filter-counts", o->params.filter_counts,
+                  "A window cell counts when explored, or free (explored and not occupied)")
+      ->capture_default_str();
+  cmd->add_option("--filter-compare", o->params.filter_compare,
+                  "A filter fires at sum >= xi (ge) or sum > xi (gt, the paper's words)")
+      ->capture_default_str();
+  for (const char* single : {"--filter-mask", "--filter-combine", "--filter-set", "--filter-counts",
+                             "--filter-compare"}) {
+    reading->excludes(cmd->get_option(single));
+  }
   cmd->add_flag("--reference", o->params.reference,
                 "Use the reference evaluation (slow, same result)");
   LookaheadParams& l = o->params.lookahead;

@@ -76,8 +76,11 @@ def run_episode(grid, start=None, planner="paper", seed=1, **params):
 
     Keywords are ``scout run``'s options: episode_seed, alpha, beta, gamma,
     delta (weights of H1 [cells], H2 [steps], H3, H4), N, k (frontier points
-    per decision, of which the nearest k), filter_mask ("current" | "temp"),
-    reference, radius [cells], sensor ("square" | "circle"), occlusion,
+    per decision, of which the nearest k), H4's reading (filter_mask
+    "current" | "temp" | "temp-without-point", filter_combine "any" | "all" |
+    "count" | "fraction", filter_set "all" | "larger", filter_counts
+    "explored" | "free", filter_compare "ge" | "gt", or all five at once as
+    filter_reading, e.g. "temp.any.larger.explored.ge"), reference, radius [cells], sensor ("square" | "circle"), occlusion,
     connectivity (4 | 8), replan ("follow" | "receding"), max_steps [steps]
     (0: 20 W H), model, no_model, state_size [cells], the look-ahead planners'
     base, horizon [steps], rollout_seeds, samples, prior, budget_ms [ms],

@@ -73,6 +73,11 @@ std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::
   take(kwargs, "N", p.n);
   take(kwargs, "k", p.k);
   take(kwargs, "filter_mask", p.filter_mask);
+  take(kwargs, "filter_combine", p.filter_combine);
+  take(kwargs, "filter_set", p.filter_set);
+  take(kwargs, "filter_counts", p.filter_counts);
+  take(kwargs, "filter_compare", p.filter_compare);
+  take(kwargs, "filter_reading", p.filter_reading);
   take(kwargs, "reference", p.reference);
   take(kwargs, "radius", p.radius);
   take(kwargs, "sensor", p.sensor);
@@ -154,7 +159,8 @@ run::PictureOptions takePictures(py::dict& kwargs) {
 }
 
 constexpr const char* kRunParameters =
-    "episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, reference, radius, sensor, "
+    "episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, filter_combine, filter_set, "
+    "filter_counts, filter_compare, filter_reading, reference, radius, sensor, "
     "occlusion, connectivity, replan, max_steps, model, no_model, state_size, base, horizon, "
     "rollout_seeds, samples, prior, budget_ms, rollout_threads, out, snapshots, overlay, scale, "
     "gif, gif_every";
@@ -291,8 +297,9 @@ void initEpisodes(py::module_& m) {
       "planner: paper, cost-utility, max-gain, nearest, bound, rollout or learned.\n"
       "seed: the map seed: start cell and, unless episode_seed, frontier sampling.\n"
       "Keywords (scout run's options): episode_seed, alpha, beta, gamma, delta (weights),\n"
-      "N, k (frontier points per decision, of which the nearest k), filter_mask\n"
-      "('current' | 'temp'), reference, radius [cells], sensor ('square' | 'circle'),\n"
+      "N, k (frontier points per decision, of which the nearest k), the H4 reading\n"
+      "(filter_mask, filter_combine, filter_set, filter_counts, filter_compare, or all\n"
+      "five as filter_reading 'temp.any.larger.explored.ge'), reference, radius [cells], sensor ('square' | 'circle'),\n"
       "occlusion, connectivity (4 | 8), replan ('follow' | 'receding'), max_steps\n"
       "[steps] (0: 20 W H), model (a model file, or a callable float32 [n, 2, 50, 50]\n"
       "-> [n]; paper then defaults to gamma 1), no_model, state_size d [cells] (0: the\n"

@@ -25,6 +25,13 @@ CASES = [
      dict(seed=9, start=(3, 4), planner="max-gain")),
     (["--size", 24, "--seed", 3, "--planner", "bound", "--horizon", 20],
      dict(seed=3, planner="bound", horizon=20)),
+    (["--size", 40, "--seed", 11, "--no-model", "--delta", 20, "--filter-reading",
+      "temp.any.larger.explored.ge"],
+     dict(seed=11, no_model=True, delta=20, filter_reading="temp.any.larger.explored.ge")),
+    (["--size", 40, "--seed", 12, "--no-model", "--delta", 5, "--filter-combine", "count",
+      "--filter-counts", "free", "--filter-compare", "gt"],
+     dict(seed=12, no_model=True, delta=5, filter_combine="count", filter_counts="free",
+          filter_compare="gt")),
 ]
 
 
@@ -119,6 +126,7 @@ BAD = [
     (["--snapshots", "c150"], dict(snapshots="c150")),
     (["--gamma", 1, "--no-model"], dict(gamma=1, no_model=True)),
     (["--filter-mask", "past"], dict(filter_mask="past")),
+    (["--filter-reading", "temp.any"], dict(filter_reading="temp.any")),
     (["--replan", "sometimes"], dict(replan="sometimes")),
     (["--connectivity", 6], dict(connectivity=6)),
     (["--scale", 100], dict(scale=100)),

@@ -80,7 +80,6 @@ Json lookaheadJson(const PlannerConfig& c) {
   return j;
 }
 
-
 Json plannerJson(const PlannerSpec& p) {
   Json j;
   j["label"] = p.label;
@@ -93,9 +92,16 @@ Json plannerJson(const PlannerSpec& p) {
     j["delta"] = e.weights.delta;
     j["N"] = p.config.frontier.sampling.n;
     j["k"] = p.config.frontier.sampling.k;
-    j["filter_mask"] = e.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_mask"] = toString(e.filter_mask);
     j["filter_sizes"] = e.filters.sizes;
     j["filter_thresholds"] = e.filters.thresholds;
+    // The other H4 readings only when they differ from the default, so the
+    // params (and fingerprints) of jobs made before these options stay the same.
+    const PocketFilterParams defaults;
+    if (e.filters.combine != defaults.combine) j["filter_combine"] = toString(e.filters.combine);
+    if (e.filters.set != defaults.set) j["filter_set"] = toString(e.filters.set);
+    if (e.filters.counts != defaults.counts) j["filter_counts"] = toString(e.filters.counts);
+    if (e.filters.compare != defaults.compare) j["filter_compare"] = toString(e.filters.compare);
     j["reference"] = p.config.frontier.reference;
     if (p.config.isLookahead()) j["lookahead"] = lookaheadJson(p.config);
     // The file's name and content hash, not its folder: moving a checkout
@@ -110,7 +116,9 @@ Json plannerJson(const PlannerSpec& p) {
 
 }  // namespace
 
-std::string lookaheadParamsJson(const PlannerConfig& config) { return lookaheadJson(config).dump(); }
+std::string lookaheadParamsJson(const PlannerConfig& config) {
+  return lookaheadJson(config).dump();
+}
 std::string plannerParamsJson(const PlannerSpec& planner) { return plannerJson(planner).dump(); }
 std::string worldParamsJson(const WorldParams& world) { return worldJson(world).dump(); }
 
@@ -161,6 +169,7 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
     }
     for (const MapEntry& m : maps) {
       for (std::size_t p = 0; p < config.planners.size(); ++p) {
+        if (!config.planners[p].runsOn(set.name)) continue;
         for (int e = 0; e < episodes; ++e) {
           Job job;
           job.set_index = s;

@@ -28,12 +28,19 @@ PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool ha
   if (!std::isnan(o.gamma)) w.gamma = o.gamma;
   if (!std::isnan(o.delta)) w.delta = o.delta;
   config.frontier.sampling = {o.n, o.k};
-  if (o.filter_mask == "current") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Current;
-  } else if (o.filter_mask == "temp") {
-    config.frontier.evaluator.filter_mask = PocketFilterMask::Temp;
-  } else {
-    throw ParameterError("--filter-mask", o.filter_mask, "one of: current, temp");
+  EvaluatorParams& e = config.frontier.evaluator;
+  e.filter_mask = parsePocketFilterMask(o.filter_mask, "--filter-mask");
+  e.filters.combine = parsePocketFilterCombine(o.filter_combine, "--filter-combine");
+  e.filters.set = parsePocketFilterSet(o.filter_set, "--filter-set");
+  e.filters.counts = parsePocketFilterCounts(o.filter_counts, "--filter-counts");
+  e.filters.compare = parsePocketFilterCompare(o.filter_compare, "--filter-compare");
+  if (!o.filter_reading.empty()) {
+    const PocketFilterReading r = parseReading(o.filter_reading, "--filter-reading");
+    e.filter_mask = r.mask;
+    e.filters.combine = r.combine;
+    e.filters.set = r.set;
+    e.filters.counts = r.counts;
+    e.filters.compare = r.compare;
   }
   config.frontier.evaluator.connectivity = parseConnectivity(o.connectivity);
   config.frontier.reference = o.reference;
@@ -108,8 +115,12 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& mo
     j["delta"] = w.delta;
     j["N"] = c.frontier.sampling.n;
     j["k"] = c.frontier.sampling.k;
-    j["filter_mask"] =
-        c.frontier.evaluator.filter_mask == PocketFilterMask::Current ? "current" : "temp";
+    j["filter_mask"] = toString(c.frontier.evaluator.filter_mask);
+    const PocketFilterParams& f = c.frontier.evaluator.filters;
+    j["filter_combine"] = toString(f.combine);
+    j["filter_set"] = toString(f.set);
+    j["filter_counts"] = toString(f.counts);
+    j["filter_compare"] = toString(f.compare);
     j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
     j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
     j["reference_evaluation"] = c.frontier.reference;
