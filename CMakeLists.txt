@@ -52,6 +52,7 @@ add_library(scout_core
   src/frontier/sampling.cpp
   src/frontier/frontier_tracker.cpp
   src/heuristic/evaluator.cpp
+  src/heuristic/occluded_sweep.cpp
   src/heuristic/pocket_filter.cpp
   src/planner/frontier_planner.cpp
   src/planner/nearest_frontier.cpp

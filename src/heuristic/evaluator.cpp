@@ -98,6 +98,8 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
         }
       }
     }
+  } else {
+    occluded_.emplace(footprint_);
   }
 }
 
@@ -117,13 +119,21 @@ void CandidateEvaluator::updatePassability(const Belief& belief) {
   }
 }
 
-// Stamps and lists the cells the path explores for the first time. The first
-// step scans the whole footprint; later ones, without occlusion, only the
-// leading edge, since the rest was seen from the previous cell. Returns where
-// in c.newly_explored the cells first seen from the path's last cell begin.
-std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen) {
+// Stamps and lists the cells the path explores for the first time, and with
+// `mark_last` stamps in point_stamp_ those first seen from its last cell.
+// Without occlusion the first step scans the whole footprint and later ones
+// only the leading edge, since the rest was seen from the previous cell; with
+// occlusion, OccludedSweep takes the union of the steps' cached visible sets.
+void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen,
+                                   bool mark_last) {
+  if (occluded_) {
+    last_only_.clear();
+    occluded_->sweep(belief, c.path, c.newly_explored, mark_last ? &last_only_ : nullptr);
+    for (const std::uint32_t j : c.newly_explored) stamp_[j] = gen;
+    for (const std::uint32_t j : last_only_) point_stamp_[j] = gen;
+    return;
+  }
   const Mask& mask = belief.mask();
-  const Grid<CellState>& known = belief.map();
   const int w = mask.width();
   const int h = mask.height();
   const auto visit = [&](Cell v) {
@@ -132,13 +142,13 @@ std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, st
     stamp_[j] = gen;
     c.newly_explored.push_back(static_cast<std::uint32_t>(j));
   };
-  const auto blocked = [&known](Cell v) { return known(v) == CellState::Occupied; };
+  const auto never_blocked = [](Cell) { return false; };
   std::size_t last_begin = 0;
   for (std::size_t s = 0; s < c.path.size(); ++s) {
     const Cell step = c.path[s];
     last_begin = c.newly_explored.size();
-    if (s == 0 || leading_edge_.empty()) {
-      footprint_.forEachVisible(w, h, step, blocked, visit);
+    if (s == 0) {
+      footprint_.forEachVisible(w, h, step, never_blocked, visit);
       continue;
     }
     const Cell d = step - c.path[s - 1];
@@ -147,7 +157,12 @@ std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, st
       if (v.x >= 0 && v.y >= 0 && v.x < w && v.y < h) visit(v);
     }
   }
-  return last_begin;
+  if (mark_last) {
+    for (std::size_t k = last_begin; k < c.newly_explored.size(); ++k) {
+      point_stamp_[c.newly_explored[k]] = gen;
+    }
+  }
+  std::sort(c.newly_explored.begin(), c.newly_explored.end());
 }
 
 int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,
@@ -162,6 +177,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
     point_stamp_ = stamp_;
     generation_ = 0;
   }
+  if (occluded_) occluded_->update(belief);
   const Grid<CellState>& known = belief.map();
   const PocketFilterMask filter_mask = params_.filter_mask;
   const bool free_only = params_.filters.counts == PocketFilterCounts::ExploredFree;
@@ -184,13 +200,8 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
       generation_ = 1;
     }
     const std::uint32_t gen = generation_;
-    const std::size_t last_begin = sweepPath(belief, c, gen);
-    if (params_.weights.delta != 0 && filter_mask == PocketFilterMask::TempWithoutPoint) {
-      for (std::size_t k = last_begin; k < c.newly_explored.size(); ++k) {
-        point_stamp_[c.newly_explored[k]] = gen;
-      }
-    }
-    std::sort(c.newly_explored.begin(), c.newly_explored.end());
+    sweepPath(belief, c, gen,
+              params_.weights.delta != 0 && filter_mask == PocketFilterMask::TempWithoutPoint);
     c.h1 = static_cast<double>(c.newly_explored.size());
     if (params_.weights.delta != 0) {
       // Explored in the chosen mask: the current one, temp_mask (the stamps of

@@ -18,7 +18,7 @@ bool passableCell(const PassabilityGrid& passable, Cell c) {
 
 }  // namespace
 
-MultiGoalSearch::MultiGoalSearch(SearchOptions options) : options_(options) {
+MultiGoalSearch::MultiGoalSearch(SearchOptions options) : options_(options), astar_(options) {
   if (options_.connectivity != Connectivity::Four && options_.connectivity != Connectivity::Eight) {
     throw ParameterError("connectivity", std::to_string(static_cast<int>(options_.connectivity)),
                          "4 or 8");
@@ -67,6 +67,7 @@ std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
   }
   const auto start_index = static_cast<std::uint32_t>(passable.index(start));
   std::size_t remaining = 0;  // distinct goals still to settle
+  distinct_goals_.clear();
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     const Cell goal = goals_[i];
     if (!passableCell(passable, goal)) {
@@ -75,12 +76,23 @@ std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
       goal_status_[i] = SearchStatus::Found;
     } else if (is_goal_[passable.index(goal)] == 0) {
       is_goal_[passable.index(goal)] = 1;
+      distinct_goals_.push_back(static_cast<std::uint32_t>(i));
       ++remaining;
     }
   }
+  far_.clear();
   if (remaining > 0) {
     if (options_.connectivity == Connectivity::Four) {
-      runFour(start_index, remaining);
+      if (runFour(start_index, remaining)) {
+        // Stopped early: AStar for each goal left (once per distinct cell).
+        for (const std::uint32_t g : distinct_goals_) {
+          const std::size_t index = passable.index(goals_[g]);
+          if (settled(index)) continue;
+          far_.emplace_back(index, PathResult{});
+          astar_.find(passable, start, goals_[g], far_.back().second);
+          expansions_ += astar_.expansions();
+        }
+      }
     } else {
       runEight(start_index, remaining);
     }
@@ -97,11 +109,19 @@ std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
     const std::size_t index = passable.index(goals_[i]);
     is_goal_[index] = 0;
     if (settled(index)) goal_status_[i] = SearchStatus::Found;
+    if (const PathResult* far = farResult(index)) goal_status_[i] = far->status;
   }
   return expansions_;
 }
 
-void MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) {
+const PathResult* MultiGoalSearch::farResult(std::size_t cell_index) const noexcept {
+  for (const auto& [index, result] : far_) {
+    if (index == cell_index) return &result;
+  }
+  return nullptr;
+}
+
+bool MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) {
   const PassabilityGrid& passable = *passable_;
   const auto width = static_cast<std::uint32_t>(passable.width());
   const auto height = static_cast<std::uint32_t>(passable.height());
@@ -132,9 +152,31 @@ void MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) 
     queue[tail++] = n;
     return is_goal[n] != 0 && --remaining == 0;
   };
+  // Whether every goal left is more than twice `radius` away: then one A* each
+  // costs less than flooding on to them (checked every 16 layers from 32 on).
+  const auto sx = static_cast<std::int64_t>(start_.x);
+  const auto sy = static_cast<std::int64_t>(start_.y);
+  const auto onlyFarGoalsLeft = [&](std::uint32_t radius) {
+    for (const std::uint32_t g : distinct_goals_) {
+      const Cell goal = goals_[g];
+      if (stamp[passable.index(goal)] == settled_value) continue;
+      if (std::abs(goal.x - sx) + std::abs(goal.y - sy) <= 2 * static_cast<std::int64_t>(radius)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::uint32_t layer = 0;
   while (head < tail) {
     const std::uint32_t x = queue_x[head];
     const std::uint32_t i = queue[head++];
+    if (dist[i] != layer) {
+      layer = dist[i];
+      if (layer >= 32 && layer % 16 == 0 && onlyFarGoalsLeft(layer)) {
+        expansions_ = expanded;
+        return true;
+      }
+    }
     ++expanded;
     const std::uint32_t dn = dist[i] + 1;
     if (i >= width && p[i - width] && visit(i - width, x, dn)) break;
@@ -143,6 +185,7 @@ void MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) 
     if (i + width < cells && p[i + width] && visit(i + width, x, dn)) break;
   }
   expansions_ = expanded;
+  return false;
 }
 
 void MultiGoalSearch::runEight(std::uint32_t start_index, std::size_t remaining) {
@@ -245,6 +288,9 @@ PathResult MultiGoalSearch::result(std::size_t i) const {
 double MultiGoalSearch::distance(Cell cell) const noexcept {
   if (passable_ == nullptr || !passable_->contains(cell)) return -1.0;
   const std::size_t index = passable_->index(cell);
+  if (const PathResult* far = farResult(index)) {
+    return far->status == SearchStatus::Found ? far->length : -1.0;
+  }
   if (index >= stamp_.size() || !settled(index)) return -1.0;
   if (options_.connectivity == Connectivity::Four) return static_cast<double>(dist_four_[index]);
   return dist_eight_[index];
@@ -254,6 +300,10 @@ void MultiGoalSearch::appendPath(Cell goal, std::vector<Cell>& out) const {
   if (distance(goal) < 0.0) {
     throw Error("MultiGoalSearch::appendPath: goal (" + std::to_string(goal.x) + ", " +
                 std::to_string(goal.y) + ") was not settled by the last run");
+  }
+  if (const PathResult* far = farResult(passable_->index(goal))) {
+    out.insert(out.end(), far->path.begin(), far->path.end());
+    return;
   }
   const std::uint32_t* stamp = stamp_.data();
   const std::uint32_t settled_value = settled_stamp_;

@@ -154,6 +154,8 @@ struct Variant {
   PocketFilterMask filter_mask;
   bool structured;
   PocketFilterReading reading{};  ///< only its filter options are used (the mask is above)
+  int size = 0;                   ///< map side [cells]; 0: 32 for rooms, 30 for rectangles
+  std::uint64_t seeds = 6;
 };
 
 class FastEqualsReference : public ::testing::TestWithParam<Variant> {};
@@ -161,15 +163,15 @@ class FastEqualsReference : public ::testing::TestWithParam<Variant> {};
 TEST_P(FastEqualsReference, OnSeededEpisodes) {
   const Variant v = GetParam();
   testing::WindowModel model;
-  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+  for (std::uint64_t seed = 0; seed < v.seeds; ++seed) {
     OccupancyGrid truth;
     if (v.structured) {
       RoomsParams rooms;
-      rooms.width = rooms.height = 32;
+      rooms.width = rooms.height = v.size > 0 ? v.size : 32;
       truth = generateRooms(rooms, seed);
     } else {
       RandomRectanglesParams p;
-      p.width = p.height = 30;
+      p.width = p.height = v.size > 0 ? v.size : 30;
       truth = generateRandomRectangles(p, seed);
     }
     const Cell start = *drawStartCell(truth, seed);
@@ -263,6 +265,32 @@ INSTANTIATE_TEST_SUITE_P(
                               {PocketFilterMask::TempWithoutPoint, PocketFilterCombine::Count,
                                PocketFilterSet::LargerThanFootprint, PocketFilterCounts::Explored,
                                PocketFilterCompare::Above}},
+                      // Large occluded footprints (issue 13): the per-decision
+                      // visibility cache against the reference's full scans.
+                      Variant{"occluded_r10",
+                              Connectivity::Four,
+                              {SensorShape::Circle, 10, true},
+                              PocketFilterMask::Temp,
+                              true,
+                              {},
+                              64,
+                              3},
+                      Variant{"occluded_r25",
+                              Connectivity::Four,
+                              {SensorShape::Circle, 25, true},
+                              PocketFilterMask::TempWithoutPoint,
+                              true,
+                              {PocketFilterMask::TempWithoutPoint},
+                              56,
+                              1},
+                      Variant{"occluded_square_r10_eight",
+                              Connectivity::Eight,
+                              {SensorShape::Square, 10, true},
+                              PocketFilterMask::Current,
+                              false,
+                              {},
+                              60,
+                              2},
                       Variant{"without_point_occluded",
                               Connectivity::Four,
                               {SensorShape::Circle, 3, true},

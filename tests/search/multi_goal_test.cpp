@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -241,6 +242,49 @@ TEST(MultiGoalSearchTest, EqualsAStarOnLargeOpenGrids) {
       }
     }
   }
+}
+
+// A decision's goals on a large map: most near the start, a few far away. The
+// 4-connected search hands the far ones over to AStar (far cells stay
+// unsettled) and still returns AStar's paths.
+TEST(MultiGoalSearchTest, FarGoalsGoToAStarWithTheSamePaths) {
+  std::mt19937_64 rng(2024);
+  AStar astar(kFour);
+  MultiGoalSearch search(kFour);
+  PathResult expected;
+  int handed_over = 0;
+  for (int map = 0; map < 6; ++map) {
+    const PassabilityGrid grid = map % 2 == 0 ? test::randomRectangleGrid(rng, 420, 380, 200, 30)
+                                              : test::randomGrid(rng, 400, 400, 0.25);
+    Cell start = test::randomCell(rng, grid);
+    start = {std::clamp(start.x, 40, 80), std::clamp(start.y, 40, 80)};
+    if (grid(start) == 0) continue;
+    std::vector<Cell> goals;
+    while (goals.size() < 15) {
+      const Cell c = test::randomCell(rng, grid);
+      const bool near = std::abs(c.x - start.x) + std::abs(c.y - start.y) < 30;
+      const bool far = c.x > 300 && c.y > 260;
+      if ((goals.size() < 12 && near) || (goals.size() >= 12 && far)) goals.push_back(c);
+    }
+    search.run(grid, start, goals);
+    handed_over += search.distance(Cell{start.x + 200, start.y}) < 0 ? 1 : 0;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      SCOPED_TRACE(::testing::Message()
+                   << "map " << map << " start " << start << " goal " << goals[i]);
+      astar.find(grid, start, goals[i], expected);
+      const PathResult result = search.result(i);
+      ASSERT_EQ(result.status, expected.status);
+      if (!expected.found()) continue;
+      EXPECT_EQ(result.length, expected.length);
+      EXPECT_EQ(search.distance(goals[i]), expected.length);
+      ASSERT_EQ(result.path, expected.path);
+      std::vector<Cell> appended{Cell{-1, -1}};
+      search.appendPath(goals[i], appended);
+      ASSERT_EQ(appended.size(), expected.path.size() + 1);
+      EXPECT_TRUE(std::equal(expected.path.begin(), expected.path.end(), appended.begin() + 1));
+    }
+  }
+  EXPECT_GE(handed_over, 4) << "the far goals should have gone to AStar";
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 /// evaluateReference (per-candidate A*, a full temp_mask copy per candidate), the
 /// plain, obviously correct version that tests compare the fast one with.
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "scout/heuristic/candidate.hpp"
 #include "scout/heuristic/future_return.hpp"
+#include "scout/heuristic/occluded_sweep.hpp"
 #include "scout/heuristic/pocket_filter.hpp"
 #include "scout/search/multi_goal.hpp"
 #include "scout/world/belief.hpp"
@@ -57,7 +59,7 @@ class CandidateEvaluator {
 
  private:
   void updatePassability(const Belief& belief);
-  std::size_t sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation);
+  void sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation, bool mark_last);
 
   EvaluatorParams params_;
   Footprint footprint_;
@@ -77,6 +79,9 @@ class CandidateEvaluator {
   /// Without occlusion, a step along direction d (index (dy+1)*3 + dx+1) sees
   /// only these offsets for the first time: the footprint's leading edge.
   std::vector<std::vector<Cell>> leading_edge_;
+  /// With occlusion: the fast exact sweep (without, the leading edges above).
+  std::optional<OccludedSweep> occluded_;
+  std::vector<std::uint32_t> last_only_;
 };
 
 /// The reference evaluation (see the file comment); same contract as

@@ -5,6 +5,12 @@
 /// 4-connected unit costs, Dijkstra for octile costs; stops as soon as every
 /// reachable goal is settled.
 ///
+/// On large maps a few goals can lie much farther than the rest (the random
+/// frontier points of a decision), and a search that floods the map up to them
+/// costs far more than one A* each: the 4-connected search therefore stops once
+/// every goal left is more than twice the settled radius away (Manhattan), and
+/// finds each of those with AStar. The paths are the same either way.
+///
 /// Goals may repeat and may equal the start (found, length 0, empty path); a goal
 /// outside the grid or not passable is GoalBlocked, and every goal is
 /// StartBlocked when the start is.
@@ -12,8 +18,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
+#include "scout/search/astar.hpp"
 #include "scout/search/path.hpp"
 
 namespace scout::search {
@@ -45,7 +53,8 @@ class MultiGoalSearch {
   /// Throws scout::Error when `goal` was not settled.
   void appendPath(Cell goal, std::vector<Cell>& out) const;
   /// Distance of a settled cell from the start of the last run, or negative
-  /// when the cell was not settled [cells].
+  /// when the cell was not settled [cells]. Of the cells beyond the radius
+  /// where the search handed over to AStar, only the goals are settled.
   [[nodiscard]] double distance(Cell cell) const noexcept;
 
   [[nodiscard]] std::size_t expansions() const noexcept { return expansions_; }
@@ -59,7 +68,8 @@ class MultiGoalSearch {
   /// Sizes the buffers and starts a new generation of stamps.
   void beginRun(std::size_t cells);
   /// Searches until `remaining` distinct goals are settled or nothing is left.
-  void runFour(std::uint32_t start_index, std::size_t remaining);
+  /// runFour may also stop when only far goals are left; it returns whether it did.
+  bool runFour(std::uint32_t start_index, std::size_t remaining);
   void runEight(std::uint32_t start_index, std::size_t remaining);
 
   SearchOptions options_;
@@ -86,7 +96,13 @@ class MultiGoalSearch {
   };
   std::vector<QueueEntry> cardinal_queue_;
   std::vector<QueueEntry> diagonal_queue_;
-  std::vector<std::uint8_t> is_goal_;  // all zero between runs
+  std::vector<std::uint8_t> is_goal_;          // all zero between runs
+  std::vector<std::uint32_t> distinct_goals_;  // of the last run: indices into goals_
+  // Goals found by AStar after the breadth-first search stopped early: the
+  // goal's cell index and its result.
+  std::vector<std::pair<std::size_t, PathResult>> far_;
+  AStar astar_;
+  [[nodiscard]] const PathResult* farResult(std::size_t cell_index) const noexcept;
 };
 
 }  // namespace scout::search

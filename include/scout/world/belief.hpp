@@ -45,15 +45,17 @@ class Belief {
                    const OnNew& on_new) {
     std::size_t fresh = 0;
     const auto blocked = [&truth](Cell c) { return truth(c) == CellState::Occupied; };
-    footprint.forEachVisible(width(), height(), agent, blocked, [&](Cell c) {
-      const std::size_t i = mask_.index(c);
-      if (mask_[i]) return;
-      mask_[i] = 1;
-      map_[i] = truth[i];
-      log_.push_back(static_cast<std::uint32_t>(i));
-      ++fresh;
-      on_new(c);
-    });
+    footprint.forEachVisible(
+        width(), height(), agent, blocked,
+        [&](Cell c) {
+          const std::size_t i = mask_.index(c);
+          mask_[i] = 1;
+          map_[i] = truth[i];
+          log_.push_back(static_cast<std::uint32_t>(i));
+          ++fresh;
+          on_new(c);
+        },
+        [this](Cell c) { return mask_(c) != 0; });
     explored_count_ += fresh;
     return fresh;
   }

@@ -44,15 +44,25 @@ class Footprint {
   template <typename Blocked, typename Visit>
   void forEachVisible(int width, int height, Cell agent, const Blocked& blocked,
                       const Visit& visit) const {
+    forEachVisible(width, height, agent, blocked, visit, [](Cell) { return false; });
+  }
+  /// The same, but cells with skip(cell) are left out before their line of
+  /// sight is traced: a scan that only needs the unexplored cells skips the rest.
+  template <typename Blocked, typename Visit, typename Skip>
+  void forEachVisible(int width, int height, Cell agent, const Blocked& blocked, const Visit& visit,
+                      const Skip& skip) const {
     for (const Cell offset : offsets_) {
       const Cell cell = agent + offset;
       if (cell.x < 0 || cell.y < 0 || cell.x >= width || cell.y >= height) continue;
+      if (skip(cell)) continue;
       if (model_.occlusion && !lineOfSight(agent, cell, blocked)) continue;
       visit(cell);
     }
   }
 
- private:
+  /// Whether the Bresenham line from `from` to `to` crosses no blocking cell
+  /// before `to`; blocked(c) is asked for the cells in between, in order from
+  /// `from`, until one blocks. The cells asked depend only on to - from.
   template <typename Blocked>
   static bool lineOfSight(Cell from, Cell to, const Blocked& blocked) {
     const int dx = std::abs(to.x - from.x);
@@ -76,6 +86,7 @@ class Footprint {
     return true;
   }
 
+ private:
   SensorModel model_;
   std::vector<Cell> offsets_;
 };

@@ -1,0 +1,108 @@
+#pragma once
+/// H1 with an occluded footprint, fast and exact: the cells a path would see
+/// for the first time, as Footprint::forEachVisible and predictScan define them
+/// (Bresenham lines of sight, known occupied cells block, the blocking cell
+/// itself is seen).
+///
+/// Why it is fast:
+/// - Lines of sight form a tree over the footprint's offsets (the line to an
+///   offset runs along the line to its parent, then crosses a few more cells),
+///   so visibility from a cell is settled once per offset, and only for offsets
+///   whose cell is unknown: known cells add nothing to H1.
+/// - The unknown cells visible from a cell are kept as a bitset over the
+///   footprint's box, across decisions: blockers are only ever added, so the
+///   set stays a superset of the visible unknown cells (intersected with the
+///   mask when used) until an occupied cell is discovered within the box.
+/// - A path's cells are the union of those bitsets, taken word by word, and
+///   read out in increasing cell order.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "scout/grid/grid.hpp"
+#include "scout/world/belief.hpp"
+#include "scout/world/sensor.hpp"
+
+namespace scout {
+
+class OccludedSweep {
+ public:
+  /// Throws ParameterError when the footprint is not occluded.
+  explicit OccludedSweep(const Footprint& footprint);
+
+  /// Brings the cache up to date with `belief`; call before the sweeps of a
+  /// decision. A belief with another identity, size, or a shorter explored log
+  /// than last time starts the cache over.
+  void update(const Belief& belief);
+
+  /// Appends the unknown cells seen from `path` (every step of it) to
+  /// `newly`, in increasing index order. When `last_only` is given, it gets
+  /// those not seen from any step before the last (in increasing order).
+  void sweep(const Belief& belief, std::span<const Cell> path, std::vector<std::uint32_t>& newly,
+             std::vector<std::uint32_t>* last_only = nullptr);
+
+  /// Visibility computations since construction (cache misses); for benchmarks.
+  [[nodiscard]] std::size_t computations() const noexcept { return computations_; }
+
+ private:
+  struct CachedSet {
+    std::size_t begin = 0;      ///< first word in words_
+    std::uint32_t version = 0;  ///< the update() it was computed at
+  };
+  static constexpr int kBlock = 8;  ///< side of the blocks that record discoveries [cells]
+
+  void buildRayTree();
+  void prepareWidth(int width);
+  /// The bitset of unknown cells visible from `at` (rows_ x row_words_ words).
+  const std::uint64_t* visibleFrom(const Belief& belief, Cell at);
+  [[nodiscard]] bool current(const CachedSet& set, Cell at) const;
+  void resetCache(const Belief& belief);
+
+  Footprint footprint_;
+  int reach_ = 0;      ///< footprint's half side [cells]
+  int rows_ = 0;       ///< 2 reach + 1
+  int row_words_ = 0;  ///< 64-bit words per box row
+  // The line-of-sight tree (see the file comment), its nodes numbered parents
+  // first: node_of_[i] is footprint offset i's node. Node t's parent node
+  // (-1: none) is the cell parent_cell_[t], and its line crosses
+  // ray_cells_[ray_begin_[t] .. ray_begin_[t + 1]) after the parent; as index
+  // offsets (parent_index_, ray_index_) for a grid width_ wide.
+  std::vector<std::uint32_t> node_of_;
+  std::vector<std::int32_t> ray_parent_;
+  std::vector<Cell> parent_cell_;
+  std::vector<Cell> ray_cells_;
+  std::vector<std::uint32_t> ray_begin_;
+  std::vector<std::ptrdiff_t> parent_index_;
+  std::vector<std::ptrdiff_t> ray_index_;
+  int width_ = -1;
+  // The footprint's rows: offsets row_first_[r] .. row_first_[r + 1] are
+  // (row_dx_[r] + k, row_dy_[r]) for k = 0, 1, ...
+  std::vector<int> row_dx_, row_dy_;
+  std::vector<std::uint32_t> row_first_;
+  // While one cell's set is computed: its box's unknown offsets, and the
+  // nodes' visibility (near the border, only nodes stamped ray_generation_).
+  std::vector<std::uint32_t> unknown_;
+  std::vector<std::uint8_t> ray_visible_;
+  std::vector<std::uint32_t> ray_stamp_;
+  std::vector<std::uint32_t> ray_stack_;
+  std::uint32_t ray_generation_ = 0;
+  // The cache: per cell, index + 1 into sets_ (0: none); the sets' words.
+  Grid<std::uint32_t> set_of_;
+  std::vector<CachedSet> sets_;
+  std::vector<std::uint64_t> words_;
+  std::vector<std::uint32_t>
+      blocker_version_;  ///< per block: update() of its last discovered obstacle
+  int blocks_x_ = 0;
+  std::uint32_t version_ = 0;
+  std::uint64_t identity_ = 0;
+  std::size_t log_position_ = 0;
+  std::size_t computations_ = 0;
+  // The union of a path's sets, on rows with one word of margin on each side.
+  std::vector<std::uint64_t> union_;
+  std::vector<std::uint64_t> last_;  ///< same rows: cells first seen from the last step
+  int union_words_ = 0;              ///< words per union row
+};
+
+}  // namespace scout

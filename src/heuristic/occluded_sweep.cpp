@@ -1,0 +1,317 @@
+#include "scout/heuristic/occluded_sweep.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "scout/core/error.hpp"
+
+namespace scout {
+namespace {
+
+// The cache is dropped and rebuilt when its words pass this size [bytes].
+constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
+
+std::vector<Cell> lineTo(Cell offset) {
+  std::vector<Cell> crossed;
+  Footprint::lineOfSight(Cell{0, 0}, offset, [&crossed](Cell c) {
+    crossed.push_back(c);
+    return false;
+  });
+  return crossed;
+}
+
+}  // namespace
+
+OccludedSweep::OccludedSweep(const Footprint& footprint) : footprint_(footprint) {
+  if (!footprint_.model().occlusion) {
+    throw ParameterError("sensor occlusion", "false", "true for the occluded sweep");
+  }
+  for (const Cell o : footprint_.offsets())
+    reach_ = std::max({reach_, std::abs(o.x), std::abs(o.y)});
+  rows_ = 2 * reach_ + 1;
+  row_words_ = (rows_ + 63) / 64;
+  buildRayTree();
+}
+
+void OccludedSweep::buildRayTree() {
+  const std::vector<Cell>& offsets = footprint_.offsets();
+  std::vector<std::int32_t> index_of(static_cast<std::size_t>(rows_) * rows_, -1);
+  const auto slot = [this](Cell o) {
+    return static_cast<std::size_t>(o.y + reach_) * rows_ + static_cast<std::size_t>(o.x + reach_);
+  };
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    index_of[slot(offsets[i])] = static_cast<std::int32_t>(i);
+  }
+  // Nodes in order of line length, so that a parent comes before its children.
+  std::vector<std::vector<Cell>> lines;
+  for (const Cell o : offsets) lines.push_back(lineTo(o));
+  std::vector<std::uint32_t> order(offsets.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(order.begin(), order.end(), [&lines](std::uint32_t a, std::uint32_t b) {
+    return lines[a].size() < lines[b].size();
+  });
+  node_of_.assign(offsets.size(), 0);
+  for (std::size_t t = 0; t < order.size(); ++t) node_of_[order[t]] = static_cast<std::uint32_t>(t);
+  ray_begin_.push_back(0);
+  for (const std::uint32_t i : order) {
+    const std::vector<Cell>& line = lines[i];
+    // The longest prefix of the line that is itself the line to its last cell.
+    std::size_t k = line.size();
+    for (; k > 0; --k) {
+      const std::vector<Cell>& prefix =
+          lines[static_cast<std::size_t>(std::max(0, index_of[slot(line[k - 1])]))];
+      if (index_of[slot(line[k - 1])] >= 0 && prefix.size() == k - 1 &&
+          std::equal(prefix.begin(), prefix.end(), line.begin())) {
+        break;
+      }
+    }
+    const std::int32_t parent =
+        k == 0 ? -1
+               : static_cast<std::int32_t>(
+                     node_of_[static_cast<std::size_t>(index_of[slot(line[k - 1])])]);
+    ray_parent_.push_back(parent);
+    parent_cell_.push_back(k == 0 ? Cell{0, 0} : line[k - 1]);
+    ray_cells_.insert(ray_cells_.end(), line.begin() + static_cast<std::ptrdiff_t>(k), line.end());
+    ray_begin_.push_back(static_cast<std::uint32_t>(ray_cells_.size()));
+  }
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (i == 0 || offsets[i].y != offsets[i - 1].y || offsets[i].x != offsets[i - 1].x + 1) {
+      row_dx_.push_back(offsets[i].x);
+      row_dy_.push_back(offsets[i].y);
+      row_first_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  row_first_.push_back(static_cast<std::uint32_t>(offsets.size()));
+  ray_visible_.assign(offsets.size(), 0);
+  ray_stamp_.assign(offsets.size(), 0);
+}
+
+void OccludedSweep::prepareWidth(int width) {
+  if (width_ == width) return;
+  ray_index_.resize(ray_cells_.size());
+  for (std::size_t i = 0; i < ray_cells_.size(); ++i) {
+    ray_index_[i] = static_cast<std::ptrdiff_t>(ray_cells_[i].y) * width + ray_cells_[i].x;
+  }
+  parent_index_.resize(parent_cell_.size());
+  for (std::size_t t = 0; t < parent_cell_.size(); ++t) {
+    parent_index_[t] = static_cast<std::ptrdiff_t>(parent_cell_[t].y) * width + parent_cell_[t].x;
+  }
+  width_ = width;
+}
+
+void OccludedSweep::resetCache(const Belief& belief) {
+  const Mask& mask = belief.mask();
+  set_of_ = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
+  sets_.clear();
+  words_.clear();
+  blocks_x_ = (mask.width() + kBlock - 1) / kBlock;
+  const int blocks_y = (mask.height() + kBlock - 1) / kBlock;
+  blocker_version_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
+  version_ = 1;
+  identity_ = belief.identity();
+  log_position_ = belief.exploredLog().size();
+  union_words_ = (mask.width() + 128) / 64 + row_words_ + 1;
+  union_.assign(static_cast<std::size_t>(mask.height()) * union_words_, 0);
+}
+
+void OccludedSweep::update(const Belief& belief) {
+  const Mask& mask = belief.mask();
+  const auto& log = belief.exploredLog();
+  if (set_of_.width() != mask.width() || set_of_.height() != mask.height() ||
+      belief.identity() != identity_ || log.size() < log_position_ ||
+      version_ == std::numeric_limits<std::uint32_t>::max() ||
+      words_.size() * sizeof(std::uint64_t) > kCacheBytes) {
+    resetCache(belief);
+    return;
+  }
+  ++version_;
+  const Grid<CellState>& known = belief.map();
+  const auto w = static_cast<std::uint32_t>(mask.width());
+  for (; log_position_ < log.size(); ++log_position_) {
+    const std::uint32_t i = log[log_position_];
+    if (known[i] != CellState::Occupied) continue;
+    const auto x = static_cast<int>(i % w);
+    const auto y = static_cast<int>(i / w);
+    blocker_version_[static_cast<std::size_t>(y / kBlock) * blocks_x_ + x / kBlock] = version_;
+  }
+}
+
+bool OccludedSweep::current(const CachedSet& set, Cell at) const {
+  const int bx0 = std::max(0, at.x - reach_) / kBlock;
+  const int by0 = std::max(0, at.y - reach_) / kBlock;
+  const int bx1 = std::min(set_of_.width() - 1, at.x + reach_) / kBlock;
+  const int by1 = std::min(set_of_.height() - 1, at.y + reach_) / kBlock;
+  for (int by = by0; by <= by1; ++by) {
+    const std::uint32_t* row = blocker_version_.data() + static_cast<std::size_t>(by) * blocks_x_;
+    for (int bx = bx0; bx <= bx1; ++bx) {
+      if (row[bx] > set.version) return false;
+    }
+  }
+  return true;
+}
+
+const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at) {
+  const Mask& mask = belief.mask();
+  const std::size_t here = mask.index(at);
+  const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
+  std::uint32_t& entry = set_of_[here];
+  if (entry != 0 && current(sets_[entry - 1], at)) return words_.data() + sets_[entry - 1].begin;
+  ++computations_;
+  if (entry == 0) {
+    sets_.push_back({words_.size(), version_});
+    words_.resize(words_.size() + set_words);
+    entry = static_cast<std::uint32_t>(sets_.size());
+  }
+  CachedSet& set = sets_[entry - 1];
+  set.version = version_;
+  std::uint64_t* bits = words_.data() + set.begin;
+  std::fill(bits, bits + set_words, std::uint64_t{0});
+
+  const int w = mask.width();
+  const int h = mask.height();
+  prepareWidth(w);
+  // The unknown cells of the box (found a row at a time by memchr): known ones
+  // add nothing to H1 and need no line of sight.
+  unknown_.clear();
+  const std::uint8_t* explored = mask.data();
+  for (std::size_t r = 0; r + 1 < row_first_.size(); ++r) {
+    const int y = at.y + row_dy_[r];
+    if (y < 0 || y >= h) continue;
+    const int row_begin = at.x + row_dx_[r];
+    const int length = static_cast<int>(row_first_[r + 1] - row_first_[r]);
+    const int x0 = std::max(0, row_begin);
+    const int x1 = std::min(w, row_begin + length);
+    const std::uint8_t* row = explored + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* p = row + x0;
+    const std::uint8_t* end = row + std::max(x0, x1);
+    while (p < end) {
+      const void* found = std::memchr(p, 0, static_cast<std::size_t>(end - p));
+      if (found == nullptr) break;
+      p = static_cast<const std::uint8_t*>(found);
+      unknown_.push_back(row_first_[r] + static_cast<std::uint32_t>(p - row - row_begin));
+      ++p;
+    }
+  }
+  if (unknown_.empty()) return bits;
+  const CellState* known = belief.map().data() + here;
+  const std::int32_t* parent = ray_parent_.data();
+  const std::ptrdiff_t* parent_index = parent_index_.data();
+  const std::uint32_t* ray_begin = ray_begin_.data();
+  const std::ptrdiff_t* ray_index = ray_index_.data();
+  std::uint8_t* vis = ray_visible_.data();
+  // Node t is visible when its parent is, the parent does not block, and
+  // neither do the cells after it.
+  const auto settle = [&](std::size_t t) {
+    bool clear =
+        parent[t] < 0 || (vis[parent[t]] != 0 && known[parent_index[t]] != CellState::Occupied);
+    for (std::uint32_t r = ray_begin[t]; clear && r < ray_begin[t + 1]; ++r) {
+      clear = known[ray_index[r]] != CellState::Occupied;
+    }
+    vis[t] = clear ? 1 : 0;
+  };
+  if (at.x >= reach_ && at.y >= reach_ && at.x + reach_ < w && at.y + reach_ < h) {
+    // The whole box is in the grid: settle every node, parents first.
+    for (std::size_t t = 0; t < ray_parent_.size(); ++t) settle(t);
+  } else {
+    // Near the border only the unknown cells' lines, which stay in the grid:
+    // up each one's chain to a node already settled, then down.
+    if (++ray_generation_ == 0) {
+      std::fill(ray_stamp_.begin(), ray_stamp_.end(), 0);
+      ray_generation_ = 1;
+    }
+    for (const std::uint32_t i : unknown_) {
+      ray_stack_.clear();
+      for (auto v = static_cast<std::int32_t>(node_of_[i]);
+           v >= 0 && ray_stamp_[static_cast<std::size_t>(v)] != ray_generation_; v = parent[v]) {
+        ray_stack_.push_back(static_cast<std::uint32_t>(v));
+      }
+      for (auto it = ray_stack_.rbegin(); it != ray_stack_.rend(); ++it) {
+        settle(*it);
+        ray_stamp_[*it] = ray_generation_;
+      }
+    }
+  }
+  const std::vector<Cell>& offsets = footprint_.offsets();
+  for (const std::uint32_t i : unknown_) {
+    if (vis[node_of_[i]] == 0) continue;
+    const int b = offsets[i].x + reach_;
+    bits[static_cast<std::size_t>(offsets[i].y + reach_) * row_words_ + (b >> 6)] |=
+        std::uint64_t{1} << (b & 63);
+  }
+  return bits;
+}
+
+void OccludedSweep::sweep(const Belief& belief, std::span<const Cell> path,
+                          std::vector<std::uint32_t>& newly,
+                          std::vector<std::uint32_t>* last_only) {
+  if (path.empty()) return;
+  const Mask& mask = belief.mask();
+  const int w = mask.width();
+  const int h = mask.height();
+  const auto words = static_cast<std::size_t>(union_words_);
+  int min_x = path[0].x, max_x = path[0].x, min_y = path[0].y, max_y = path[0].y;
+  for (const Cell c : path) {
+    min_x = std::min(min_x, c.x);
+    max_x = std::max(max_x, c.x);
+    min_y = std::min(min_y, c.y);
+    max_y = std::max(max_y, c.y);
+  }
+  if (last_only != nullptr && last_.size() != union_.size()) last_.assign(union_.size(), 0);
+  // Bit x + 64 of a union row is cell x: one word of margin on the left.
+  for (std::size_t s = 0; s < path.size(); ++s) {
+    const Cell at = path[s];
+    const std::uint64_t* bits = visibleFrom(belief, at);
+    const bool last = last_only != nullptr && s + 1 == path.size();
+    for (int dy = -reach_; dy <= reach_; ++dy) {
+      const int y = at.y + dy;
+      if (y < 0 || y >= h) continue;
+      std::uint64_t* row = union_.data() + static_cast<std::size_t>(y) * words;
+      std::uint64_t* last_row = last ? last_.data() + static_cast<std::size_t>(y) * words : nullptr;
+      const std::uint64_t* box_row = bits + static_cast<std::size_t>(dy + reach_) * row_words_;
+      for (int k = 0; k < row_words_; ++k) {
+        const std::uint64_t v = box_row[k];
+        if (v == 0) continue;
+        const int bit = at.x - reach_ + 64 + 64 * k;
+        const auto g = static_cast<std::size_t>(bit >> 6);
+        const int shift = bit & 63;
+        const std::uint64_t lo = v << shift;
+        const std::uint64_t hi = shift == 0 ? 0 : v >> (64 - shift);
+        if (last_row != nullptr) {
+          last_row[g] |= lo & ~row[g];
+          last_row[g + 1] |= hi & ~row[g + 1];
+        }
+        row[g] |= lo;
+        row[g + 1] |= hi;
+      }
+    }
+  }
+  // Read out (and clear) the rows and words the path can have touched.
+  const int y0 = std::max(0, min_y - reach_);
+  const int y1 = std::min(h - 1, max_y + reach_);
+  const auto g0 = static_cast<std::size_t>(std::max(0, min_x - reach_ + 64) >> 6);
+  const auto g1 = std::min(words - 1, static_cast<std::size_t>((max_x + reach_ + 64) >> 6) + 1);
+  const std::uint8_t* explored = mask.data();
+  const auto readOut = [&](std::vector<std::uint64_t>& rows, std::vector<std::uint32_t>& out) {
+    for (int y = y0; y <= y1; ++y) {
+      std::uint64_t* row = rows.data() + static_cast<std::size_t>(y) * words;
+      for (std::size_t g = g0; g <= g1; ++g) {
+        std::uint64_t v = row[g];
+        row[g] = 0;
+        while (v != 0) {
+          const int b = std::countr_zero(v);
+          v &= v - 1;
+          const int x = static_cast<int>(g) * 64 + b - 64;
+          const std::size_t j = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+          if (explored[j] == 0) out.push_back(static_cast<std::uint32_t>(j));
+        }
+      }
+    }
+  };
+  readOut(union_, newly);
+  if (last_only != nullptr) readOut(last_, *last_only);
+}
+
+}  // namespace scout
