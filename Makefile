@@ -41,6 +41,7 @@ bench: build
 	$(BUILD_DIR)/bench/scout_bench --benchmark_min_time=0.2
 	$(BUILD_DIR)/bench/scout_bench_planner
 	$(BUILD_DIR)/bench/scout_bench_rollout
+	./bench/large_maps.sh $(BUILD_DIR)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
