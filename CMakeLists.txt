@@ -7,6 +7,7 @@ option(SCOUT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(SCOUT_BUILD_CLI "Build the scout command-line tool" ON)
+option(SCOUT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; see make fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -149,7 +150,8 @@ if(SCOUT_WITH_TORCH)
                         PRIVATE $<BUILD_INTERFACE:scout_warnings> torch nlohmann_json::nlohmann_json)
 else()
   add_library(scout_learn src/learn/torch_stub.cpp src/learn/model_card.cpp)
-  target_link_libraries(scout_learn PUBLIC scout_learn_core PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+  target_link_libraries(scout_learn PUBLIC scout_learn_core
+                        PRIVATE $<BUILD_INTERFACE:scout_warnings> nlohmann_json::nlohmann_json)
 endif()
 add_library(scout::learn ALIAS scout_learn)
 
@@ -187,6 +189,10 @@ endif()
 
 if(SCOUT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(SCOUT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(SCOUT_BUILD_BENCHMARKS)

@@ -4,5 +4,7 @@ add_executable(scout_embed_example embed_planner.cpp)
 target_link_libraries(scout_embed_example PRIVATE scout::core)
 if(SCOUT_BUILD_TESTS)
   add_test(NAME example_embed_planner COMMAND scout_embed_example)
-  set_tests_properties(example_embed_planner PROPERTIES PASS_REGULAR_EXPRESSION "coverage complete")
+  # The example exits 1 unless coverage completes; no output regex (CTest would
+  # then ignore the exit status).
+  set_tests_properties(example_embed_planner PROPERTIES LABELS e2e)
 endif()

@@ -1,7 +1,12 @@
 // The parts of the model and training interfaces that need no libtorch, so
 // they exist (and validate) in builds without it.
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "scout/core/error.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/learn/state.hpp"
 #include "scout/learn/train.hpp"
 
 namespace scout::learn {
@@ -31,6 +36,52 @@ void NetworkArch::validate() const {
     requireInRange("channels " + std::to_string(i + 1), channels[i], 1, 256);
   }
   requireInRange("hidden", hidden, 1, 4096);
+}
+
+ModelCard readModelCard(const std::filesystem::path& card_path) {
+  using Json = nlohmann::json;
+  const std::string file = card_path.string();
+  ModelCard card;
+  {
+    std::ifstream in(card_path, std::ios::binary);
+    if (!in) throw ParseError(file, "cannot open the model card");
+    std::ostringstream s;
+    s << in.rdbuf();
+    card.text = s.str();
+  }
+  Json json;
+  try {
+    json = Json::parse(card.text);
+    card.kind = json.at("format").get<std::string>();
+    card.d = json.at("d").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(file, std::string("bad model card: ") + e.what());
+  }
+  if (card.kind != kScoutCnnFormat && card.kind != kTorchScriptFormat) {
+    throw ParseError(file,
+                     "format \"" + card.kind + "\": expected \"scout-cnn\" or \"torchscript\"");
+  }
+  try {
+    validateStateSize(card.d);
+  } catch (const ParameterError& e) {
+    throw ParseError(file, e.what());
+  }
+  if (card.kind != kScoutCnnFormat) return card;
+  try {
+    const Json& a = json.at("architecture");
+    // A card without a name is read as v1, the only layout before v2.
+    card.arch.name = a.value("name", std::string(kStridedCnn));
+    card.arch.channels = a.at("channels").get<std::vector<int>>();
+    card.arch.hidden = a.at("hidden").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(file, std::string("architecture: ") + e.what());
+  }
+  try {
+    card.arch.validate();
+  } catch (const ParameterError& e) {
+    throw ParseError(file, std::string("architecture: ") + e.what());
+  }
+  return card;
 }
 
 void TrainParams::validate() const {

@@ -89,8 +89,6 @@ class NetImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Net);
 
-inline constexpr const char* kScoutCnnFormat = "scout-cnn";
-inline constexpr const char* kTorchScriptFormat = "torchscript";
 /// The card's architecture.layers text of a layout.
 inline const char* architectureText(const std::string& name) {
   if (name == kPooledCnn) {

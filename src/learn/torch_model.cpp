@@ -2,10 +2,7 @@
 #include <torch/script.h>
 
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "network.hpp"
 #include "pooled_cnn.hpp"
@@ -17,7 +14,6 @@
 namespace scout::learn {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
 
 struct LearnedModel::Impl {
   fs::path path;
@@ -40,32 +36,6 @@ namespace {
 
 // The first line of a libtorch message (the rest is a C++ backtrace).
 std::string firstLine(const std::string& what) { return what.substr(0, what.find('\n')); }
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-NetworkArch archFromCard(const Json& card, const std::string& file) {
-  NetworkArch arch;
-  try {
-    const Json& a = card.at("architecture");
-    // A card without a name is read as v1, the only layout before v2.
-    arch.name = a.value("name", std::string(kStridedCnn));
-    arch.channels = a.at("channels").get<std::vector<int>>();
-    arch.hidden = a.at("hidden").get<int>();
-  } catch (const nlohmann::json::exception& e) {
-    throw ParseError(file, std::string("architecture: ") + e.what());
-  }
-  try {
-    arch.validate();
-  } catch (const ParameterError& e) {
-    throw ParseError(file, std::string("architecture: ") + e.what());
-  }
-  return arch;
-}
 
 std::vector<float> values(const torch::Tensor& t) {
   const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
@@ -161,21 +131,13 @@ std::unique_ptr<LearnedModel> loadModel(const fs::path& path, const ModelLoadOpt
   auto impl = std::make_unique<LearnedModel::Impl>();
   impl->path = path;
   const fs::path card_path = modelCardPath(path);
-  Json card;
+  NetworkArch arch;
   if (fs::exists(card_path)) {
-    impl->card_text = readFile(card_path);
-    try {
-      card = Json::parse(impl->card_text);
-      impl->kind = card.at("format").get<std::string>();
-      impl->d = card.at("d").get<int>();
-    } catch (const nlohmann::json::exception& e) {
-      throw ParseError(card_path.string(), std::string("bad model card: ") + e.what());
-    }
-    if (impl->kind != kScoutCnnFormat && impl->kind != kTorchScriptFormat) {
-      throw ParseError(card_path.string(),
-                       "format \"" + impl->kind + "\": expected \"scout-cnn\" or \"torchscript\"");
-    }
-    validateStateSize(impl->d);
+    ModelCard card = readModelCard(card_path);
+    impl->card_text = std::move(card.text);
+    impl->kind = card.kind;
+    impl->d = card.d;
+    arch = card.arch;
     if (options.d != 0 && options.d != impl->d) {
       throw Error("H3 model " + file +
                   " was trained for state size d = " + std::to_string(impl->d) + " (" +
@@ -194,7 +156,6 @@ std::unique_ptr<LearnedModel> loadModel(const fs::path& path, const ModelLoadOpt
   torch::set_num_threads(options.threads);
   try {
     if (impl->kind == kScoutCnnFormat) {
-      const NetworkArch arch = archFromCard(card, card_path.string());
       impl->net = Net(arch);
       torch::load(impl->net, file);
       impl->net->eval();

@@ -1,6 +1,6 @@
 # End-to-end tests of the scout tool: each runs the built binary and checks its
 # output, its files and its exit code.
-scout_add_test_module(scout_cli_tests cli_test.cpp)
+scout_add_test_module(scout_cli_tests LABEL e2e cli_test.cpp)
 target_compile_definitions(scout_cli_tests PRIVATE SCOUT_EXECUTABLE="$<TARGET_FILE:scout>")
 add_dependencies(scout_cli_tests scout)
 
@@ -20,5 +20,5 @@ foreach(scen_file
   add_test(NAME movingai_all_scenarios_${map_file}
            COMMAND scout path --multi --map ${SCOUT_MOVINGAI_DIR}/${map_file}
                    --scen ${SCOUT_MOVINGAI_DIR}/${scen_file})
-  set_tests_properties(movingai_all_scenarios_${map_file} PROPERTIES TIMEOUT 300)
+  set_tests_properties(movingai_all_scenarios_${map_file} PROPERTIES TIMEOUT 300 LABELS e2e)
 endforeach()

@@ -1,6 +1,7 @@
 # The experiment module: configs, jobs, the results store, the runner (with a
 # SIGKILL-and-resume test of the built scout tool), statistics and reports.
-scout_add_test_module(scout_experiment_tests
+# The SIGKILL-and-resume test runs the built tool: e2e.
+scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   config_test.cpp
   statistics_test.cpp
   store_test.cpp
@@ -29,13 +30,22 @@ endif()
 if(TARGET scout AND SCOUT_WITH_TORCH)
   set(cache ${CMAKE_CURRENT_BINARY_DIR}/reproduce-cache)
   add_test(NAME scout_reproduce_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${cache})
-  set_tests_properties(scout_reproduce_quick_clean PROPERTIES FIXTURES_SETUP reproduce_cache)
-  foreach(target gamma1 state-size horizon delta map-sizes)
+  set_tests_properties(scout_reproduce_quick_clean PROPERTIES FIXTURES_SETUP reproduce_cache
+                       LABELS reproduce)
+  # Every quick target goes through one script (reproduce_quick.cmake): exit
+  # status first, then the table's rows. ROWS and MAPS: the table's row count
+  # and the maps behind each row in --quick.
+  foreach(spec gamma1:14:28 state-size:4:28 horizon:4:28 delta:7:28 map-sizes:12:3)
+    string(REPLACE ":" ";" spec "${spec}")
+    list(GET spec 0 target)
+    list(GET spec 1 rows)
+    list(GET spec 2 maps)
     add_test(NAME scout_reproduce_quick_${target}
-             COMMAND scout reproduce ${target} --quick -q --work ${cache})
+             COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
+                     -DWHICH=${target} -DROWS=${rows} -DMAPS=${maps}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_quick.cmake)
     set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
-                         TIMEOUT 180 FIXTURES_REQUIRED reproduce_cache
-                         PASS_REGULAR_EXPRESSION "NOT the paper's design")
+                         TIMEOUT 240 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
   endforeach()
   set_tests_properties(scout_reproduce_quick_state-size PROPERTIES
                        FIXTURES_SETUP reproduce_state_size)
@@ -43,13 +53,14 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
            COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/rebuilds_stale_model.cmake)
   set_tests_properties(scout_reproduce_rebuilds_stale_model PROPERTIES
-                       TIMEOUT 180 FIXTURES_REQUIRED "reproduce_cache;reproduce_state_size")
+                       TIMEOUT 180 FIXTURES_REQUIRED "reproduce_cache;reproduce_state_size"
+                       LABELS reproduce)
   # Beyond the paper: the tables are parsed, and the exit status counts.
   foreach(target beyond bound)
     add_test(NAME scout_reproduce_quick_${target}
              COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
-                     -DWHICH=${target} -P ${CMAKE_CURRENT_SOURCE_DIR}/beyond_quick.cmake)
+                     -DWHICH=${target} -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_quick.cmake)
     set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
-                         TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache)
+                         TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
   endforeach()
 endif()

@@ -11,34 +11,14 @@
 
 #include "scout/experiment/config.hpp"
 #include "scout/experiment/store.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::experiment::testing {
 
 namespace fs = std::filesystem;
 
-// A fresh folder named after the running test, removed afterwards.
-class TempFolder {
- public:
-  TempFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ =
-        fs::temp_directory_path() / ("scout_experiment_" + std::string(info->test_suite_name()) +
-                                     "_" + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  [[nodiscard]] const fs::path& path() const { return path_; }
-  [[nodiscard]] fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+// A fresh folder, removed afterwards.
+using TempFolder = scout::testing::TempDir;
 
 inline void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

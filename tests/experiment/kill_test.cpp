@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -113,27 +114,29 @@ TEST(KillTest, SigkillAtRandomMomentsThenResumeEqualsAnUninterruptedRun) {
   const std::int64_t total = queryInteger(reference, "SELECT count(*) FROM results");
   ASSERT_EQ(total, 300);
 
-  // Kill moments: during start-up, as soon as the database file appears
-  // (schema and job list being written), and then mid-run, once the rows
-  // reach a random count (so the kill lands mid-run however fast the machine
-  // is), a few milliseconds later.
+  // Kill moments, each defined by what the run has done, never by a delay (so
+  // the test means the same on a fast and on a slow machine): at once (start-up),
+  // as soon as the database file appears (schema and job list being written),
+  // and then, five times, as soon as the results table holds a few more rows
+  // than the last kill left (a random 5 .. 40 more; at most total - 20, so
+  // the run is always still going).
   Rng rng(20240501);
   int interrupted = 0;
   int partial = 0;
   std::int64_t rows_before = 0;
   for (int attempt = 0; attempt < 7; ++attempt) {
-    const std::int64_t target = attempt < 2 ? -1 : rng.uniformInt(1, total - 20);
+    const std::int64_t target =
+        attempt < 2 ? -1 : std::min<std::int64_t>(total - 20, rows_before + rng.uniformInt(5, 40));
     const pid_t pid =
         spawnScout({"experiment", "run", cfg, "--db", killed.string(), "--jobs", "2", "-q"});
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (std::chrono::steady_clock::now() < deadline && waitpid(pid, nullptr, WNOHANG) == 0) {
-      if (attempt == 0) break;
+    // A generous bound on a stuck run only; the kill moment is the condition.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (attempt > 0 && std::chrono::steady_clock::now() < deadline &&
+           waitpid(pid, nullptr, WNOHANG) == 0) {
       if (attempt == 1 && fs::exists(killed)) break;
       if (attempt >= 2 && rowCount(killed) >= target) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    std::this_thread::sleep_for(
-        std::chrono::milliseconds(attempt == 0 ? 2 : rng.uniformInt(0, 15)));
     kill(pid, SIGKILL);
     const int status = waitFor(pid);
     interrupted += WIFSIGNALED(status) ? 1 : 0;

@@ -18,6 +18,7 @@
 
 #include "scout/core/error.hpp"
 #include "scout/grid/grid.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::io::test {
 
@@ -27,28 +28,7 @@ namespace fs = std::filesystem;
 inline fs::path dataDir() { return fs::path(SCOUT_DATA_DIR); }
 
 /// A fresh folder under the system temp folder, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    std::random_device seed;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("scout_io_" + std::string(info != nullptr ? info->name() : "test") + "_" +
-             std::to_string(seed()));
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-  [[nodiscard]] fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using TempDir = scout::testing::TempDir;
 
 inline void writeBytes(const fs::path& path, std::string_view bytes) {
   std::ofstream out(path, std::ios::binary);

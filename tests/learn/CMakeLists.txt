@@ -9,7 +9,8 @@ if(SCOUT_WITH_TORCH)
   # Training and inference; no libtorch header here (only scout's API), so
   # these compile fast too. The TorchScript fixture comes from
   # scripts/make_torchscript_fixture.py.
-  scout_add_test_module(scout_learn_tests model_test.cpp train_test.cpp)
+  # Training runs the real pipeline (dataset, epochs): e2e.
+  scout_add_test_module(scout_learn_tests E2E_FILTER "Train.*" model_test.cpp train_test.cpp)
   target_link_libraries(scout_learn_tests PRIVATE scout_learn nlohmann_json::nlohmann_json)
   target_compile_definitions(scout_learn_tests PRIVATE
     SCOUT_LEARN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -10,6 +10,7 @@
 #include "scout/learn/cost_to_go_features.hpp"
 #include "scout/learn/dataset.hpp"
 #include "scout/learn/npy.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -32,13 +33,11 @@ DatasetParams tinyCostToGo() {
 class CostToGoDataset : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ =
-        fs::temp_directory_path() /
-        ("scout_ctg_dataset_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    tmp_ = std::make_unique<scout::testing::TempDir>("ctg-dataset");
+    root_ = tmp_->path() / "test";
   }
-  void TearDown() override { fs::remove_all(root_); }
+  void TearDown() override { tmp_.reset(); }
+  std::unique_ptr<scout::testing::TempDir> tmp_;
   fs::path root_;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "scout/core/error.hpp"
@@ -15,6 +16,7 @@
 #include "scout/learn/cost_to_go_features.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -102,12 +104,11 @@ fs::path writeRandomModel(const fs::path& dir, std::uint64_t seed) {
 class CostToGoModelTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("scout_ctg_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    tmp_ = std::make_unique<scout::testing::TempDir>("ctg");
+    dir_ = tmp_->path() / "test";
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { tmp_.reset(); }
+  std::unique_ptr<scout::testing::TempDir> tmp_;
   fs::path dir_;
 };
 

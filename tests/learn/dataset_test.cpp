@@ -6,6 +6,7 @@
 
 #include "scout/core/error.hpp"
 #include "scout/learn/state.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -25,7 +26,7 @@ DatasetParams tinyParams() {
 }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "scout_dataset_test" / name;
+  const fs::path dir = scout::testing::processTempDir() / "dataset" / name;
   fs::remove_all(dir);
   return dir;
 }

@@ -8,6 +8,7 @@
 #include "scout/core/error.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(SCOUT_LEARN_TEST_DATA);
 
 fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "scout_model_test" / name;
+  const fs::path dir = scout::testing::processTempDir() / "model" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

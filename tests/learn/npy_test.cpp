@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "scout/core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -12,12 +13,12 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path tempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "scout_npy_test";
+  const fs::path dir = scout::testing::processTempDir() / "npy";
   fs::create_directories(dir);
   return dir / name;
 }
 
-void clearTempDir() { fs::remove_all(fs::temp_directory_path() / "scout_npy_test"); }
+void clearTempDir() { fs::remove_all(scout::testing::processTempDir() / "npy"); }
 
 TEST(Npy, RoundTripsEveryType) {
   clearTempDir();

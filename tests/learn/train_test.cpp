@@ -12,6 +12,7 @@
 #include "scout/learn/model.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "scout_train_test" / name;
+  const fs::path dir = scout::testing::processTempDir() / "train" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scout/core/error.hpp"
 #include "scout/viz/image.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::viz {
 namespace {
@@ -24,12 +26,11 @@ constexpr Rgb kBlue{40, 90, 255};
 class GifWriterTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("scout_viz_gif_" + std::string(info->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    tmp_ = std::make_unique<scout::testing::TempDir>("viz");
+    dir_ = tmp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { tmp_.reset(); }
+  std::unique_ptr<scout::testing::TempDir> tmp_;
   fs::path dir_;
 };
 

@@ -31,6 +31,10 @@ namespace scout::learn {
 /// The card beside a model file: "dir/model.pt" -> "dir/model.card.json".
 std::filesystem::path modelCardPath(const std::filesystem::path& model);
 
+/// The card formats: scout's own weights and TorchScript.
+inline constexpr const char* kScoutCnnFormat = "scout-cnn";
+inline constexpr const char* kTorchScriptFormat = "torchscript";
+
 /// scout's CNN, in one of two layouts (the card's architecture.name):
 ///  - "scout-cnn-v2" (kPooledCnn, the default): a fixed 5 x 5 average pool
 ///    takes [2, 50, 50] to [2, 10, 10]; one convolution 3x3 stride 2 pad 1
@@ -56,6 +60,19 @@ struct NetworkArch {
   static std::vector<int> defaultChannels(const std::string& name);
   void validate() const;
 };
+
+/// What a model card says.
+struct ModelCard {
+  std::string text;  ///< the card as read
+  std::string kind;  ///< kScoutCnnFormat or kTorchScriptFormat
+  int d = 0;         ///< state size [cells], valid (validateStateSize)
+  NetworkArch arch;  ///< the layout (a kScoutCnnFormat card only; default otherwise)
+};
+
+/// Reads and checks a model card (no libtorch needed). Throws ParseError naming
+/// the card for a missing or unreadable file, bad JSON, a missing or mistyped
+/// key, an unknown format, a d out of range or a bad architecture.
+ModelCard readModelCard(const std::filesystem::path& card_path);
 
 struct ModelLoadOptions {
   /// The planner's state size d [cells]; 0 takes the card's. A card that says

@@ -1,0 +1,8 @@
+// libFuzzer target: cost-to-go models (scout-ctg JSON, CostToGoModel::load) (fuzz/README.md).
+#define SCOUT_FUZZ_LEARN_CORE
+#include "fuzz_support.hpp"
+#include "readers.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return scout::fuzz::runOne(data, size, "input.json", scout::fuzz::readCostToGoModel);
+}
