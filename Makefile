@@ -42,7 +42,7 @@ demo: configure
 NOTORCH_BUILD_DIR ?= build-notorch
 $(NOTORCH_BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(NOTORCH_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSCOUT_WITH_TORCH=OFF \
-	  -DSCOUT_BUILD_BENCHMARKS=OFF
+	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_PYTHON=OFF
 
 check-notorch: deps $(NOTORCH_BUILD_DIR)/CMakeCache.txt
 	cmake --build $(NOTORCH_BUILD_DIR) -j $(JOBS) --target scout unit_tests
@@ -56,7 +56,7 @@ SAN_FLAGS = -O1 -g -fno-omit-frame-pointer
 $(ASAN_BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=None -DSCOUT_WITH_TORCH=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS) -fsanitize=address,undefined -fno-sanitize-recover=all" \
-	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF
+	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF -DSCOUT_BUILD_PYTHON=OFF
 
 sanitize: deps $(ASAN_BUILD_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_BUILD_DIR) -j $(JOBS) --target unit_tests
@@ -72,7 +72,7 @@ TSAN_TESTS ?= RunnerTest|Oracle|Dataset|CostToGoDataset
 $(TSAN_BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(TSAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=None -DSCOUT_WITH_TORCH=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS) -fsanitize=thread" \
-	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF
+	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF -DSCOUT_BUILD_PYTHON=OFF
 
 sanitize-thread: deps $(TSAN_BUILD_DIR)/CMakeCache.txt
 	cmake --build $(TSAN_BUILD_DIR) -j $(JOBS) --target scout_experiment_tests scout_learn_core_tests
@@ -106,7 +106,7 @@ $(FUZZ_BUILD_DIR)/CMakeCache.txt:
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_BUILD_TYPE=None \
 	  -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" -DSCOUT_BUILD_FUZZERS=ON -DSCOUT_WITH_TORCH=OFF \
 	  -DSCOUT_BUILD_TESTS=OFF -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF \
-	  -DSCOUT_BUILD_CLI=OFF
+	  -DSCOUT_BUILD_CLI=OFF -DSCOUT_BUILD_PYTHON=OFF
 
 fuzz-build: deps $(FUZZ_BUILD_DIR)/CMakeCache.txt
 	cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS) --target fuzzers

@@ -50,9 +50,9 @@ inline void readImage(const fs::path& path) {
 /// image) and map.map (a config's map file). All 8 x 6, a wall round free cells.
 inline void writeFixtures(const fs::path& dir) {
   Grid<CellState> cells(8, 6, CellState::Free);
-  for (int x = 0; x < 8; ++x) cells(x, 0) = cells(x, 5) = CellState::Occupied;
-  for (int y = 0; y < 6; ++y) cells(0, y) = cells(7, y) = CellState::Occupied;
-  cells(3, 3) = CellState::Unknown;
+  for (int x = 0; x < 8; ++x) cells({x, 0}) = cells({x, 5}) = CellState::Occupied;
+  for (int y = 0; y < 6; ++y) cells({0, y}) = cells({7, y}) = CellState::Occupied;
+  cells({3, 3}) = CellState::Unknown;
   io::writeGreyImage(dir / "map.pgm", io::toGreyLevels(cells));
   io::writeGreyImage(dir / "map.png", io::toGreyLevels(cells));
   io::writeMap(dir / "map.map", cells);

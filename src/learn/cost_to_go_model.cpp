@@ -1,7 +1,9 @@
 #include "scout/learn/cost_to_go_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -35,7 +37,12 @@ std::vector<float> floats(const Json& j, const std::string& file, const std::str
   out.reserve(expected);
   for (const Json& v : j) {
     if (!v.is_number()) throw ParseError(file, key + ": expected numbers only");
-    out.push_back(v.get<float>());
+    // Beyond float's range the conversion would be undefined behaviour.
+    const double d = v.get<double>();
+    if (!(std::abs(d) <= std::numeric_limits<float>::max())) {
+      throw ParseError(file, key + ": " + formatNumber(d) + " is beyond the range of float");
+    }
+    out.push_back(static_cast<float>(d));
   }
   return out;
 }
@@ -54,66 +61,72 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
   } catch (const Json::parse_error& e) {
     throw ParseError(file, "byte " + std::to_string(e.byte) + ": not valid JSON");
   }
-  if (!j.is_object() || j.value("format", "") != kCostToGoFormat) {
-    throw ParseError(file, "format: expected \"" + std::string(kCostToGoFormat) + "\"");
-  }
-  if (j.value("version", 0) != 1) throw ParseError(file, "version: expected 1");
-  if (j.value("features", 0) != kCostToGoFeatures) {
-    throw ParseError(file, "features: expected " + std::to_string(kCostToGoFeatures));
-  }
-  auto model = std::make_unique<CostToGoModel>();
-  model->path_ = path;
-  model->mean_ = floats(j.value("input_mean", Json()), file, "input_mean", kCostToGoFeatures);
-  const std::vector<float> std_dev =
-      floats(j.value("input_std", Json()), file, "input_std", kCostToGoFeatures);
-  for (const float s : std_dev) {
-    if (!(s > 0)) throw ParseError(file, "input_std: expected positive numbers");
-    model->inv_std_.push_back(1.0f / s);
-  }
-  const Json& layers = j.value("layers", Json());
-  if (!layers.is_array() || layers.empty() || layers.size() > 8) {
-    throw ParseError(file, "layers: expected an array of 1 .. 8 layers");
-  }
-  int inputs = kCostToGoFeatures;
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    const std::string key = "layers[" + std::to_string(l) + "]";
-    const Json& weight = layers[l].value("weight", Json());
-    if (!weight.is_array() || weight.empty() || weight.size() > 4096) {
-      throw ParseError(file, key + ".weight: expected 1 .. 4096 rows");
+  // A key of the wrong JSON type (a string "format", a number for a layer)
+  // makes nlohmann::json throw; it is reported like every other malformed key.
+  try {
+    if (!j.is_object() || j.value("format", "") != kCostToGoFormat) {
+      throw ParseError(file, "format: expected \"" + std::string(kCostToGoFormat) + "\"");
     }
-    Layer layer;
-    layer.inputs = inputs;
-    layer.outputs = static_cast<int>(weight.size());
-    for (std::size_t r = 0; r < weight.size(); ++r) {
-      const std::vector<float> row =
-          floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
-                 static_cast<std::size_t>(inputs));
-      layer.weight.insert(layer.weight.end(), row.begin(), row.end());
+    if (j.value("version", 0) != 1) throw ParseError(file, "version: expected 1");
+    if (j.value("features", 0) != kCostToGoFeatures) {
+      throw ParseError(file, "features: expected " + std::to_string(kCostToGoFeatures));
     }
-    layer.bias = floats(layers[l].value("bias", Json()), file, key + ".bias",
-                        static_cast<std::size_t>(layer.outputs));
-    inputs = layer.outputs;
-    model->layers_.push_back(std::move(layer));
-  }
-  if (inputs != 1) throw ParseError(file, "layers: the last layer must have 1 output");
-  const Json& scale = j.value("output_scale", Json());
-  const Json& shift = j.value("output_shift", Json());
-  if (!scale.is_number() || !shift.is_number()) {
-    throw ParseError(file, "output_scale, output_shift: expected numbers");
-  }
-  model->scale_ = scale.get<double>();
-  model->shift_ = shift.get<double>();
-  model->card_text_ = j.value("card", Json::object()).dump();
-  const Layer& first = model->layers_.front();
-  for (int k = 0; k < first.inputs; ++k) {
-    for (int o = 0; o < first.outputs; ++o) {
-      if (first.weight[static_cast<std::size_t>(o) * first.inputs + k] != 0.0f) {
-        model->used_inputs_.push_back(k);
-        break;
+    auto model = std::make_unique<CostToGoModel>();
+    model->path_ = path;
+    model->mean_ = floats(j.value("input_mean", Json()), file, "input_mean", kCostToGoFeatures);
+    const std::vector<float> std_dev =
+        floats(j.value("input_std", Json()), file, "input_std", kCostToGoFeatures);
+    for (const float s : std_dev) {
+      if (!(s > 0)) throw ParseError(file, "input_std: expected positive numbers");
+      model->inv_std_.push_back(1.0f / s);
+    }
+    const Json& layers = j.value("layers", Json());
+    if (!layers.is_array() || layers.empty() || layers.size() > 8) {
+      throw ParseError(file, "layers: expected an array of 1 .. 8 layers");
+    }
+    int inputs = kCostToGoFeatures;
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+      const std::string key = "layers[" + std::to_string(l) + "]";
+      const Json& weight = layers[l].value("weight", Json());
+      if (!weight.is_array() || weight.empty() || weight.size() > 4096) {
+        throw ParseError(file, key + ".weight: expected 1 .. 4096 rows");
+      }
+      Layer layer;
+      layer.inputs = inputs;
+      layer.outputs = static_cast<int>(weight.size());
+      for (std::size_t r = 0; r < weight.size(); ++r) {
+        const std::vector<float> row =
+            floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
+                   static_cast<std::size_t>(inputs));
+        layer.weight.insert(layer.weight.end(), row.begin(), row.end());
+      }
+      layer.bias = floats(layers[l].value("bias", Json()), file, key + ".bias",
+                          static_cast<std::size_t>(layer.outputs));
+      inputs = layer.outputs;
+      model->layers_.push_back(std::move(layer));
+    }
+    if (inputs != 1) throw ParseError(file, "layers: the last layer must have 1 output");
+    const Json& scale = j.value("output_scale", Json());
+    const Json& shift = j.value("output_shift", Json());
+    if (!scale.is_number() || !shift.is_number()) {
+      throw ParseError(file, "output_scale, output_shift: expected numbers");
+    }
+    model->scale_ = scale.get<double>();
+    model->shift_ = shift.get<double>();
+    model->card_text_ = j.value("card", Json::object()).dump();
+    const Layer& first = model->layers_.front();
+    for (int k = 0; k < first.inputs; ++k) {
+      for (int o = 0; o < first.outputs; ++o) {
+        if (first.weight[static_cast<std::size_t>(o) * first.inputs + k] != 0.0f) {
+          model->used_inputs_.push_back(k);
+          break;
+        }
       }
     }
+    return model;
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(file, std::string("malformed cost-to-go model: ") + e.what());
   }
-  return model;
 }
 
 void CostToGoModel::predictFeatures(std::span<const float> features, std::span<double> out) {
