@@ -78,8 +78,11 @@ def main():
     put("pgm", "ascii.pgm", "P2\n# a comment\n4 3\n15\n0 15 15 0\n15 7 7 15\n0 0 15 15\n")
     put("pgm", "wide.pgm", b"P5 3 2 65535 " + struct.pack(">6H", 0, 65535, 300, 40000, 1, 2))
 
-    # PNG: the small public ROS map, and each colour type in a few pixels.
-    put("png", "levine.png", (DATA / "rosmaps" / "levine.png").read_bytes())
+    # PNG: a crop of a public ROS map (the whole maps decode too slowly under
+    # ASan for a 2 s limit on a loaded machine), and each colour type.
+    w, h, pixels = read_pgm(DATA / "rosmaps" / "depot.pgm")
+    c = crop(w, pixels, w // 3, h // 3, 32, 24)
+    put("png", "depot_crop.png", png(32, 24, 0, 8, [c[y * 32:(y + 1) * 32] for y in range(24)]))
     put("png", "grey8.png", png(4, 3, 0, 8, [bytes([0, 254, 205, 128])] * 3))
     put("png", "grey1.png", png(9, 2, 0, 1, [b"\xa5\x80", b"\x5a\x00"]))
     put("png", "grey16.png", png(2, 2, 0, 16, [b"\x00\x00\xff\xff", b"\x80\x00\x00\x10"]))

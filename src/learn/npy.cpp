@@ -1,6 +1,9 @@
 #include "scout/learn/npy.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "scout/core/error.hpp"
@@ -89,8 +92,12 @@ std::string dictValue(const std::string& dict, const std::string& key, const std
 
 NpyArray readNpy(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ParseError(file, "cannot open the .npy file");
+  // Sizes in the file are checked against the bytes present before anything
+  // is allocated.
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
   char magic[kMagicSize + 2];
   if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, kMagicSize) != 0) {
     throw ParseError(file, ParseError::ByteOffset{0}, "not a NumPy .npy file (bad magic string)");
@@ -111,6 +118,12 @@ NpyArray readNpy(const std::filesystem::path& path) {
   } else {
     throw ParseError(file, ParseError::ByteOffset{6},
                      "unsupported .npy version " + std::to_string(major));
+  }
+  const std::uint64_t header_start = major == 1 ? 10 : 12;
+  if (header_len > file_size - std::min(file_size, header_start)) {
+    throw ParseError(file, ParseError::ByteOffset{8},
+                     "header of " + std::to_string(header_len) + " bytes, but the file has " +
+                         std::to_string(file_size) + " bytes in all");
   }
   std::string dict(header_len, '\0');
   if (!in.read(dict.data(), static_cast<std::streamsize>(header_len))) {
@@ -138,16 +151,45 @@ NpyArray readNpy(const std::filesystem::path& path) {
     if (c >= '0' && c <= '9') {
       number.push_back(c);
     } else if (c == ',' || c == ')') {
-      if (!number.empty()) a.shape.push_back(std::stoull(number));
+      if (!number.empty()) {
+        std::size_t value = 0;
+        const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+        if (ec != std::errc() || end != number.data() + number.size()) {
+          throw ParseError(file, ParseError::ByteOffset{header_start},
+                           "shape " + shape + ": a dimension too large");
+        }
+        a.shape.push_back(value);
+      }
       number.clear();
     } else if (c != ' ' && c != 'L') {
       throw ParseError(file, ParseError::ByteOffset{10}, "bad shape " + shape);
     }
   }
-  const std::size_t bytes = a.count() * npySize(a.type);
-  a.bytes.resize(bytes);
+  // The element count and byte size, refusing a shape whose product
+  // overflows (it would wrap to a small size and describe data not there).
+  const std::uint64_t data_start = header_start + header_len;
+  const std::uint64_t available = file_size - data_start;
+  const bool empty = std::find(a.shape.begin(), a.shape.end(), 0U) != a.shape.end();
+  std::uint64_t bytes = empty ? 0 : npySize(a.type);
+  for (const std::size_t dim : a.shape) {
+    if (dim != 0 && bytes > std::numeric_limits<std::uint64_t>::max() / dim) {
+      bytes = std::numeric_limits<std::uint64_t>::max();
+      break;
+    }
+    bytes *= dim;
+  }
+  if (bytes > available) {
+    throw ParseError(
+        file, ParseError::ByteOffset{static_cast<std::size_t>(file_size)},
+        "shape " + shape + " needs " +
+            (bytes == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
+                                                                : std::to_string(bytes)) +
+            " bytes of data, but the file ends after " + std::to_string(available));
+  }
+  a.bytes.resize(static_cast<std::size_t>(bytes));
   if (!in.read(reinterpret_cast<char*>(a.bytes.data()), static_cast<std::streamsize>(bytes))) {
-    throw ParseError(file, ParseError::ByteOffset{static_cast<std::size_t>(in.gcount())},
+    throw ParseError(file,
+                     ParseError::ByteOffset{static_cast<std::size_t>(data_start + in.gcount())},
                      "file ends before its " + std::to_string(bytes) + " bytes of data");
   }
   return a;

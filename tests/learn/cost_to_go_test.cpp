@@ -186,5 +186,21 @@ TEST_F(CostToGoModelTest, MalformedFilesNameTheKey) {
   EXPECT_FALSE(isCostToGoModelFile(dir_ / "broken.json"));
 }
 
+// Inputs from fuzzing (fuzz/regressions/cost_to_go_model/): keys of the wrong
+// JSON type and numbers beyond float's range are ParseErrors naming the file,
+// not nlohmann::json exceptions or undefined float conversions.
+TEST_F(CostToGoModelTest, MistypedKeysAndHugeNumbersAreParseErrors) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "fuzz" / "regressions" / "cost_to_go_model";
+  for (const char* name : {"format_number.json", "version_string.json", "layer_not_object.json",
+                           "weight_beyond_float.json"}) {
+    try {
+      CostToGoModel::load(dir / name);
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace scout::learn

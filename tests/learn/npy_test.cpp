@@ -74,5 +74,17 @@ TEST(Npy, RejectsBadFiles) {
   }
 }
 
+// Inputs the fuzzer (fuzz/README.md) and review found: a header length or a
+// shape beyond the file's bytes (and a shape whose product wraps around 2^64)
+// are ParseErrors, never a giant allocation, a std::out_of_range or an array
+// that claims data it does not hold.
+TEST(Npy, RefusesSizesBeyondTheFile) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "fuzz" / "regressions" / "npy";
+  for (const char* name :
+       {"huge_header_v2.npy", "shape_digits.npy", "shape_huge.npy", "shape_overflow.npy"}) {
+    EXPECT_THROW((void)readNpy(dir / name), ParseError) << name;
+  }
+}
+
 }  // namespace
 }  // namespace scout::learn
