@@ -1,0 +1,169 @@
+#include "scout/run/run_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scout/core/error.hpp"
+#include "scout/core/random.hpp"
+#include "scout/experiment/jobs.hpp"
+#include "scout/grid/start_cell.hpp"
+#include "scout/learn/cost_to_go_model.hpp"
+#include "scout/learn/model.hpp"
+
+namespace scout::run {
+
+Connectivity parseConnectivity(int connectivity) {
+  if (connectivity == 4) return Connectivity::Four;
+  if (connectivity == 8) return Connectivity::Eight;
+  throw ParameterError("--connectivity", std::to_string(connectivity), "4 or 8");
+}
+
+PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool have_model) {
+  PlannerConfig config = defaultPlannerConfig(name);
+  config.lookahead = o.lookahead;
+  HeuristicWeights& w = config.frontier.evaluator.weights;
+  if (have_model && name == "paper") w.gamma = 1;
+  if (!std::isnan(o.alpha)) w.alpha = o.alpha;
+  if (!std::isnan(o.beta)) w.beta = o.beta;
+  if (!std::isnan(o.gamma)) w.gamma = o.gamma;
+  if (!std::isnan(o.delta)) w.delta = o.delta;
+  config.frontier.sampling = {o.n, o.k};
+  EvaluatorParams& e = config.frontier.evaluator;
+  e.filter_mask = parsePocketFilterMask(o.filter_mask, "--filter-mask");
+  e.filters.combine = parsePocketFilterCombine(o.filter_combine, "--filter-combine");
+  e.filters.set = parsePocketFilterSet(o.filter_set, "--filter-set");
+  e.filters.counts = parsePocketFilterCounts(o.filter_counts, "--filter-counts");
+  e.filters.compare = parsePocketFilterCompare(o.filter_compare, "--filter-compare");
+  if (!o.filter_reading.empty()) {
+    const PocketFilterReading r = parseReading(o.filter_reading, "--filter-reading");
+    e.filter_mask = r.mask;
+    e.filters.combine = r.combine;
+    e.filters.set = r.set;
+    e.filters.counts = r.counts;
+    e.filters.compare = r.compare;
+  }
+  config.frontier.evaluator.connectivity = parseConnectivity(o.connectivity);
+  config.frontier.reference = o.reference;
+  config.validate();
+  return config;
+}
+
+EpisodeParams episodeParams(const RunParams& o) {
+  EpisodeParams ep;
+  ep.sensor.shape = parseSensorShape(o.sensor);
+  ep.sensor.radius = o.radius;
+  ep.sensor.occlusion = o.occlusion;
+  ep.connectivity = parseConnectivity(o.connectivity);
+  ep.mode = parseExecutionMode(o.replan);
+  ep.max_steps = o.max_steps;
+  ep.seed = o.episode_seed.value_or(o.seed);
+  ep.validate();
+  return ep;
+}
+
+RunModel loadRunModel(const RunParams& o, const std::vector<std::string>& planners) {
+  const auto named = [&planners](const char* name) {
+    return std::find(planners.begin(), planners.end(), name) != planners.end();
+  };
+  const bool learned = named("learned");
+  RunModel out;
+  out.path = o.model;
+#ifdef SCOUT_DEFAULT_COST_TO_GO_MODEL
+  if (out.path.empty() && learned && std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+    out.path = SCOUT_DEFAULT_COST_TO_GO_MODEL;
+  }
+#endif
+#ifdef SCOUT_DEFAULT_MODEL
+  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && named("paper") &&
+      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
+    out.path = SCOUT_DEFAULT_MODEL;
+  }
+#endif
+  if (out.path.empty()) return out;
+  if (learned) {
+    out.model = learn::CostToGoModel::load(out.path);
+    return out;
+  }
+  auto h3 = learn::loadModel(out.path, {o.state_size, 1});
+  out.d = h3->d();
+  out.model = std::move(h3);
+  return out;
+}
+
+PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int scale, bool gif,
+                              int gif_every) {
+  PictureOptions pictures;
+  pictures.snapshots = parseSnapshotSpecs(snapshots);
+  pictures.overlay = overlay;
+  pictures.scale = scale;
+  pictures.gif = gif;
+  pictures.gif_every = gif_every;
+  requireInRange("--scale", pictures.scale, 0, 64);
+  requireInRange("--gif-every", pictures.gif_every, 0, 1 << 30);
+  return pictures;
+}
+
+nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& model_path,
+                                   int model_d) {
+  nlohmann::ordered_json j;
+  j["name"] = c.name;
+  if (c.name != "nearest") {
+    const HeuristicWeights& w = c.frontier.evaluator.weights;
+    j["alpha"] = w.alpha;
+    j["beta"] = w.beta;
+    j["gamma"] = w.gamma;
+    j["delta"] = w.delta;
+    j["N"] = c.frontier.sampling.n;
+    j["k"] = c.frontier.sampling.k;
+    j["filter_mask"] = toString(c.frontier.evaluator.filter_mask);
+    const PocketFilterParams& f = c.frontier.evaluator.filters;
+    j["filter_combine"] = toString(f.combine);
+    j["filter_set"] = toString(f.set);
+    j["filter_counts"] = toString(f.counts);
+    j["filter_compare"] = toString(f.compare);
+    j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
+    j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
+    j["reference_evaluation"] = c.frontier.reference;
+    if (w.gamma != 0 && !model_path.empty()) {
+      j["h3_model"] = model_path;
+      if (model_d != 0) j["h3_model_d"] = model_d;
+    }
+    if (c.isLookahead()) {
+      j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
+    }
+  }
+  return j;
+}
+
+nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& o,
+                                         const OccupancyGrid& truth, Cell start, bool start_given,
+                                         const EpisodeParams& ep,
+                                         const nlohmann::ordered_json& planner) {
+  map_json["seed"] = o.seed;
+  map_json["width"] = truth.width();
+  map_json["height"] = truth.height();
+  nlohmann::ordered_json params;
+  params["scout_version"] = "0.1.0";
+  params["map"] = map_json;
+  params["start"] = {start.x, start.y};
+  params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
+  params["episode_seed"] = ep.seed;
+  params["planner"] = planner;
+  params["sensor"] = {{"shape", toString(ep.sensor.shape)},
+                      {"radius", ep.sensor.radius},
+                      {"occlusion", ep.sensor.occlusion}};
+  params["connectivity"] = o.connectivity;
+  params["replan"] = toString(ep.mode);
+  params["max_steps"] =
+      ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+  return params;
+}
+
+Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed) {
+  if (given) return *given;
+  const std::optional<Cell> drawn = drawStartCell(truth, deriveSeed(seed, kStartCellSalt));
+  if (!drawn) throw Error("the map has no free cell to start from");
+  return *drawn;
+}
+
+}  // namespace scout::run
