@@ -1,7 +1,8 @@
 # The experiment module: configs, jobs, the results store, the runner (with a
 # SIGKILL-and-resume test of the built scout tool), statistics and reports.
-# The SIGKILL-and-resume test runs the built tool: e2e.
-scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
+# e2e: the SIGKILL-and-resume test (it runs the built tool) and the tests that run
+# whole experiments (the H4 sweeps, the paper design check).
+scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*:H4Sweep.*:PaperTest.ParamsExperimentIsThePapersDesign"
   config_test.cpp
   statistics_test.cpp
   store_test.cpp
