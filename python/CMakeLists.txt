@@ -52,8 +52,9 @@ if(SCOUT_BUILD_TESTS)
   # pytest from Debian's python3-pytest, through the same interpreter.
   add_test(NAME python_tests
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # Tiers (tests/CMakeLists.txt): the pytest suite runs the tool and experiments, e2e.
   set_tests_properties(python_tests PROPERTIES
-    LABELS python
+    LABELS "python;e2e"
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # The examples run (small) so that they cannot rot.
@@ -66,7 +67,7 @@ if(SCOUT_BUILD_TESTS)
            COMMAND /usr/bin/python3 ${example_dir}/train_h3_torch.py --scout $<TARGET_FILE:scout>
                    --maps 3 --epochs 1 --episodes 1 --out ${CMAKE_CURRENT_BINARY_DIR}/example_h3_torch.pt)
   set_tests_properties(python_example_compare_planners python_example_train_h3_torch PROPERTIES
-    LABELS "python;example"
+    LABELS "python;example;e2e"
     TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
 endif()

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "scout/core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scout::learn {
 namespace {
@@ -12,12 +13,12 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path tempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "scout_npy_test";
+  const fs::path dir = scout::testing::processTempDir() / "npy";
   fs::create_directories(dir);
   return dir / name;
 }
 
-void clearTempDir() { fs::remove_all(fs::temp_directory_path() / "scout_npy_test"); }
+void clearTempDir() { fs::remove_all(scout::testing::processTempDir() / "npy"); }
 
 TEST(Npy, RoundTripsEveryType) {
   clearTempDir();
@@ -70,6 +71,18 @@ TEST(Npy, RejectsBadFiles) {
     FAIL();
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("cut.npy"), std::string::npos);
+  }
+}
+
+// Inputs the fuzzer (fuzz/README.md) and review found: a header length or a
+// shape beyond the file's bytes (and a shape whose product wraps around 2^64)
+// are ParseErrors, never a giant allocation, a std::out_of_range or an array
+// that claims data it does not hold.
+TEST(Npy, RefusesSizesBeyondTheFile) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "fuzz" / "regressions" / "npy";
+  for (const char* name :
+       {"huge_header_v2.npy", "shape_digits.npy", "shape_huge.npy", "shape_overflow.npy"}) {
+    EXPECT_THROW((void)readNpy(dir / name), ParseError) << name;
   }
 }
 
