@@ -52,7 +52,9 @@ check-notorch: deps $(NOTORCH_BUILD_DIR)/CMakeCache.txt
 # stops the test (halt_on_error) and fails it. libtorch is not instrumented, so
 # this tier builds without it (the torch code is the one part it leaves out).
 ASAN_BUILD_DIR ?= build-asan
-SAN_FLAGS = -O1 -g -fno-omit-frame-pointer
+# GCC 12 warns falsely (maybe-uninitialized, inside libstdc++'s std::regex) at
+# -O1 with the sanitizers, and the build treats warnings as errors.
+SAN_FLAGS = -O1 -g -fno-omit-frame-pointer -Wno-maybe-uninitialized
 $(ASAN_BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=None -DSCOUT_WITH_TORCH=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS) -fsanitize=address,undefined -fno-sanitize-recover=all" \
