@@ -29,17 +29,18 @@ struct RunParams {
   std::optional<std::uint64_t> episode_seed;  ///< frontier sampling seed (default: seed)
   std::string planner = "paper";
   double alpha = kUnset, beta = kUnset, gamma = kUnset, delta = kUnset;
-  int n = 15;                           ///< frontier points per decision
-  int k = 12;                           ///< of which the nearest k
-  std::string filter_mask = "current";  ///< H4 reads: "current", "temp" or "temp-without-point"
-  std::string filter_combine = "any";   ///< "any", "all", "count" or "fraction"
-  std::string filter_set = "all";       ///< "all" or "larger"
+  int n = 15;                              ///< frontier points per decision
+  int k = 12;                              ///< of which the nearest k
+  std::string filter_mask = "current";     ///< H4 reads: "current", "temp" or "temp-without-point"
+  std::string filter_combine = "any";      ///< "any", "all", "count" or "fraction"
+  std::string filter_set = "all";          ///< "all" or "larger"
   std::string filter_counts = "explored";  ///< "explored" or "free"
   std::string filter_compare = "ge";       ///< "ge" or "gt"
-  std::string filter_reading;  ///< all five as MASK.COMBINE.SET.COUNTS.COMPARE; "" : the single ones
-  bool reference = false;               ///< the reference evaluation (slow, same result)
-  int radius = 3;                       ///< sensor radius [cells]
-  std::string sensor = "square";        ///< "square" or "circle"
+  std::string
+      filter_reading;      ///< all five as MASK.COMBINE.SET.COUNTS.COMPARE; "" : the single ones
+  bool reference = false;  ///< the reference evaluation (slow, same result)
+  int radius = 3;          ///< sensor radius [cells]
+  std::string sensor = "square";  ///< "square" or "circle"
   bool occlusion = false;
   int connectivity = 4;           ///< 4 or 8
   std::string replan = "follow";  ///< "follow" or "receding"
