@@ -5,9 +5,20 @@
 #include <sstream>
 
 #include "scout/core/error.hpp"
+#include "scout/episode/episode_start.hpp"
 #include "scout/episode/exploration.hpp"
 
 namespace scout {
+
+void checkEpisodeStart(const OccupancyGrid& truth, Cell start) {
+  if (!truth.contains(start) || truth(start) != CellState::Free) {
+    std::ostringstream cell;
+    cell << start;
+    throw ParameterError("start", cell.str(),
+                         truth.contains(start) ? "a free cell (this one is inside an obstacle)"
+                                               : "a cell inside the map");
+  }
+}
 
 const char* toString(ExecutionMode mode) noexcept {
   return mode == ExecutionMode::FollowPath ? "follow" : "receding";
@@ -33,22 +44,12 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void checkStart(const OccupancyGrid& truth, Cell start) {
-  if (!truth.contains(start) || truth(start) != CellState::Free) {
-    std::ostringstream cell;
-    cell << start;
-    throw ParameterError("start", cell.str(),
-                         truth.contains(start) ? "a free cell (this one is inside an obstacle)"
-                                               : "a cell inside the map");
-  }
-}
-
 }  // namespace
 
 EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planner,
                          const EpisodeParams& params, EpisodeObserver* observer) {
   params.validate();
-  checkStart(truth, start);
+  checkEpisodeStart(truth, start);
   const auto t0 = Clock::now();
   EpisodeRecord record;
   const CoverageTarget target = coverageTarget(truth, start, params.connectivity);

@@ -2,9 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 #include "scout/core/error.hpp"
+#include "scout/episode/episode_start.hpp"
 #include "scout/search/passability.hpp"
 
 // The bookkeeping below is runEpisode's (episode.cpp), split at the decision;
@@ -21,13 +21,7 @@ double nowSeconds() {
 const OccupancyGrid& checkedStart(const OccupancyGrid& truth, Cell start,
                                   const EpisodeParams& params) {
   params.validate();
-  if (!truth.contains(start) || truth(start) != CellState::Free) {
-    std::ostringstream cell;
-    cell << start;
-    throw ParameterError("start", cell.str(),
-                         truth.contains(start) ? "a free cell (this one is inside an obstacle)"
-                                               : "a cell inside the map");
-  }
+  checkEpisodeStart(truth, start);
   return truth;
 }
 
