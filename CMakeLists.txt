@@ -39,6 +39,7 @@ add_library(scout_core
   src/grid/rooms_generator.cpp
   src/grid/maze_generator.cpp
   src/grid/map_generator.cpp
+  src/grid/resample.cpp
   src/world/sensor.cpp
   src/world/belief.cpp
   src/world/coverage.cpp
@@ -73,14 +74,18 @@ target_link_libraries(scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings>)
 # --- scout::io: map file formats (libpng, yaml-cpp). -------------------------------
 find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
 add_library(scout_io
   src/io/map_file.cpp
   src/io/movingai_map.cpp
   src/io/ros_map.cpp
   src/io/grey_image.cpp
+  src/io/houseexpo_map.cpp
+  src/io/map_convert.cpp
 )
 add_library(scout::io ALIAS scout_io)
-target_link_libraries(scout_io PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG yaml-cpp)
+target_link_libraries(scout_io PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG yaml-cpp
+                      nlohmann_json::nlohmann_json)
 
 # --- scout::viz: pictures and animations (libpng, giflib). --------------------------
 find_package(GIF REQUIRED)
@@ -112,6 +117,7 @@ add_library(scout_experiment
   src/experiment/learned.cpp
   src/experiment/beyond.cpp
   src/experiment/h4.cpp
+  src/experiment/floorplans.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io

@@ -1,4 +1,4 @@
-// `scout map generate` and `scout map info`.
+// `scout map generate`, `scout map info` and `scout map convert`.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "scout/grid/components.hpp"
 #include "scout/grid/map_generator.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/io/map_convert.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/world/coverage.hpp"
 
@@ -43,10 +44,12 @@ void addInfo(CLI::App& map, int& exit_code) {
     std::string start;
     std::uint64_t seed = 1;
     int connectivity = 4;
+    io::MapReadOptions read;
   };
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = map.add_subcommand("info", "Print a map's size, counts, components, R and C");
-  cmd->add_option("file", options->file, "Map file (.png, .pgm, .map, .yaml)")->required();
+  cmd->add_option("file", options->file, "Map file (.png, .pgm, .map, .yaml, .json)")->required();
+  addReadOptions(*cmd, options->read);
   cmd->add_option("--start", options->start,
                   "Start cell X,Y (default: the start-cell rule drawn from --seed)");
   cmd->add_option("--seed", options->seed, "Seed of the default start cell")->capture_default_str();
@@ -54,7 +57,7 @@ void addInfo(CLI::App& map, int& exit_code) {
       ->check(CLI::IsMember({4, 8}))
       ->capture_default_str();
   cmd->callback([options, &exit_code] {
-    const io::MapFile file = io::readMap(options->file);
+    const io::MapFile file = io::readMap(options->file, options->read);
     const Connectivity connectivity =
         options->connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
     std::size_t counts[3] = {0, 0, 0};
@@ -92,6 +95,35 @@ void addInfo(CLI::App& map, int& exit_code) {
   });
 }
 
+void addConvert(CLI::App& map, int& exit_code) {
+  struct ConvertOptions {
+    std::string in;
+    std::string out;
+    io::MapConvertParams params;
+  };
+  auto options = std::make_shared<ConvertOptions>();
+  CLI::App* cmd = map.add_subcommand(
+      "convert", "Resample a map to coarser cells (a coarse cell is occupied if any fine one is)");
+  cmd->add_option("in", options->in, "Input map (.png, .pgm, .map, .yaml, .json)")->required();
+  cmd->add_option("out", options->out, "Output map (.png, .pgm, .map, .yaml)")->required();
+  cmd->add_option("--resolution", options->params.resolution,
+                  "Output cell size [m / cell; cell units of the input for .map and images]")
+      ->required();
+  cmd->add_option("--source-resolution", options->params.source_resolution,
+                  "Input cell size (default: the YAML's, the HouseExpo read resolution, 1 for "
+                  ".map and images)");
+  cmd->add_option("--read-resolution", options->params.read.resolution,
+                  "HouseExpo input: rasterise at this cell size first [m / cell]")
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] {
+    const io::MapConvertResult r = io::convertMap(options->in, options->out, options->params);
+    std::cout << "wrote " << options->out << " (" << r.cells.width() << " x " << r.cells.height()
+              << " cells of " << formatNumber(options->params.resolution) << ", from " << r.width
+              << " x " << r.height << " cells of " << formatNumber(r.source_resolution) << ")\n";
+    exit_code = 0;
+  });
+}
+
 }  // namespace
 
 void addMapCommand(CLI::App& app, int& exit_code) {
@@ -99,6 +131,7 @@ void addMapCommand(CLI::App& app, int& exit_code) {
   map->require_subcommand(1);
   addGenerate(*map, exit_code);
   addInfo(*map, exit_code);
+  addConvert(*map, exit_code);
 }
 
 }  // namespace scout::cli

@@ -31,6 +31,12 @@ void addMapOptions(CLI::App& cmd, MapOptions& o) {
       ->capture_default_str();
 }
 
+void addReadOptions(CLI::App& cmd, io::MapReadOptions& options) {
+  cmd.add_option("--resolution", options.resolution,
+                 "HouseExpo plans (.json): cell size to rasterise at [m / cell]")
+      ->capture_default_str();
+}
+
 MapGeneratorParams toGeneratorParams(const MapOptions& o) {
   const int width = o.width > 0 ? o.width : o.size;
   const int height = o.height > 0 ? o.height : o.size;

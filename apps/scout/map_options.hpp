@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scout/grid/map_generator.hpp"
+#include "scout/io/map_file.hpp"
 
 namespace scout::cli {
 
@@ -26,6 +27,8 @@ struct MapOptions {
 
 /// Registers --generator, --size, --width, --height and each generator's flags.
 void addMapOptions(CLI::App& cmd, MapOptions& options);
+/// Registers --resolution: the cell size at which HouseExpo plans (.json) are read.
+void addReadOptions(CLI::App& cmd, io::MapReadOptions& options);
 /// The generator parameters the options describe (validated when generating).
 MapGeneratorParams toGeneratorParams(const MapOptions& options);
 

@@ -19,6 +19,7 @@
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/beyond.hpp"
+#include "scout/experiment/floorplans.hpp"
 #include "scout/experiment/learned.hpp"
 #include "scout/experiment/paper.hpp"
 #include "scout/experiment/runner.hpp"
@@ -560,6 +561,39 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
   }
 }
 
+// `reproduce floorplans`: configs/floorplans.toml, run, the table.
+void floorplansCommand(const BeyondCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FloorplansDesign design;
+  design.quick = o.quick;
+  const ExperimentConfig config = floorplansConfig(o.config, design);
+  const auto [run, run_s, report, against] = runAndReport(config, o.db, o.jobs, o.quiet);
+  const SensorModel& sensor = config.world.sensor;
+  std::size_t plans = 0;
+  for (const MapSetSpec& s : config.map_sets) plans += s.files.size();
+  std::cout << config.name << "\n\n"
+            << plans << " HouseExpo plans at "
+            << formatNumber(config.map_sets.front().read.resolution) << " m per cell, "
+            << config.episodes << " episode(s) per plan (" << toString(config.world.start)
+            << " starts), laser: range " << formatNumber(sensor.laser.range) << " cells, fov "
+            << formatNumber(sensor.laser.fov) << " degrees, " << sensor.laser.beams
+            << " beams. mu and S: 95 % intervals over plans (S paired per plan).\n\n"
+            << floorplansTable(report, config);
+  std::printf(
+      "%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
+      "all%s\n",
+      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+      o.quick ? ". --quick: 3 plans, 1 episode each; NOT the design of the README's table" : "");
+  const std::string out =
+      !o.out.empty()
+          ? o.out
+          : (std::filesystem::path(o.work) / (o.quick ? "floorplans-quick" : "floorplans"))
+                .string();
+  const WrittenReport written = writeReport(report, out);
+  std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
+              written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+}
+
 void addBeyondOptions(CLI::App& cmd, BeyondCli& o) {
   cmd.add_flag("--quick", o.quick, "1 map per set and size, 1 episode, short rollouts (tests)");
   cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
@@ -661,6 +695,18 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
     addBeyondOptions(*sub, *o);
     sub->callback([o, bound_only, &exit_code] {
       beyondCommand(*o, bound_only);
+      exit_code = 0;
+    });
+  }
+  {
+    auto o = std::make_shared<BeyondCli>();
+    o->config = defaultFloorplansConfig().string();
+    CLI::App* sub = cmd->add_subcommand(
+        "floorplans",
+        "HouseExpo floor plans with a 4 m laser: every planner against cost-utility 1:15");
+    addBeyondOptions(*sub, *o);
+    sub->callback([o, &exit_code] {
+      floorplansCommand(*o);
       exit_code = 0;
     });
   }

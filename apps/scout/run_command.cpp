@@ -25,6 +25,7 @@
 #include "scout/planner/planner_registry.hpp"
 #include "scout/rollout/planner_factory.hpp"
 #include "scout/viz/episode_frame.hpp"
+#include "scout/world/sensor_json.hpp"
 
 namespace scout::cli {
 namespace {
@@ -53,6 +54,9 @@ struct RunOptions {
   int radius = 3;
   std::string sensor = "square";
   bool occlusion = false;
+  LaserParams laser;
+  double range_m = 0;  ///< laser range [m]; 0 = --range [cells]
+  io::MapReadOptions read;
   int connectivity = 4;
   std::string replan = "follow";
   std::int64_t max_steps = 0;
@@ -269,9 +273,14 @@ void run(const RunOptions& o, int& exit_code) {
   // The world.
   OccupancyGrid truth;
   nlohmann::ordered_json map_json;
+  double map_resolution = 0;  // [m / cell], 0 when the map has none
   if (!o.map_file.empty()) {
-    truth = io::readTruthMap(o.map_file);
+    const io::MapFile file = io::readMap(o.map_file, o.read);
+    truth = io::toTruth(file.cells);
+    const std::string ext = std::filesystem::path(o.map_file).extension().string();
+    if (ext == ".yaml" || ext == ".yml" || ext == ".json") map_resolution = file.ros.resolution;
     map_json["file"] = o.map_file;
+    if (ext == ".json") map_json["resolution"] = o.read.resolution;
   } else {
     const MapGeneratorParams params = toGeneratorParams(o.map);
     truth = generateMap(params, o.seed);
@@ -289,6 +298,15 @@ void run(const RunOptions& o, int& exit_code) {
   ep.sensor.shape = parseSensorShape(o.sensor);
   ep.sensor.radius = o.radius;
   ep.sensor.occlusion = o.occlusion;
+  ep.sensor.laser = o.laser;
+  if (o.range_m != 0) {
+    if (map_resolution == 0) {
+      throw ParameterError("--range-m", formatNumber(o.range_m),
+                           "a map with a resolution (a ROS .yaml or HouseExpo .json --map); "
+                           "give --range in cells otherwise");
+    }
+    ep.sensor.laser.range = o.range_m / map_resolution;
+  }
   ep.connectivity = o.connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
   ep.mode = parseExecutionMode(o.replan);
   ep.max_steps = o.max_steps;
@@ -332,9 +350,8 @@ void run(const RunOptions& o, int& exit_code) {
       params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
       params["episode_seed"] = ep.seed;
       params["planner"] = plannerJson(r.config, model);
-      params["sensor"] = {{"shape", toString(ep.sensor.shape)},
-                          {"radius", ep.sensor.radius},
-                          {"occlusion", ep.sensor.occlusion}};
+      params["sensor"] = sensorJson(ep.sensor);
+      if (map_resolution != 0) params["map_resolution"] = map_resolution;
       params["connectivity"] = o.connectivity;
       params["replan"] = toString(ep.mode);
       params["max_steps"] =
@@ -363,8 +380,10 @@ void run(const RunOptions& o, int& exit_code) {
 void addRunCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one exploration episode and write what happened");
-  cmd->add_option("--map", o->map_file, "Map file (.png, .pgm, .map, .yaml); default: generate one")
+  cmd->add_option("--map", o->map_file,
+                  "Map file (.png, .pgm, .map, .yaml, .json); default: generate one")
       ->check(CLI::ExistingFile);
+  addReadOptions(*cmd, o->read);
   addMapOptions(*cmd, o->map);
   cmd->add_option("--seed", o->seed,
                   "Map seed (also the start cell's and, by default, the episode's)")
@@ -433,9 +452,19 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--rollout-threads", l.threads, "bound, rollout: threads over candidates")
       ->capture_default_str();
   cmd->add_option("-r,--radius", o->radius, "Sensor radius r [cells]")->capture_default_str();
-  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square or circle")
+  cmd->add_option("--sensor", o->sensor, "Sensor footprint: square, circle or laser")
       ->capture_default_str();
-  cmd->add_flag("--occlusion", o->occlusion, "Line-of-sight occlusion");
+  cmd->add_flag("--occlusion", o->occlusion, "Line-of-sight occlusion (the laser always has it)");
+  cmd->add_option("--range", o->laser.range, "laser: range [cells]")->capture_default_str();
+  cmd->add_option("--range-m", o->range_m,
+                  "laser: range [m], divided by the map's resolution (ROS or HouseExpo maps)");
+  cmd->add_option("--fov", o->laser.fov, "laser: field of view [degrees]")->capture_default_str();
+  cmd->add_option("--beams", o->laser.beams, "laser: number of beams")->capture_default_str();
+  cmd->add_option("--range-noise", o->laser.range_noise,
+                  "laser: standard deviation of each beam's range [cells] (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--noise-seed", o->laser.noise_seed, "laser: seed of the range noise")
+      ->capture_default_str();
   cmd->add_option("--connectivity", o->connectivity, "Motion model: 4 or 8")
       ->check(CLI::IsMember({4, 8}))
       ->capture_default_str();

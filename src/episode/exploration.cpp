@@ -22,7 +22,8 @@ Exploration::Exploration(const OccupancyGrid& map, const CoverageTarget& target,
       covered_(coveredCount(belief.mask(), target)) {}
 
 void Exploration::scanHere() {
-  belief_.scan(map_, agent_, footprint_, [this](Cell c) { covered_ += target_.coverable(c); });
+  belief_.scan(map_, agent_, heading_, footprint_,
+               [this](Cell c) { covered_ += target_.coverable(c); });
 }
 
 }  // namespace scout

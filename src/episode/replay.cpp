@@ -20,7 +20,8 @@ void EpisodeReplay::advanceTo(std::int64_t step) {
   step = std::min(step, lastStep());
   while (step_ < step) {
     ++step_;
-    belief_.scan(truth_, trajectory_[static_cast<std::size_t>(step_)], footprint_);
+    const auto at = static_cast<std::size_t>(step_);
+    belief_.scan(truth_, trajectory_[at], trajectory_[at] - trajectory_[at - 1], footprint_);
   }
 }
 

@@ -95,6 +95,7 @@ void MapSetSpec::validate() const {
     }
   }
   if (episodes != 0) requireInRange("episodes", episodes, 1, 100000);
+  read.validate();
   requireInRange<std::uint64_t>("base_seed", base_seed, 0,
                                 std::numeric_limits<std::int64_t>::max());
 }
@@ -329,9 +330,20 @@ std::string indexed(const std::string& name, std::size_t i) {
 
 WorldParams readWorld(TableReader& r) {
   WorldParams w;
-  w.sensor.shape = parseSensorShape(r.oneOf("sensor", "square", {"square", "circle"}));
+  w.sensor.shape = parseSensorShape(r.oneOf("sensor", "square", {"square", "circle", "laser"}));
   w.sensor.radius = r.integerIn("radius", w.sensor.radius, 1, 64);
   if (auto v = r.boolean("occlusion")) w.sensor.occlusion = *v;
+  LaserParams& laser = w.sensor.laser;
+  const bool is_laser = w.sensor.shape == SensorShape::Laser;
+  for (const char* key : {"range", "fov", "beams", "range_noise", "noise_seed"}) {
+    if (!is_laser && r.has(key)) r.fail(key, "applies only to sensor = \"laser\"");
+  }
+  if (auto v = r.number("range")) laser.range = *v;
+  if (auto v = r.number("fov")) laser.fov = *v;
+  laser.beams = r.integerIn("beams", laser.beams, 1, 8192);
+  if (auto v = r.number("range_noise")) laser.range_noise = *v;
+  laser.noise_seed =
+      r.integerIn<std::uint64_t>("noise_seed", 0, 0, std::numeric_limits<std::int64_t>::max());
   const int connectivity = r.integerIn("connectivity", 4, 4, 8);
   if (connectivity != 4 && connectivity != 8) {
     r.fail("connectivity", "expected 4 or 8, got " + std::to_string(connectivity));
@@ -343,7 +355,11 @@ WorldParams readWorld(TableReader& r) {
   try {
     w.validate();
   } catch (const ParameterError& e) {
-    r.rethrow(e, {{"sensor radius r", "radius"}});
+    r.rethrow(e, {{"sensor radius r", "radius"},
+                  {"laser range", "range"},
+                  {"laser fov", "fov"},
+                  {"laser beams", "beams"},
+                  {"laser range_noise", "range_noise"}});
   }
   return w;
 }
@@ -410,12 +426,7 @@ MapGeneratorParams readGenerator(TableReader& r, const std::string& name) {
   return params;
 }
 
-bool isMapFile(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".map" || ext == ".yaml" || ext == ".yml" || ext == ".png" || ext == ".pgm";
-}
+bool isMapFile(const std::filesystem::path& path) { return io::isReadableMapFile(path); }
 
 MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   MapSetSpec set;
@@ -467,9 +478,11 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
       }
       std::sort(set.files.begin(), set.files.end());
       if (set.files.empty()) {
-        r.fail("folder", "expected map files (.map, .yaml, .yml, .png, .pgm) in " + dir.string());
+        r.fail("folder", std::string("expected map files (") + io::readableMapExtensions() +
+                             ") in " + dir.string());
       }
     }
+    if (auto v = r.number("resolution")) set.read.resolution = *v;
   } else {
     r.failHere("missing key " + r.qualified("generator") + " (a string) or " +
                r.qualified("files") + " / " + r.qualified("folder"));
@@ -714,6 +727,14 @@ std::string configToToml(const ExperimentConfig& c) {
   world.insert("sensor", toString(c.world.sensor.shape));
   world.insert("radius", c.world.sensor.radius);
   world.insert("occlusion", c.world.sensor.occlusion);
+  if (c.world.sensor.shape == SensorShape::Laser) {
+    const LaserParams& l = c.world.sensor.laser;
+    world.insert("range", l.range);
+    world.insert("fov", l.fov);
+    world.insert("beams", l.beams);
+    world.insert("range_noise", l.range_noise);
+    world.insert("noise_seed", static_cast<std::int64_t>(l.noise_seed));
+  }
   world.insert("connectivity", c.world.connectivity == Connectivity::Eight ? 8 : 4);
   world.insert("replan", toString(c.world.mode));
   world.insert("max_steps", c.world.max_steps);
@@ -747,6 +768,9 @@ std::string configToToml(const ExperimentConfig& c) {
       toml::array files;
       for (const auto& f : set.files) files.push_back(std::filesystem::absolute(f).string());
       t.insert("files", files);
+      if (set.read.resolution != io::MapReadOptions{}.resolution) {
+        t.insert("resolution", set.read.resolution);
+      }
     }
     sets.push_back(t);
   }

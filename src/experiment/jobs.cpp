@@ -1,6 +1,7 @@
 #include "scout/experiment/jobs.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
+#include "scout/world/sensor_json.hpp"
 
 namespace scout::experiment {
 
@@ -55,10 +57,7 @@ std::string fileHash(const std::filesystem::path& path) {
 using Json = nlohmann::ordered_json;
 
 Json worldJson(const WorldParams& w) {
-  Json j;
-  j["sensor"] = toString(w.sensor.shape);
-  j["radius"] = w.sensor.radius;
-  j["occlusion"] = w.sensor.occlusion;
+  Json j = sensorJson(w.sensor);
   j["connectivity"] = w.connectivity == Connectivity::Eight ? 8 : 4;
   j["replan"] = toString(w.mode);
   j["max_steps"] = w.max_steps;
@@ -162,6 +161,14 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
         m.json["set"] = set.name;
         m.json["file"] = set.files[j].filename().string();
         m.json["file_fnv1a64"] = fileHash(set.files[j]);
+        // Only where it matters (floor plans) or was changed, so the jobs of
+        // file sets made before the key keep their fingerprints.
+        std::string ext = set.files[j].extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (ext == ".json" || set.read.resolution != io::MapReadOptions{}.resolution) {
+          m.json["resolution"] = set.read.resolution;
+        }
         m.json["index"] = index;
         m.json["seed"] = std::to_string(m.seed);
         maps.push_back(std::move(m));
@@ -220,7 +227,7 @@ bool inShard(const std::string& key, int index, int count) {
 OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job) {
   const MapSetSpec& set = config.map_sets.at(job.set_index);
   if (!set.generator)
-    return io::readTruthMap(set.files.at(static_cast<std::size_t>(job.map_index)));
+    return io::readTruthMap(set.files.at(static_cast<std::size_t>(job.map_index)), set.read);
   MapGeneratorParams params = *set.generator;
   std::visit(
       [&](auto& p) {

@@ -84,7 +84,7 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
   params_.validate();
   checkModel(params_, h3_);
   active_filters_ = filtersInUse(params_, footprint_);
-  if (!footprint_.model().occlusion) {
+  if (!footprint_.model().castsRays()) {
     const auto& offsets = footprint_.offsets();
     const auto inFootprint = [&offsets](Cell o) {
       return std::find(offsets.begin(), offsets.end(), o) != offsets.end();
@@ -121,7 +121,8 @@ void CandidateEvaluator::updatePassability(const Belief& belief) {
 // step scans the whole footprint; later ones, without occlusion, only the
 // leading edge, since the rest was seen from the previous cell. Returns where
 // in c.newly_explored the cells first seen from the path's last cell begin.
-std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen) {
+std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& c,
+                                          std::uint32_t gen) {
   const Mask& mask = belief.mask();
   const Grid<CellState>& known = belief.map();
   const int w = mask.width();
@@ -137,11 +138,12 @@ std::size_t CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, st
   for (std::size_t s = 0; s < c.path.size(); ++s) {
     const Cell step = c.path[s];
     last_begin = c.newly_explored.size();
+    // The heading at a step is the step's direction, as in the real scan.
+    const Cell d = step - (s == 0 ? agent : c.path[s - 1]);
     if (s == 0 || leading_edge_.empty()) {
-      footprint_.forEachVisible(w, h, step, blocked, visit);
+      footprint_.forEachVisible(w, h, step, d, blocked, visit);
       continue;
     }
-    const Cell d = step - c.path[s - 1];
     for (const Cell o : leading_edge_[static_cast<std::size_t>((d.y + 1) * 3 + d.x + 1)]) {
       const Cell v = step + o;
       if (v.x >= 0 && v.y >= 0 && v.x < w && v.y < h) visit(v);
@@ -184,7 +186,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
       generation_ = 1;
     }
     const std::uint32_t gen = generation_;
-    const std::size_t last_begin = sweepPath(belief, c, gen);
+    const std::size_t last_begin = sweepPath(belief, agent, c, gen);
     if (params_.weights.delta != 0 && filter_mask == PocketFilterMask::TempWithoutPoint) {
       for (std::size_t k = last_begin; k < c.newly_explored.size(); ++k) {
         point_stamp_[c.newly_explored[k]] = gen;
@@ -232,7 +234,11 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
     c.path = std::move(found.path);
     c.h2 = search::pathLength(agent, c.path);
     Mask temp = mask;
-    for (const Cell step : c.path) predictScan(temp, belief.map(), step, footprint);
+    Cell from = agent;
+    for (const Cell step : c.path) {
+      predictScan(temp, belief.map(), step, step - from, footprint);
+      from = step;
+    }
     for (std::size_t j = 0; j < temp.size(); ++j) {
       if (temp[j] && !mask[j]) c.newly_explored.push_back(static_cast<std::uint32_t>(j));
     }
@@ -245,7 +251,8 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
       if (params.filter_mask == PocketFilterMask::TempWithoutPoint) {
         before = mask;
         for (std::size_t s = 0; s + 1 < c.path.size(); ++s) {
-          predictScan(before, belief.map(), c.path[s], footprint);
+          predictScan(before, belief.map(), c.path[s], c.path[s] - (s == 0 ? agent : c.path[s - 1]),
+                      footprint);
         }
         filtered = &before;
       }

@@ -12,6 +12,7 @@
 
 #include "file_access.hpp"
 #include "scout/core/error.hpp"
+#include "scout/io/houseexpo_map.hpp"
 
 namespace scout::io {
 
@@ -93,26 +94,28 @@ void writeFileAtomically(const fs::path& path, std::string_view bytes) {
 
 namespace {
 
-enum class Format { MovingAi, Ros, Image };
+enum class Format { MovingAi, Ros, Image, HouseExpo };
 
 constexpr const char* kKnownExtensions = ".map, .yaml, .yml, .pgm or .png";
+constexpr const char* kReadableExtensions = ".map, .yaml, .yml, .pgm, .png or .json";
 
 std::optional<Format> formatOf(const fs::path& path) {
   const std::string extension = detail::lowerExtension(path);
   if (extension == ".map") return Format::MovingAi;
   if (extension == ".yaml" || extension == ".yml") return Format::Ros;
   if (extension == ".pgm" || extension == ".png") return Format::Image;
+  if (extension == ".json") return Format::HouseExpo;
   return std::nullopt;
 }
 
 Format readFormatOf(const fs::path& path) {
   if (const auto format = formatOf(path)) return *format;
   throw ParseError(path.string(), "unknown map file extension '" + path.extension().string() +
-                                      "': expected " + kKnownExtensions);
+                                      "': expected " + kReadableExtensions);
 }
 
 Format writeFormatOf(const fs::path& path) {
-  if (const auto format = formatOf(path)) return *format;
+  if (const auto format = formatOf(path); format && *format != Format::HouseExpo) return *format;
   throw ParameterError("extension of " + path.string(), "'" + path.extension().string() + "'",
                        kKnownExtensions);
 }
@@ -141,19 +144,30 @@ OccupancyGrid toTruth(const Grid<CellState>& cells) {
   return truth;
 }
 
-MapFile readMap(const fs::path& path) {
+void MapReadOptions::validate() const { HouseExpoParams{resolution}.validate(); }
+
+bool isReadableMapFile(const fs::path& path) { return formatOf(path).has_value(); }
+
+const char* readableMapExtensions() noexcept { return kReadableExtensions; }
+
+MapFile readMap(const fs::path& path, const MapReadOptions& options) {
+  options.validate();
   switch (readFormatOf(path)) {
     case Format::MovingAi:
       return MapFile{readMovingAiMap(path), {}};
     case Format::Ros:
       return readRosMap(path);
+    case Format::HouseExpo:
+      return readHouseExpoMap(path, HouseExpoParams{options.resolution});
     case Format::Image:
       break;
   }
   return MapFile{readImageMap(path), {}};
 }
 
-OccupancyGrid readTruthMap(const fs::path& path) { return toTruth(readMap(path).cells); }
+OccupancyGrid readTruthMap(const fs::path& path, const MapReadOptions& options) {
+  return toTruth(readMap(path, options).cells);
+}
 
 void writeMap(const fs::path& path, const Grid<CellState>& cells, const RosMetadata& ros) {
   switch (writeFormatOf(path)) {
@@ -164,6 +178,7 @@ void writeMap(const fs::path& path, const Grid<CellState>& cells, const RosMetad
       writeRosMap(path, cells, ros);
       return;
     case Format::Image:
+    case Format::HouseExpo:  // writeFormatOf never returns it
       break;
   }
   writeGreyImage(path, toGreyLevels(cells));

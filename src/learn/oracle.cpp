@@ -38,6 +38,10 @@ void OracleParams::validate() const {
   requireInRange("oracle samples", samples, 1, 1024);
   sampling.validate();
   sensor.validate(connectivity);
+  if (sensor.shape == SensorShape::Laser) {
+    // The oracle's sweeps do not know the heading the agent arrives with.
+    throw ParameterError("oracle sensor", "laser", "square or circle");
+  }
 }
 
 struct Oracle::World {
@@ -186,7 +190,8 @@ class Expander {
     for (std::size_t s = 0; s < path.size(); ++s) {
       const Cell step = path[s];
       if (s == 0 || leading_edge_.empty()) {
-        footprint_.forEachVisible(w, h, step, blocked, visit);
+        footprint_.forEachVisible(w, h, step, s == 0 ? kInitialHeading : step - path[s - 1],
+                                  blocked, visit);
         continue;
       }
       const Cell d = step - path[s - 1];
@@ -227,7 +232,7 @@ Oracle::Oracle(const OccupancyGrid& truth, Cell start, const OracleParams& param
   world_ = std::make_unique<World>(params_.sensor);
   world_->passable = search::makePassability(truth, search::UnknownPolicy::Blocked);
   world_->target = coverageTarget(truth, start, params_.connectivity);
-  if (!params_.sensor.occlusion) {
+  if (!params_.sensor.castsRays()) {
     const auto& offsets = world_->footprint.offsets();
     const auto inFootprint = [&offsets](Cell o) {
       return std::find(offsets.begin(), offsets.end(), o) != offsets.end();

@@ -33,7 +33,7 @@ OracleStep referenceStep(const OccupancyGrid& truth, const OracleParams& params,
     const Cell d = at - from;
     (d.x != 0 && d.y != 0 ? diagonal : cardinal) += 1;
     from = at;
-    footprint.forEachVisible(truth.width(), truth.height(), at, blocked, [&](Cell c) {
+    footprint.forEachVisible(truth.width(), truth.height(), at, d, blocked, [&](Cell c) {
       if (mask(c)) return;
       mask(c) = 1;
       step.h1 += 1;

@@ -32,11 +32,11 @@ std::uint64_t Belief::nextIdentity() noexcept {
   return ++counter;
 }
 
-std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at,
+std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at, Cell heading,
                         const Footprint& footprint) {
   std::size_t fresh = 0;
   const auto blocked = [&known](Cell c) { return known(c) == CellState::Occupied; };
-  footprint.forEachVisible(mask.width(), mask.height(), at, blocked, [&](Cell c) {
+  footprint.forEachVisible(mask.width(), mask.height(), at, heading, blocked, [&](Cell c) {
     std::uint8_t& m = mask(c);
     fresh += m == 0;
     m = 1;

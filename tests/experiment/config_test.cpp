@@ -221,6 +221,112 @@ std::string fingerprintOf(const ExperimentConfig& c) {
   return jobListFingerprint(kp);
 }
 
+// Golden values computed with the code before the laser and HouseExpo maps
+// existed (main at 5bb3ee0): square and circle jobs keep their params and
+// fingerprints.
+TEST(ConfigTest, SquareAndCircleJobsKeepTheirFingerprints) {
+  WorldParams w;
+  EXPECT_EQ(worldParamsJson(w),
+            R"({"sensor":"square","radius":3,"occlusion":false,"connectivity":4,)"
+            R"("replan":"follow","max_steps":0,"start":"per-map"})");
+  w.sensor.shape = SensorShape::Circle;
+  w.sensor.radius = 10;
+  w.sensor.occlusion = true;
+  w.connectivity = Connectivity::Eight;
+  EXPECT_EQ(worldParamsJson(w),
+            R"({"sensor":"circle","radius":10,"occlusion":true,"connectivity":8,)"
+            R"("replan":"follow","max_steps":0,"start":"per-map"})");
+  const std::string golden = R"(
+name = "golden"
+episodes = 2
+[world]
+sensor = "circle"
+radius = 5
+occlusion = true
+[[map_sets]]
+name = "gen"
+base_seed = 7
+generator = "rooms"
+size = 40
+count = 2
+[[map_sets]]
+name = "files"
+base_seed = 9
+files = [")" + (fs::path(SCOUT_DATA_DIR) / "movingai" / "arena.map").string() +
+                             R"("]
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+)";
+  EXPECT_EQ(fingerprintOf(parseExperimentConfig(golden, "golden.toml", ".")), "697e692c686bc87d");
+}
+
+TEST(ConfigTest, LaserKeysAndFloorPlanResolution) {
+  const std::string text = R"(
+name = "laser"
+[world]
+sensor = "laser"
+range = 40
+fov = 270
+beams = 90
+range_noise = 2
+noise_seed = 5
+[[map_sets]]
+name = "plans"
+base_seed = 1
+folder = ")" + (fs::path(SCOUT_DATA_DIR) / "houseexpo").string() +
+                           R"("
+resolution = 0.2
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+)";
+  const ExperimentConfig c = parseExperimentConfig(text, "laser.toml", ".");
+  EXPECT_EQ(c.world.sensor.shape, SensorShape::Laser);
+  EXPECT_EQ(c.world.sensor.laser, (LaserParams{40, 270, 90, 2, 5}));
+  ASSERT_EQ(c.map_sets.front().files.size(), 5u);  // the .json plans; SOURCES.txt is skipped
+  EXPECT_DOUBLE_EQ(c.map_sets.front().read.resolution, 0.2);
+  const std::vector<Job> jobs = expandJobs(c);
+  EXPECT_NE(jobs.front().params.find(R"("sensor":"laser","range":40.0,"fov":270.0,"beams":90)"),
+            std::string::npos)
+      << jobs.front().params;
+  EXPECT_NE(jobs.front().params.find(R"("resolution":0.2)"), std::string::npos);
+  // The round trip keeps the jobs.
+  const std::vector<Job> back =
+      expandJobs(parseExperimentConfig(configToToml(c), "back.toml", "."));
+  ASSERT_EQ(back.size(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(back[i].params, jobs[i].params);
+  const OccupancyGrid plan = buildMap(c, jobs.front());
+  EXPECT_GT(plan.width(), 20);
+  // Laser keys with another sensor, and bad laser values, name the key.
+  const auto errorOf = [](const std::string& t) {
+    try {
+      parseExperimentConfig(t, "bad.toml", ".");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string tail = R"(
+[[map_sets]]
+name = "g"
+base_seed = 1
+generator = "rooms"
+size = 40
+count = 1
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+)";
+  EXPECT_NE(errorOf("[world]\nsensor = \"square\"\nfov = 90\n" + tail).find("world.fov"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[world]\nsensor = \"laser\"\nfov = 400\n" + tail).find("world.fov"),
+            std::string::npos)
+      << errorOf("[world]\nsensor = \"laser\"\nfov = 400\n" + tail);
+  EXPECT_NE(errorOf("[world]\nsensor = \"laser\"\nrange = 0\n" + tail).find("world.range"),
+            std::string::npos);
+}
+
 TEST(ConfigTest, ShippedConfigsParse) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
   const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");

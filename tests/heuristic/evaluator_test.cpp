@@ -4,6 +4,7 @@
 
 #include "scout/core/error.hpp"
 #include "scout/episode/episode.hpp"
+#include "scout/episode/exploration.hpp"
 #include "scout/frontier/frontier.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/rooms_generator.hpp"
@@ -221,6 +222,17 @@ INSTANTIATE_TEST_SUITE_P(
                               {SensorShape::Circle, 3, true},
                               PocketFilterMask::Temp,
                               true},
+                      // The laser (issue 13): headings along the paths.
+                      Variant{"laser",
+                              Connectivity::Four,
+                              {SensorShape::Laser, 3, false, {6, 120, 40, 0, 0}},
+                              PocketFilterMask::Temp,
+                              true},
+                      Variant{"laser_noisy_eight",
+                              Connectivity::Eight,
+                              {SensorShape::Laser, 3, false, {5, 360, 90, 1, 3}},
+                              PocketFilterMask::TempWithoutPoint,
+                              false},
                       Variant{"r1",
                               Connectivity::Four,
                               {SensorShape::Square, 1, false},
@@ -276,6 +288,41 @@ INSTANTIATE_TEST_SUITE_P(
         if (c == '-') c = '_';
       return s;
     });
+
+// H1 predicts the laser's real scans: on a map with no obstacles (so treating
+// unknown as free is the truth), following a candidate's path explores
+// exactly the cells the candidate listed, heading along each step.
+TEST(Evaluator, LaserPredictionEqualsTheRealScansAlongThePath) {
+  const OccupancyGrid truth(30, 24, CellState::Free);
+  const CoverageTarget target = coverageTarget(truth, Cell{4, 5}, Connectivity::Four);
+  for (const LaserParams& laser : {LaserParams{7, 90, 30, 0, 0}, LaserParams{9, 200, 120, 2, 11}}) {
+    SensorModel sensor;
+    sensor.shape = SensorShape::Laser;
+    sensor.laser = laser;
+    const Footprint fp(sensor);
+    Exploration world(truth, target, fp, Cell{4, 5});
+    const std::vector<Cell> steps{{5, 5}, {5, 6}, {6, 6}};  // a heading of its own
+    world.follow(steps, 1000);
+    std::vector<Cell> frontier;
+    sobelFrontier(world.belief().mask(), world.belief().map(), world.agent(), frontier);
+    ASSERT_FALSE(frontier.empty());
+    CandidateEvaluator fast(EvaluatorParams{}, fp);
+    std::vector<Candidate> out;
+    fast.evaluate(world.belief(), world.agent(), frontier, out);
+    ASSERT_FALSE(out.empty());
+    for (const Candidate& c : out) {
+      Exploration copy(truth, target, fp, world.belief(), world.agent());
+      copy.follow(c.path, 100000);
+      std::vector<std::uint32_t> fresh;
+      for (std::size_t j = 0; j < truth.size(); ++j) {
+        if (copy.belief().mask()[j] && !world.belief().mask()[j]) {
+          fresh.push_back(static_cast<std::uint32_t>(j));
+        }
+      }
+      EXPECT_EQ(fresh, c.newly_explored);
+    }
+  }
+}
 
 TEST(Evaluator, PathLengthsEqualPerCandidateAStar) {
   RandomRectanglesParams p;

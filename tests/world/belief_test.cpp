@@ -36,8 +36,8 @@ TEST(PredictScan, MarksTheFootprintOnACopy) {
   Belief belief(6, 6);
   Mask temp = belief.mask();
   const Footprint fp(SensorModel{SensorShape::Square, 1, false});
-  EXPECT_EQ(predictScan(temp, belief.map(), Cell{0, 0}, fp), 4u);
-  EXPECT_EQ(predictScan(temp, belief.map(), Cell{1, 0}, fp), 2u);
+  EXPECT_EQ(predictScan(temp, belief.map(), Cell{0, 0}, kInitialHeading, fp), 4u);
+  EXPECT_EQ(predictScan(temp, belief.map(), Cell{1, 0}, {1, 0}, fp), 2u);
   EXPECT_EQ(belief.exploredCount(), 0u);
 }
 

@@ -32,12 +32,15 @@ class Exploration {
   Exploration(const OccupancyGrid& map, const CoverageTarget& target, const Footprint& footprint,
               Cell agent);
   /// Continues from a given belief (copied) and agent; the explored cells of C
-  /// are counted from the belief's mask. No scan is made.
+  /// are counted from the belief's mask. No scan is made (the next scan, after
+  /// the first step, takes that step's heading).
   Exploration(const OccupancyGrid& map, const CoverageTarget& target, const Footprint& footprint,
               const Belief& belief, Cell agent);
 
   [[nodiscard]] const Belief& belief() const noexcept { return belief_; }
   [[nodiscard]] Cell agent() const noexcept { return agent_; }
+  /// Direction of the last step (kInitialHeading before the first).
+  [[nodiscard]] Cell heading() const noexcept { return heading_; }
   [[nodiscard]] std::size_t covered() const noexcept { return covered_; }
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
   [[nodiscard]] bool done() const noexcept { return covered_ >= target_.coverable_count; }
@@ -57,6 +60,7 @@ class Exploration {
       // since may block the next step (the cell itself, or for a diagonal step a
       // side cell it would cut past).
       if (!canStep(knownPassable, agent_, next - agent_)) return PathEnd::Blocked;
+      heading_ = next - agent_;
       agent_ = next;
       ++steps_;
       scanHere();
@@ -79,6 +83,7 @@ class Exploration {
   const Footprint& footprint_;
   Belief belief_;
   Cell agent_;
+  Cell heading_ = kInitialHeading;
   std::size_t covered_ = 0;
   std::int64_t steps_ = 0;
 };

@@ -28,6 +28,7 @@
 #include "scout/grid/map_generator.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/heuristic/future_return.hpp"
+#include "scout/io/map_file.hpp"
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout::experiment {
@@ -76,6 +77,10 @@ struct MapSetSpec {
   std::vector<std::filesystem::path> files;
   std::uint64_t base_seed = 0;  ///< see the file comment
   int episodes = 0;             ///< episodes per map; 0 = the experiment's
+  /// File sets: how files are read (`resolution` [m / cell] of HouseExpo plans).
+  /// In the job params only when it is not the default, so jobs of sets without
+  /// the key keep their fingerprints.
+  io::MapReadOptions read;
   void validate() const;
 };
 

@@ -57,7 +57,7 @@ class CandidateEvaluator {
 
  private:
   void updatePassability(const Belief& belief);
-  std::size_t sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation);
+  std::size_t sweepPath(const Belief& belief, Cell agent, Candidate& c, std::uint32_t generation);
 
   EvaluatorParams params_;
   Footprint footprint_;

@@ -1,6 +1,7 @@
 #pragma once
 /// Reading and writing maps in the formats users have: ROS map_server (YAML plus
-/// PGM/PNG image), Moving AI `.map`, and plain PNG/PGM images (dark = occupied).
+/// PGM/PNG image), Moving AI `.map`, plain PNG/PGM images (dark = occupied) and,
+/// read only, HouseExpo floor plans (`.json`, scout/io/houseexpo_map.hpp).
 /// Every reader throws scout::ParseError naming the file, the line or byte offset
 /// and what was expected; no reader trusts a size field before checking it
 /// against the bytes present.
@@ -48,13 +49,26 @@ Grid<std::uint8_t> toGreyLevels(const Grid<CellState>& cells);
 /// Free and Occupied).
 OccupancyGrid toTruth(const Grid<CellState>& cells);
 
+/// How to read maps whose cells are not in the file: the resolution at which
+/// vector floor plans (HouseExpo .json) are rasterised.
+struct MapReadOptions {
+  double resolution = 0.1;  ///< [m / cell], HouseExpo plans only; 0.005 .. 10
+  void validate() const;
+};
+
 /// Reads any supported map, choosing the format from the extension (any case):
-/// .map (Moving AI), .yaml/.yml (ROS), .pgm, .png (plain image). Maps that are
-/// not ROS maps get the default `ros` metadata. Throws ParseError for an unknown
-/// extension, a missing file and any malformed content.
-MapFile readMap(const std::filesystem::path& path);
+/// .map (Moving AI), .yaml/.yml (ROS), .pgm, .png (plain image), .json (HouseExpo,
+/// rasterised at options.resolution; its `ros` gets that resolution and the
+/// plan's origin). Other maps that are not ROS maps get the default `ros`
+/// metadata. Throws ParseError for an unknown extension, a missing file and any
+/// malformed content, ParameterError for bad options.
+MapFile readMap(const std::filesystem::path& path, const MapReadOptions& options = {});
 /// Convenience: readMap then toTruth.
-OccupancyGrid readTruthMap(const std::filesystem::path& path);
+OccupancyGrid readTruthMap(const std::filesystem::path& path, const MapReadOptions& options = {});
+/// Whether readMap reads files with this path's extension.
+bool isReadableMapFile(const std::filesystem::path& path);
+/// The extensions readMap reads, for messages: ".map, .yaml, .yml, .pgm, .png or .json".
+const char* readableMapExtensions() noexcept;
 
 /// Writes a map, choosing the format from the extension (.map, .yaml/.yml with a
 /// PGM image beside it named after the YAML, .pgm, .png). Output is byte-identical

@@ -37,15 +37,16 @@ class Belief {
   /// Unique per belief object (and per copy); 0 for a default-constructed one.
   [[nodiscard]] std::uint64_t identity() const noexcept { return identity_; }
 
-  /// Scans the truth from `agent`: every visible cell becomes explored and its
-  /// true state is copied. Calls on_new(cell) for each newly explored cell and
-  /// returns how many there were.
+  /// Scans the truth from `agent` heading along `heading` (the direction of the
+  /// last step; see Footprint::forEachVisible): every visible cell becomes
+  /// explored and its true state is copied. Calls on_new(cell) for each newly
+  /// explored cell and returns how many there were.
   template <typename OnNew>
-  std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint,
+  std::size_t scan(const OccupancyGrid& truth, Cell agent, Cell heading, const Footprint& footprint,
                    const OnNew& on_new) {
     std::size_t fresh = 0;
     const auto blocked = [&truth](Cell c) { return truth(c) == CellState::Occupied; };
-    footprint.forEachVisible(width(), height(), agent, blocked, [&](Cell c) {
+    footprint.forEachVisible(width(), height(), agent, heading, blocked, [&](Cell c) {
       const std::size_t i = mask_.index(c);
       if (mask_[i]) return;
       mask_[i] = 1;
@@ -57,8 +58,18 @@ class Belief {
     explored_count_ += fresh;
     return fresh;
   }
+  std::size_t scan(const OccupancyGrid& truth, Cell agent, Cell heading,
+                   const Footprint& footprint) {
+    return scan(truth, agent, heading, footprint, [](Cell) {});
+  }
+  /// A scan with kInitialHeading (the first scan of an episode).
   std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint) {
-    return scan(truth, agent, footprint, [](Cell) {});
+    return scan(truth, agent, kInitialHeading, footprint, [](Cell) {});
+  }
+  template <typename OnNew>
+  std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint,
+                   const OnNew& on_new) {
+    return scan(truth, agent, kInitialHeading, footprint, on_new);
   }
 
  private:
@@ -71,10 +82,11 @@ class Belief {
   std::uint64_t identity_ = 0;
 };
 
-/// The scan the agent expects at `at`, applied to a copy of the mask (temp_mask):
-/// with occlusion, rays are stopped by cells the belief knows to be occupied
-/// (unknown counts as free). Returns the number of cells newly set in `mask`.
-std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at,
+/// The scan the agent expects at `at` heading along `heading`, applied to a
+/// copy of the mask (temp_mask): with occlusion (and for the laser), rays are
+/// stopped by cells the belief knows to be occupied (unknown counts as free).
+/// Returns the number of cells newly set in `mask`.
+std::size_t predictScan(Mask& mask, const Grid<CellState>& known, Cell at, Cell heading,
                         const Footprint& footprint);
 
 }  // namespace scout
