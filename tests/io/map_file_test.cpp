@@ -98,7 +98,7 @@ TEST(MapFile, UnknownExtensionIsAnError) {
   test::writeBytes(dir / "m.txt", "type octile\n");
   EXPECT_TRUE(contains(parseErrorOf([&] { readMap(dir / "m.txt"); }),
                        "m.txt: unknown map file extension '.txt': expected .map, .yaml, .yml, "
-                       ".pgm or .png"));
+                       ".pgm, .png or .json"));
   EXPECT_TRUE(contains(parseErrorOf([&] { readMap(dir / "noextension"); }),
                        "unknown map file extension ''"));
   EXPECT_THROW(writeMap(dir / "m.jpg", truthGrid()), ParameterError);
