@@ -100,7 +100,7 @@ FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TIMEOUT ?= 2
 FUZZ_RSS_MB ?= 2048
-FUZZ_TARGETS ?= pgm png ros_yaml movingai_map scen config npy model_card cost_to_go_model results_db
+FUZZ_TARGETS ?= pgm png ros_yaml movingai_map houseexpo scen config npy model_card cost_to_go_model results_db
 FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all \
              -fno-omit-frame-pointer -O1 -gline-tables-only
 

@@ -110,6 +110,16 @@ def main():
         put("movingai_map", name, (DATA / "movingai" / name).read_bytes())
     put("movingai_map", "crlf.map", b"type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@G\r\nSOT\r\n")
 
+    # HouseExpo plans: the small public ones, and hand-made variants.
+    for name in ("1f99717550c31ae321ca2313edceedcc.json", "75555d2f4a69546c4c811f85bac572d9.json",
+                 "house_expo_room_0000.json"):
+        put("houseexpo", name, (DATA / "houseexpo" / name).read_bytes())
+    put("houseexpo", "square.json", '{"verts": [[0, 0], [1, 0], [1, 1], [0, 1]]}')
+    put("houseexpo", "bbox.json", '{"verts": [[0, 0], [2.5, 0], [2.5, 1.2], [0.4, 1.2]], '
+        '"bbox": {"min": [0, 0], "max": [2.5, 1.2]}, "room_category": {"kitchen": [[0, 0, 1, 1]]}}')
+    put("houseexpo", "notch.json", '{"verts": [[0, 0], [3, 0], [3, 2], [1.5, 2], [1.5, 1], '
+        '[1.4, 1], [1.4, 2], [0, 2]]}')
+
     # Scenarios: the first problems of public files.
     for name in ("arena.map.scen", "maze-32-32-2-even-1.scen", "Berlin_0_256.map.scen"):
         lines = (DATA / "movingai" / name).read_text().splitlines(keepends=True)

@@ -14,6 +14,7 @@
 #include "scout/core/error.hpp"
 
 #ifdef SCOUT_FUZZ_IO
+#include "scout/io/houseexpo_map.hpp"
 #include "scout/io/map_file.hpp"
 #endif
 #ifdef SCOUT_FUZZ_SEARCH
@@ -62,6 +63,11 @@ inline void readRosYaml(const fs::path& path) { (void)io::readRosMap(path); }
 inline void readMovingAiMap(const fs::path& path) {
   (void)io::readMovingAiMap(path);
   (void)io::readMap(path);
+}
+/// A HouseExpo plan at 0.1 m (the default) and, coarser, at 0.5 m.
+inline void readHouseExpo(const fs::path& path) {
+  (void)io::readHouseExpoMap(path);
+  (void)io::readMap(path, io::MapReadOptions{0.5});
 }
 #endif
 

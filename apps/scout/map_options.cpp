@@ -31,6 +31,12 @@ void addMapOptions(CLI::App& cmd, MapOptions& o) {
       ->capture_default_str();
 }
 
+void addReadOptions(CLI::App& cmd, io::MapReadOptions& options) {
+  cmd.add_option("--resolution", options.resolution,
+                 "HouseExpo plans (.json): cell size to rasterise at [m / cell]")
+      ->capture_default_str();
+}
+
 std::optional<Cell> parseCellOption(const std::string& option, const std::string& text) {
   if (text.empty()) return std::nullopt;
   std::istringstream in(text);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "scout/io/map_file.hpp"
 #include "scout/run/map_request.hpp"
 
 namespace scout::cli {
@@ -17,6 +18,8 @@ using MapOptions = run::MapRequest;
 /// Registers --generator, --size, --width, --height and each generator's flags.
 void addMapOptions(CLI::App& cmd, MapOptions& options);
 using run::toGeneratorParams;
+/// Registers --resolution: the cell size at which HouseExpo plans (.json) are read.
+void addReadOptions(CLI::App& cmd, io::MapReadOptions& options);
 
 /// Parses "X,Y"; std::nullopt for an empty string; ParameterError naming
 /// `option` otherwise.

@@ -24,6 +24,7 @@
 #include "scout/run/episode_output.hpp"
 #include "scout/run/run_params.hpp"
 #include "scout/viz/episode_frame.hpp"
+#include "scout/world/sensor_json.hpp"
 
 namespace scout::cli {
 namespace {
@@ -44,6 +45,7 @@ struct RunOptions {
   bool episode_seed_given = false;
   std::string start;
   std::vector<std::string> compare;
+  io::MapReadOptions read;  ///< HouseExpo plans: the cell size
   std::string out;
   std::string snapshots = "0,c25,c50,c75,end";
   bool no_overlay = false;
@@ -151,9 +153,14 @@ void run(const RunOptions& o, int& exit_code) {
   // The world.
   OccupancyGrid truth;
   nlohmann::ordered_json map_json;
+  double map_resolution = 0;  // [m / cell], 0 when the map has none
   if (!o.map_file.empty()) {
-    truth = io::readTruthMap(o.map_file);
+    const io::MapFile file = io::readMap(o.map_file, o.read);
+    truth = io::toTruth(file.cells);
+    const std::string ext = std::filesystem::path(o.map_file).extension().string();
+    if (ext == ".yaml" || ext == ".yml" || ext == ".json") map_resolution = file.ros.resolution;
     map_json["file"] = o.map_file;
+    if (map_resolution != 0) map_json["resolution"] = map_resolution;
   } else {
     const MapGeneratorParams generator = toGeneratorParams(o.map);
     truth = generateMap(generator, params.seed);
@@ -162,7 +169,7 @@ void run(const RunOptions& o, int& exit_code) {
   const std::optional<Cell> given = parseCellOption("--start", o.start);
   const Cell start = run::runStart(truth, given, params.seed);
 
-  const EpisodeParams ep = run::episodeParams(params);
+  const EpisodeParams ep = run::episodeParams(params, map_resolution);
   const PictureOptions pictures =
       run::pictureOptions(o.snapshots, !o.no_overlay, o.scale, !o.no_gif, o.gif_every);
 
@@ -215,8 +222,10 @@ void run(const RunOptions& o, int& exit_code) {
 void addRunCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one exploration episode and write what happened");
-  cmd->add_option("--map", o->map_file, "Map file (.png, .pgm, .map, .yaml); default: generate one")
+  cmd->add_option("--map", o->map_file,
+                  "Map file (.png, .pgm, .map, .yaml, .json); default: generate one")
       ->check(CLI::ExistingFile);
+  addReadOptions(*cmd, o->read);
   addMapOptions(*cmd, o->map);
   cmd->add_option("--seed", o->params.seed,
                   "Map seed (also the start cell's and, by default, the episode's)")
@@ -289,9 +298,21 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("-r,--radius", o->params.radius, "Sensor radius r [cells]")
       ->capture_default_str();
-  cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square or circle")
+  cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square, circle or laser")
       ->capture_default_str();
-  cmd->add_flag("--occlusion", o->params.occlusion, "Line-of-sight occlusion");
+  cmd->add_flag("--occlusion", o->params.occlusion,
+                "Line-of-sight occlusion (the laser always has it)");
+  LaserParams& laser = o->params.laser;
+  cmd->add_option("--range", laser.range, "laser: range [cells]")->capture_default_str();
+  cmd->add_option("--range-m", o->params.range_m,
+                  "laser: range [m], divided by the map's resolution (ROS or HouseExpo maps)");
+  cmd->add_option("--fov", laser.fov, "laser: field of view [degrees]")->capture_default_str();
+  cmd->add_option("--beams", laser.beams, "laser: number of beams")->capture_default_str();
+  cmd->add_option("--range-noise", laser.range_noise,
+                  "laser: standard deviation of each beam's range [cells] (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--noise-seed", laser.noise_seed, "laser: seed of the range noise")
+      ->capture_default_str();
   cmd->add_option("--connectivity", o->params.connectivity, "Motion model: 4 or 8")
       ->capture_default_str();
   cmd->add_option("--replan", o->params.replan,

@@ -82,6 +82,11 @@ std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::
   take(kwargs, "radius", p.radius);
   take(kwargs, "sensor", p.sensor);
   take(kwargs, "occlusion", p.occlusion);
+  take(kwargs, "range", p.laser.range);
+  take(kwargs, "fov", p.laser.fov);
+  take(kwargs, "beams", p.laser.beams);
+  take(kwargs, "range_noise", p.laser.range_noise);
+  take(kwargs, "noise_seed", p.laser.noise_seed);
   take(kwargs, "connectivity", p.connectivity);
   take(kwargs, "replan", p.replan);
   take(kwargs, "max_steps", p.max_steps);
@@ -161,7 +166,8 @@ run::PictureOptions takePictures(py::dict& kwargs) {
 constexpr const char* kRunParameters =
     "episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, filter_combine, filter_set, "
     "filter_counts, filter_compare, filter_reading, reference, radius, sensor, "
-    "occlusion, connectivity, replan, max_steps, model, no_model, state_size, base, horizon, "
+    "occlusion, range, fov, beams, range_noise, noise_seed, connectivity, replan, max_steps, "
+    "model, no_model, state_size, base, horizon, "
     "rollout_seeds, samples, prior, budget_ms, rollout_threads, out, snapshots, overlay, scale, "
     "gif, gif_every";
 
@@ -300,8 +306,9 @@ void initEpisodes(py::module_& m) {
       "N, k (frontier points per decision, of which the nearest k), the H4 reading\n"
       "(filter_mask, filter_combine, filter_set, filter_counts, filter_compare, or all\n"
       "five as filter_reading 'temp.any.larger.explored.ge'), reference, radius [cells], sensor "
-      "('square' | 'circle'),\n"
-      "occlusion, connectivity (4 | 8), replan ('follow' | 'receding'), max_steps\n"
+      "('square' | 'circle' | 'laser'),\n"
+      "occlusion, the laser's range [cells], fov [degrees], beams, range_noise [cells]\n"
+      "and noise_seed, connectivity (4 | 8), replan ('follow' | 'receding'), max_steps\n"
       "[steps] (0: 20 W H), model (a model file, or a callable float32 [n, 2, 50, 50]\n"
       "-> [n]; paper then defaults to gamma 1), no_model, state_size d [cells] (0: the\n"
       "card's; 40 for a callable), out (folder for summary.json, trajectory.csv, PNGs\n"

@@ -32,6 +32,10 @@ CASES = [
       "--filter-counts", "free", "--filter-compare", "gt"],
      dict(seed=12, no_model=True, delta=5, filter_combine="count", filter_counts="free",
           filter_compare="gt")),
+    (["--size", 40, "--seed", 13, "--planner", "cost-utility", "--sensor", "laser", "--range", 8,
+      "--fov", 180, "--beams", 90, "--range-noise", 1.5, "--noise-seed", 4],
+     dict(seed=13, planner="cost-utility", sensor="laser", range=8, fov=180, beams=90,
+          range_noise=1.5, noise_seed=4)),
 ]
 
 
@@ -129,6 +133,8 @@ BAD = [
     (["--filter-reading", "temp.any"], dict(filter_reading="temp.any")),
     (["--replan", "sometimes"], dict(replan="sometimes")),
     (["--connectivity", 6], dict(connectivity=6)),
+    (["--sensor", "laser", "--beams", 0], dict(sensor="laser", beams=0)),
+    (["--sensor", "laser", "--range-noise", 20], dict(sensor="laser", range_noise=20)),
     (["--scale", 100], dict(scale=100)),
     (["--max-steps", -3], dict(max_steps=-3)),
     (["--start", "0,0", "--map", "WALLS"], dict(start=(0, 0))),

@@ -84,7 +84,7 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
   params_.validate();
   checkModel(params_, h3_);
   active_filters_ = filtersInUse(params_, footprint_);
-  if (!footprint_.model().occlusion) {
+  if (!footprint_.model().castsRays()) {
     const auto& offsets = footprint_.offsets();
     const auto inFootprint = [&offsets](Cell o) {
       return std::find(offsets.begin(), offsets.end(), o) != offsets.end();
@@ -121,14 +121,15 @@ void CandidateEvaluator::updatePassability(const Belief& belief) {
 
 // Stamps and lists the cells the path explores for the first time, and with
 // `mark_last` stamps in point_stamp_ those first seen from its last cell.
-// Without occlusion the first step scans the whole footprint and later ones
-// only the leading edge, since the rest was seen from the previous cell; with
-// occlusion, OccludedSweep takes the union of the steps' cached visible sets.
-void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint32_t gen,
-                                   bool mark_last) {
+// Without rays the first step scans the whole footprint and later ones only
+// the leading edge, since the rest was seen from the previous cell; with
+// occlusion or the laser, OccludedSweep takes the union of the steps' cached
+// visible sets.
+void CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& c,
+                                   std::uint32_t gen, bool mark_last) {
   if (occluded_) {
     last_only_.clear();
-    occluded_->sweep(belief, c.path, c.newly_explored, mark_last ? &last_only_ : nullptr);
+    occluded_->sweep(belief, agent, c.path, c.newly_explored, mark_last ? &last_only_ : nullptr);
     for (const std::uint32_t j : c.newly_explored) stamp_[j] = gen;
     for (const std::uint32_t j : last_only_) point_stamp_[j] = gen;
     return;
@@ -142,16 +143,16 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Candidate& c, std::uint
     stamp_[j] = gen;
     c.newly_explored.push_back(static_cast<std::uint32_t>(j));
   };
-  const auto never_blocked = [](Cell) { return false; };
+  const auto never_blocked = [](Cell) { return false; };  // no rays here
   std::size_t last_begin = 0;
   for (std::size_t s = 0; s < c.path.size(); ++s) {
     const Cell step = c.path[s];
     last_begin = c.newly_explored.size();
+    const Cell d = step - (s == 0 ? agent : c.path[s - 1]);
     if (s == 0) {
-      footprint_.forEachVisible(w, h, step, never_blocked, visit);
+      footprint_.forEachVisible(w, h, step, d, never_blocked, visit);
       continue;
     }
-    const Cell d = step - c.path[s - 1];
     for (const Cell o : leading_edge_[static_cast<std::size_t>((d.y + 1) * 3 + d.x + 1)]) {
       const Cell v = step + o;
       if (v.x >= 0 && v.y >= 0 && v.x < w && v.y < h) visit(v);
@@ -200,7 +201,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
       generation_ = 1;
     }
     const std::uint32_t gen = generation_;
-    sweepPath(belief, c, gen,
+    sweepPath(belief, agent, c, gen,
               params_.weights.delta != 0 && filter_mask == PocketFilterMask::TempWithoutPoint);
     c.h1 = static_cast<double>(c.newly_explored.size());
     if (params_.weights.delta != 0) {
@@ -243,7 +244,11 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
     c.path = std::move(found.path);
     c.h2 = search::pathLength(agent, c.path);
     Mask temp = mask;
-    for (const Cell step : c.path) predictScan(temp, belief.map(), step, footprint);
+    Cell from = agent;
+    for (const Cell step : c.path) {
+      predictScan(temp, belief.map(), step, step - from, footprint);
+      from = step;
+    }
     for (std::size_t j = 0; j < temp.size(); ++j) {
       if (temp[j] && !mask[j]) c.newly_explored.push_back(static_cast<std::uint32_t>(j));
     }
@@ -256,7 +261,8 @@ int evaluateReference(const EvaluatorParams& params, const Footprint& footprint,
       if (params.filter_mask == PocketFilterMask::TempWithoutPoint) {
         before = mask;
         for (std::size_t s = 0; s + 1 < c.path.size(); ++s) {
-          predictScan(before, belief.map(), c.path[s], footprint);
+          predictScan(before, belief.map(), c.path[s], c.path[s] - (s == 0 ? agent : c.path[s - 1]),
+                      footprint);
         }
         filtered = &before;
       }

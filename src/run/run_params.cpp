@@ -9,6 +9,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/world/sensor_json.hpp"
 
 namespace scout::run {
 
@@ -48,11 +49,20 @@ PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool ha
   return config;
 }
 
-EpisodeParams episodeParams(const RunParams& o) {
+EpisodeParams episodeParams(const RunParams& o, double map_resolution) {
   EpisodeParams ep;
   ep.sensor.shape = parseSensorShape(o.sensor);
   ep.sensor.radius = o.radius;
   ep.sensor.occlusion = o.occlusion;
+  ep.sensor.laser = o.laser;
+  if (o.range_m != 0) {
+    if (!(map_resolution > 0)) {
+      throw ParameterError("--range-m", formatNumber(o.range_m),
+                           "a map with a resolution (a ROS .yaml or HouseExpo .json map); "
+                           "give --range in cells otherwise");
+    }
+    ep.sensor.laser.range = o.range_m / map_resolution;
+  }
   ep.connectivity = parseConnectivity(o.connectivity);
   ep.mode = parseExecutionMode(o.replan);
   ep.max_steps = o.max_steps;
@@ -149,9 +159,7 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
   params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
   params["episode_seed"] = ep.seed;
   params["planner"] = planner;
-  params["sensor"] = {{"shape", toString(ep.sensor.shape)},
-                      {"radius", ep.sensor.radius},
-                      {"occlusion", ep.sensor.occlusion}};
+  params["sensor"] = sensorJson(ep.sensor);
   params["connectivity"] = o.connectivity;
   params["replan"] = toString(ep.mode);
   params["max_steps"] =

@@ -32,6 +32,7 @@ const std::vector<Target>& targets() {
       {"png", "input.png", readImage},
       {"ros_yaml", "input.yaml", readRosYaml},
       {"movingai_map", "input.map", readMovingAiMap},
+      {"houseexpo", "input.json", readHouseExpo},
       {"scen", "input.scen", readScenarios},
       {"config", "input.toml", readConfig},
       {"npy", "input.npy", readNpy},

@@ -59,7 +59,8 @@ class CandidateEvaluator {
 
  private:
   void updatePassability(const Belief& belief);
-  void sweepPath(const Belief& belief, Candidate& c, std::uint32_t generation, bool mark_last);
+  void sweepPath(const Belief& belief, Cell agent, Candidate& c, std::uint32_t generation,
+                 bool mark_last);
 
   EvaluatorParams params_;
   Footprint footprint_;
@@ -79,7 +80,8 @@ class CandidateEvaluator {
   /// Without occlusion, a step along direction d (index (dy+1)*3 + dx+1) sees
   /// only these offsets for the first time: the footprint's leading edge.
   std::vector<std::vector<Cell>> leading_edge_;
-  /// With occlusion: the fast exact sweep (without, the leading edges above).
+  /// With occlusion or the laser: the fast exact sweep (without, the leading
+  /// edges above).
   std::optional<OccludedSweep> occluded_;
   std::vector<std::uint32_t> last_only_;
 };

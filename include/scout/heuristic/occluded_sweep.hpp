@@ -1,8 +1,8 @@
 #pragma once
-/// H1 with an occluded footprint, fast and exact: the cells a path would see
-/// for the first time, as Footprint::forEachVisible and predictScan define them
-/// (Bresenham lines of sight, known occupied cells block, the blocking cell
-/// itself is seen).
+/// H1 with an occluded footprint or the laser, fast and exact: the cells a
+/// path would see for the first time, as Footprint::forEachVisible and
+/// predictScan define them (Bresenham lines of sight or the laser's beams,
+/// known occupied cells block, the blocking cell itself is seen).
 ///
 /// Why it is fast:
 /// - Lines of sight form a tree over the footprint's offsets (the line to an
@@ -15,6 +15,9 @@
 ///   mask when used) until an occupied cell is discovered within the box.
 /// - A path's cells are the union of those bitsets, taken word by word, and
 ///   read out in increasing cell order.
+/// - The laser's scan also depends on the heading (the step's direction), so
+///   its sets are kept per cell and heading; they are computed by casting the
+///   beams (Footprint::forEachVisible) rather than through the tree.
 
 #include <cstddef>
 #include <cstdint>
@@ -29,7 +32,8 @@ namespace scout {
 
 class OccludedSweep {
  public:
-  /// Throws ParameterError when the footprint is not occluded.
+  /// Throws ParameterError when the footprint casts no rays (neither occluded
+  /// nor a laser).
   explicit OccludedSweep(const Footprint& footprint);
 
   /// Brings the cache up to date with `belief`; call before the sweeps of a
@@ -37,11 +41,12 @@ class OccludedSweep {
   /// than last time starts the cache over.
   void update(const Belief& belief);
 
-  /// Appends the unknown cells seen from `path` (every step of it) to
+  /// Appends the unknown cells seen from `path` (every step of it, the agent
+  /// at `agent` before the first, which sets the first step's heading) to
   /// `newly`, in increasing index order. When `last_only` is given, it gets
   /// those not seen from any step before the last (in increasing order).
-  void sweep(const Belief& belief, std::span<const Cell> path, std::vector<std::uint32_t>& newly,
-             std::vector<std::uint32_t>* last_only = nullptr);
+  void sweep(const Belief& belief, Cell agent, std::span<const Cell> path,
+             std::vector<std::uint32_t>& newly, std::vector<std::uint32_t>* last_only = nullptr);
 
   /// Visibility computations since construction (cache misses); for benchmarks.
   [[nodiscard]] std::size_t computations() const noexcept { return computations_; }
@@ -55,12 +60,16 @@ class OccludedSweep {
 
   void buildRayTree();
   void prepareWidth(int width);
-  /// The bitset of unknown cells visible from `at` (rows_ x row_words_ words).
-  const std::uint64_t* visibleFrom(const Belief& belief, Cell at);
+  /// The bitset of unknown cells visible from `at` (rows_ x row_words_ words),
+  /// heading along `heading` (the laser only).
+  const std::uint64_t* visibleFrom(const Belief& belief, Cell at, Cell heading);
+  /// The same, computed by casting the laser's beams into `bits`.
+  void castLaser(const Belief& belief, Cell at, Cell heading, std::uint64_t* bits) const;
   [[nodiscard]] bool current(const CachedSet& set, Cell at) const;
   void resetCache(const Belief& belief);
 
   Footprint footprint_;
+  bool laser_ = false;
   int reach_ = 0;      ///< footprint's half side [cells]
   int rows_ = 0;       ///< 2 reach + 1
   int row_words_ = 0;  ///< 64-bit words per box row
@@ -88,8 +97,11 @@ class OccludedSweep {
   std::vector<std::uint32_t> ray_stamp_;
   std::vector<std::uint32_t> ray_stack_;
   std::uint32_t ray_generation_ = 0;
-  // The cache: per cell, index + 1 into sets_ (0: none); the sets' words.
-  Grid<std::uint32_t> set_of_;
+  // The cache: per heading slot ((dy + 1) * 3 + dx + 1 for the laser, 0
+  // otherwise) and cell, index + 1 into sets_ (0: none; a slot's grid is
+  // allocated when first used); the sets' words.
+  std::vector<Grid<std::uint32_t>> set_of_;
+  int map_width_ = -1, map_height_ = -1;
   std::vector<CachedSet> sets_;
   std::vector<std::uint64_t> words_;
   std::vector<std::uint32_t>

@@ -40,9 +40,11 @@ struct RunParams {
       filter_reading;      ///< all five as MASK.COMBINE.SET.COUNTS.COMPARE; "" : the single ones
   bool reference = false;  ///< the reference evaluation (slow, same result)
   int radius = 3;          ///< sensor radius [cells]
-  std::string sensor = "square";  ///< "square" or "circle"
+  std::string sensor = "square";  ///< "square", "circle" or "laser"
   bool occlusion = false;
-  int connectivity = 4;           ///< 4 or 8
+  LaserParams laser;     ///< sensor "laser" only (range in cells)
+  double range_m = 0;    ///< laser range [m] (needs a map resolution); 0: laser.range [cells]
+  int connectivity = 4;  ///< 4 or 8
   std::string replan = "follow";  ///< "follow" or "receding"
   std::int64_t max_steps = 0;     ///< [steps], 0: 20 W H
   std::string model;              ///< H3 model file ("" : the default rule)
@@ -67,7 +69,9 @@ Connectivity parseConnectivity(int connectivity);
 PlannerConfig plannerConfig(const RunParams& params, const std::string& name, bool have_model);
 
 /// The episode's sensor, motion, execution mode, step cap and seed, validated.
-EpisodeParams episodeParams(const RunParams& params);
+/// `map_resolution` [m / cell] (0: the map has none) turns range_m into cells;
+/// range_m without a resolution throws ParameterError.
+EpisodeParams episodeParams(const RunParams& params, double map_resolution = 0);
 
 /// The model of a run over `planners`, loaded and checked before any episode:
 /// params.model; else for "learned" the shipped cost-to-go model, for "paper"
