@@ -37,7 +37,7 @@ PathResult AStar::find(const PassabilityGrid& passable, Cell start, Cell goal) {
 void AStar::beginSearch(std::size_t cells) {
   const bool resized =
       options_.connectivity == Connectivity::Four ? four_.size() != cells : eight_.size() != cells;
-  const bool wrapped = open_stamp_ >= std::numeric_limits<std::uint32_t>::max() - 3;
+  const bool wrapped = open_stamp_ >= std::numeric_limits<std::uint32_t>::max() - 6;
   if (resized || wrapped) {
     // Fresh buffers: stamp 0 never matches a search's stamps, which start at 2.
     if (options_.connectivity == Connectivity::Four) {
@@ -47,7 +47,7 @@ void AStar::beginSearch(std::size_t cells) {
     }
     open_stamp_ = 0;
   }
-  open_stamp_ += 2;
+  open_stamp_ += 3;
 }
 
 void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathResult& result) {
@@ -77,10 +77,21 @@ void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathRes
       return;
     }
     const FourNode* node = four_.data();
-    result.length = static_cast<double>(node[goal_index].g);
+    const std::uint32_t length = node[goal_index].g;
+    result.length = static_cast<double>(length);
+    const auto width = static_cast<std::size_t>(passable.width());
     detail::walkBack(passable, Connectivity::Four, start, goal, result.path,
-                     [node, closed](std::size_t n, std::size_t current, int) {
-                       return node[n].stamp == closed && node[n].g + 1 == node[current].g;
+                     [&, node, closed, length](std::size_t n, std::size_t current, int) {
+                       const std::uint32_t g = node[current].g - 1;
+                       if (node[n].stamp == closed) return node[n].g == g;
+                       // Not settled: n's f is at least the length, so n can only
+                       // be at distance g with f exactly the length.
+                       const auto y = static_cast<int>(n / width);
+                       const auto x = static_cast<int>(n - static_cast<std::size_t>(y) * width);
+                       const auto to_goal =
+                           static_cast<std::uint32_t>(std::abs(x - goal.x) + std::abs(y - goal.y));
+                       return g + to_goal == length && onTiedPath(passable, start, goal, length,
+                                                                  static_cast<std::uint32_t>(n));
                      });
   } else {
     if (!searchEight(passable, start, goal)) {
@@ -129,8 +140,7 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
 
   for (;;) {
     if (bucket_now_.empty()) {
-      // Every cell with f <= g(goal) is settled once the goal's bucket is empty.
-      if (reached || bucket_next_.empty()) break;
+      if (bucket_next_.empty()) break;
       std::swap(bucket_now_, bucket_next_);
       continue;
     }
@@ -140,8 +150,10 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
     node[i].stamp = closed;
     ++expanded;
     if (i == goal_index) {
+      // Every cell with f below g(goal) is settled; the walk back decides the
+      // cells with f equal to it that it needs (onTiedPath).
       reached = true;
-      continue;
+      break;
     }
     const std::uint32_t y = i / width;
     const std::uint32_t x = i - y * width;
@@ -153,6 +165,100 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
   }
   expansions_ = expanded;
   return reached;
+}
+
+// Cell n with f = length (were its distance length - h(n)) is on such a path
+// when a neighbour is: either one a step farther from the goal with f = length
+// (decided the same way, depth first), or one a step nearer with f = length - 2,
+// which searchFour has settled. Every cell with f below the length is settled,
+// so a cell searchFour left open with that distance has it exactly, and a cell
+// farther from the start (Manhattan) than that distance is ruled out.
+bool AStar::onTiedPath(const PassabilityGrid& passable, Cell start, Cell goal, std::uint32_t length,
+                       std::uint32_t n) {
+  const auto width = static_cast<std::uint32_t>(passable.width());
+  const auto height = static_cast<std::uint32_t>(passable.height());
+  const std::uint8_t* p = passable.data();
+  FourNode* node = four_.data();
+  const std::uint32_t open = open_stamp_;
+  const std::uint32_t closed = open_stamp_ + 1;
+  const std::uint32_t ruled_out = open_stamp_ + 2;
+  const auto toGoal = [&](std::uint32_t i) {
+    const std::uint32_t y = i / width;
+    const std::uint32_t x = i - y * width;
+    return static_cast<std::uint32_t>(std::abs(static_cast<int>(x) - goal.x) +
+                                      std::abs(static_cast<int>(y) - goal.y));
+  };
+  const auto toStart = [&](std::uint32_t i) {
+    const std::uint32_t y = i / width;
+    const std::uint32_t x = i - y * width;
+    return static_cast<std::uint32_t>(std::abs(static_cast<int>(x) - start.x) +
+                                      std::abs(static_cast<int>(y) - start.y));
+  };
+  // 1: at distance g (= length - toGoal) for sure, 0: not, -1: not known yet.
+  const auto known = [&](std::uint32_t i, std::uint32_t g) -> int {
+    FourNode& cell = node[i];
+    if (cell.stamp == closed) return cell.g == g ? 1 : 0;
+    if (cell.stamp == ruled_out) return 0;
+    if (cell.stamp == open && cell.g <= g) {
+      if (cell.g < g) return 0;
+      cell.stamp = closed;
+      return 1;
+    }
+    return toStart(i) > g ? 0 : -1;
+  };
+  const auto distanceOf = [&](std::uint32_t i) { return length - toGoal(i); };
+  const int first = known(n, distanceOf(n));
+  if (first >= 0) return first == 1;
+  tied_stack_.clear();
+  tied_stack_.emplace_back(n, 0);
+  while (!tied_stack_.empty()) {
+    const std::uint32_t c = tied_stack_.back().first;
+    const std::uint8_t k = tied_stack_.back().second;
+    if (k == 4) {
+      node[c].stamp = ruled_out;
+      tied_stack_.pop_back();
+      continue;
+    }
+    tied_stack_.back().second = static_cast<std::uint8_t>(k + 1);
+    const std::uint32_t y = c / width;
+    const std::uint32_t x = c - y * width;
+    std::uint32_t m = 0;
+    if (k == 0) {
+      if (y == 0) continue;
+      m = c - width;
+    } else if (k == 1) {
+      if (x == 0) continue;
+      m = c - 1;
+    } else if (k == 2) {
+      if (x + 1 >= width) continue;
+      m = c + 1;
+    } else {
+      if (y + 1 >= height) continue;
+      m = c + width;
+    }
+    if (p[m] == 0) continue;
+    const std::uint32_t g = distanceOf(c) - 1;  // m's distance if it precedes c
+    bool found = false;
+    if (toGoal(m) < toGoal(c)) {
+      found = node[m].stamp == closed && node[m].g == g;  // f = length - 2: settled
+    } else {
+      if (g + toGoal(m) != length) continue;  // cannot happen on a grid; kept for safety
+      const int r = known(m, g);
+      if (r < 0) {
+        tied_stack_.emplace_back(m, 0);
+        ++expansions_;
+        continue;
+      }
+      found = r == 1;
+    }
+    if (found) {
+      // Every cell on the stack is one step beyond the next: all on the path.
+      for (const auto& [cell, unused] : tied_stack_) node[cell] = {distanceOf(cell), closed};
+      tied_stack_.clear();
+      return true;
+    }
+  }
+  return false;
 }
 
 bool AStar::searchEight(const PassabilityGrid& passable, Cell start, Cell goal) {

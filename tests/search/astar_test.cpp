@@ -236,5 +236,44 @@ TEST(AStarTest, MatchesReferenceOnRandomGrids) {
   }
 }
 
+// 4-connected A* settles cells with f equal to the length only where the walk
+// back asks (onTiedPath). On large, nearly open grids, where almost every cell
+// of the box between start and goal lies on a shortest path, the paths must
+// still be the reference's, and far fewer cells than the box are expanded.
+TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
+  std::mt19937_64 rng(20261216);
+  AStar astar(kFour);
+  PathResult result;
+  for (int map = 0; map < 12; ++map) {
+    const int width = 60 + test::uniformIndex(rng, 140);
+    const int height = 60 + test::uniformIndex(rng, 140);
+    const double blocked = map < 3 ? 0.0 : 0.15 * test::uniform01(rng);
+    const PassabilityGrid grid = test::randomGrid(rng, width, height, blocked);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Cell start = test::randomCell(rng, grid);
+      if (!test::passableAt(grid, start)) continue;
+      const test::ReferenceSearch reference(grid, Connectivity::Four, start);
+      for (int g = 0; g < 6; ++g) {
+        const Cell goal = test::randomCell(rng, grid);
+        if (!test::passableAt(grid, goal) || std::isinf(reference.distance(goal))) continue;
+        astar.find(grid, start, goal, result);
+        SCOPED_TRACE(::testing::Message() << "map " << map << " start " << start << " goal " << goal
+                                          << " blocked " << blocked);
+        ASSERT_EQ(result.status, SearchStatus::Found);
+        EXPECT_EQ(result.length, reference.distance(goal));
+        EXPECT_EQ(result.path, reference.path(goal));
+      }
+    }
+  }
+  // An open grid: the box holds 181 x 161 cells, all on shortest paths.
+  const PassabilityGrid open(200, 200, 1);
+  const Cell start{10, 10};
+  const Cell goal{190, 170};
+  astar.find(open, start, goal, result);
+  const test::ReferenceSearch reference(open, Connectivity::Four, start);
+  EXPECT_EQ(result.path, reference.path(goal));
+  EXPECT_LT(astar.expansions(), std::size_t{4 * 340});
+}
+
 }  // namespace
 }  // namespace scout::search

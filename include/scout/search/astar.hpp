@@ -2,12 +2,20 @@
 /// A* from one start to one goal on a passability grid.
 ///
 /// Tie-breaking (shared with MultiGoalSearch, so both return the same path): the
-/// search settles exact distances g from the start for every cell on any shortest
-/// path (it keeps expanding until the smallest f in the open list exceeds the goal's
-/// length), then walks back from the goal, each time to the first neighbour in
-/// kNeighbourOffsets order (the first four for Connectivity::Four) that is settled,
-/// can step to the current cell, and has g equal to g(current) minus the step cost
-/// (exactly for 4-connected integer distances, within 1e-9 for octile costs).
+/// path walks back from the goal, each time to the first neighbour in
+/// kNeighbourOffsets order (the first four for Connectivity::Four) that can step
+/// to the current cell and whose distance from the start is the current cell's
+/// minus the step cost (exactly for 4-connected integer distances, within 1e-9
+/// for octile costs).
+///
+/// That rule needs the distance of every cell the walk asks about. Octile: the
+/// search settles every cell with f up to the goal's length before the walk.
+/// 4-connected: the search stops once the goal is settled, when every cell with
+/// f below the length D is; a cell the walk asks about whose f would be exactly
+/// D (in open space, every cell of the box between start and goal) is decided
+/// on demand by a search back toward the start over cells of f = D (see
+/// onTiedPath in astar.cpp). The walk is the same; only far fewer cells are
+/// settled where many shortest paths tie.
 ///
 /// Heuristic: Manhattan for Connectivity::Four (unit steps), octile for
 /// Connectivity::Eight (diagonal steps cost sqrt(2), no corner cutting).
@@ -15,6 +23,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "scout/search/path.hpp"
@@ -33,7 +42,8 @@ class AStar {
   /// As find() above, but writes into `result`, reusing its path's capacity.
   void find(const PassabilityGrid& passable, Cell start, Cell goal, PathResult& result);
 
-  /// Nodes expanded by the last call to find().
+  /// Nodes expanded by the last call to find() (4-connected: with the cells the
+  /// walk back decided on demand).
   [[nodiscard]] std::size_t expansions() const noexcept { return expansions_; }
   [[nodiscard]] const SearchOptions& options() const noexcept { return options_; }
 
@@ -42,13 +52,20 @@ class AStar {
   void beginSearch(std::size_t cells);
   /// Searches; returns whether the goal was reached, with g set along the way.
   bool searchFour(const PassabilityGrid& passable, Cell start, Cell goal);
+  /// 4-connected, after searchFour: whether cell n's distance from `start` is
+  /// exactly length - |n - goal| (Manhattan), i.e. whether n lies on a shortest
+  /// path with f = length. Settles n (and the cells that prove it) when so,
+  /// marks the cells it rules out. n must be passable.
+  bool onTiedPath(const PassabilityGrid& passable, Cell start, Cell goal, std::uint32_t length,
+                  std::uint32_t n);
   bool searchEight(const PassabilityGrid& passable, Cell start, Cell goal);
 
   SearchOptions options_;
   std::size_t expansions_ = 0;
   // Per-cell search state, g and stamp side by side (one cache line per visit).
   // stamp == open_stamp_: g is valid this search; == open_stamp_ + 1: the cell is
-  // settled. Stamps let a search start without clearing the buffers.
+  // settled; == open_stamp_ + 2 (4-connected): ruled out of the shortest paths
+  // with f = length. Stamps let a search start without clearing the buffers.
   struct FourNode {
     std::uint32_t g = 0;  // [steps]
     std::uint32_t stamp = 0;
@@ -64,6 +81,7 @@ class AStar {
   // changes by exactly 1 per step), so two stacks replace the priority queue.
   std::vector<std::uint32_t> bucket_now_;
   std::vector<std::uint32_t> bucket_next_;
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> tied_stack_;  // onTiedPath: cell, next k
   // 8-connected: a ring of buckets on f and a stack of cells whose f equals the f
   // being expanded, in place of a heap (see searchEight in astar.cpp).
   struct OpenEntry {
