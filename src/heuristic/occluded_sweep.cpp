@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <unordered_map>
 
 #include "scout/core/error.hpp"
 
@@ -34,7 +35,63 @@ OccludedSweep::OccludedSweep(const Footprint& footprint)
     reach_ = std::max({reach_, std::abs(o.x), std::abs(o.y)});
   rows_ = 2 * reach_ + 1;
   row_words_ = (rows_ + 63) / 64;
-  if (!laser_) buildRayTree();
+  if (!laser_) {
+    buildRayTree();
+  } else if (footprint_.model().laser.range_noise == 0) {
+    buildBeamTrees();
+  }
+}
+
+void OccludedSweep::buildBeamTrees() {
+  beam_trees_.resize(9);
+  const auto side = static_cast<std::int64_t>(rows_);
+  const double range = footprint_.model().laser.range;
+  std::unordered_map<std::int64_t, std::int32_t> child;  // (parent, offset) -> node
+  // Each heading's beams as cell sequences up to the range, sorted: headings
+  // with the same ones see the same cells (360 degrees, beams a multiple of 8).
+  std::vector<std::vector<std::vector<Cell>>> beam_cells(9);
+  for (int hy = -1; hy <= 1; ++hy) {
+    for (int hx = -1; hx <= 1; ++hx) {
+      if (hx == 0 && hy == 0) continue;
+      const auto h = static_cast<std::size_t>((hy + 1) * 3 + hx + 1);
+      BeamTree& tree = beam_trees_[h];
+      const Footprint::Rays& rays = footprint_.laserRays(Cell{hx, hy});
+      child.clear();
+      for (std::size_t b = 0; b + 1 < rays.begin.size(); ++b) {
+        std::int32_t node = -1;
+        std::vector<Cell>& cells = beam_cells[h].emplace_back();
+        for (std::uint32_t i = rays.begin[b]; i < rays.begin[b + 1]; ++i) {
+          const Footprint::RayCell& rc = rays.cells[i];
+          if (!(rc.distance > range)) cells.push_back(rc.offset);
+          const std::int64_t key = (static_cast<std::int64_t>(node) + 1) * side * side +
+                                   static_cast<std::int64_t>(rc.offset.y + reach_) * side +
+                                   (rc.offset.x + reach_);
+          const auto [it, fresh] =
+              child.try_emplace(key, static_cast<std::int32_t>(tree.offset.size()));
+          if (fresh) {
+            tree.offset.push_back(rc.offset);
+            tree.parent.push_back(node);
+            tree.distance.push_back(rc.distance);
+          } else {
+            float& d = tree.distance[static_cast<std::size_t>(it->second)];
+            d = std::min(d, rc.distance);
+          }
+          node = it->second;
+        }
+      }
+      std::sort(beam_cells[h].begin(), beam_cells[h].end(),
+                [](const std::vector<Cell>& a, const std::vector<Cell>& b) {
+                  return std::lexicographical_compare(
+                      a.begin(), a.end(), b.begin(), b.end(),
+                      [](Cell p, Cell q) { return p.y != q.y ? p.y < q.y : p.x < q.x; });
+                });
+    }
+  }
+  // The initial heading (east, slot 5) for {0, 0}; others share east's slot
+  // when their beams are the same.
+  for (std::size_t h = 0; h < 9; ++h) {
+    slot_of_[h] = h == 4 || beam_cells[h] == beam_cells[5] ? 5 : h;
+  }
 }
 
 void OccludedSweep::buildRayTree() {
@@ -92,6 +149,12 @@ void OccludedSweep::buildRayTree() {
 
 void OccludedSweep::prepareWidth(int width) {
   if (width_ == width) return;
+  for (BeamTree& tree : beam_trees_) {
+    tree.index.resize(tree.offset.size());
+    for (std::size_t i = 0; i < tree.offset.size(); ++i) {
+      tree.index[i] = static_cast<std::ptrdiff_t>(tree.offset[i].y) * width + tree.offset[i].x;
+    }
+  }
   ray_index_.resize(ray_cells_.size());
   for (std::size_t i = 0; i < ray_cells_.size(); ++i) {
     ray_index_[i] = static_cast<std::ptrdiff_t>(ray_cells_[i].y) * width + ray_cells_[i].x;
@@ -113,6 +176,7 @@ void OccludedSweep::resetCache(const Belief& belief) {
   blocks_x_ = (mask.width() + kBlock - 1) / kBlock;
   const int blocks_y = (mask.height() + kBlock - 1) / kBlock;
   blocker_version_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
+  block_blockers_.assign(blocker_version_.size(), {});
   version_ = 1;
   identity_ = belief.identity();
   log_position_ = belief.exploredLog().size();
@@ -138,21 +202,37 @@ void OccludedSweep::update(const Belief& belief) {
     if (known[i] != CellState::Occupied) continue;
     const auto x = static_cast<int>(i % w);
     const auto y = static_cast<int>(i / w);
-    blocker_version_[static_cast<std::size_t>(y / kBlock) * blocks_x_ + x / kBlock] = version_;
+    const std::size_t block = static_cast<std::size_t>(y / kBlock) * blocks_x_ + x / kBlock;
+    blocker_version_[block] = version_;
+    block_blockers_[block].emplace_back(i, version_);
   }
 }
 
-bool OccludedSweep::current(const CachedSet& set, Cell at) const {
+bool OccludedSweep::current(CachedSet& set, Cell at) const {
   const int bx0 = std::max(0, at.x - reach_) / kBlock;
   const int by0 = std::max(0, at.y - reach_) / kBlock;
   const int bx1 = std::min(map_width_ - 1, at.x + reach_) / kBlock;
   const int by1 = std::min(map_height_ - 1, at.y + reach_) / kBlock;
+  const std::uint64_t* bits = words_.data() + set.begin;
+  const auto w = static_cast<std::uint32_t>(map_width_);
   for (int by = by0; by <= by1; ++by) {
-    const std::uint32_t* row = blocker_version_.data() + static_cast<std::size_t>(by) * blocks_x_;
+    const std::size_t row = static_cast<std::size_t>(by) * blocks_x_;
     for (int bx = bx0; bx <= bx1; ++bx) {
-      if (row[bx] > set.version) return false;
+      if (blocker_version_[row + bx] <= set.version) continue;
+      if (!laser_) return false;
+      const auto& found = block_blockers_[row + bx];
+      for (auto it = found.rbegin(); it != found.rend() && it->second > set.version; ++it) {
+        const int dx = static_cast<int>(it->first % w) - at.x;
+        const int dy = static_cast<int>(it->first / w) - at.y;
+        if (std::abs(dx) > reach_ || std::abs(dy) > reach_) continue;
+        const int b = dx + reach_;
+        if ((bits[static_cast<std::size_t>(dy + reach_) * row_words_ + (b >> 6)] >> (b & 63)) & 1) {
+          return false;
+        }
+      }
     }
   }
+  set.version = version_;
   return true;
 }
 
@@ -171,16 +251,60 @@ void OccludedSweep::castLaser(const Belief& belief, Cell at, Cell heading,
       [&mask](Cell c) { return mask(c) != 0; });
 }
 
+// A node is seen when the beams through it enter its cell within the range,
+// its parent is seen and does not block, and it is in the grid; that is the
+// union of the beams Footprint::forEachVisible casts one by one.
+void OccludedSweep::castBeamTree(const Belief& belief, Cell at, std::size_t slot,
+                                 std::uint64_t* bits) {
+  const Mask& mask = belief.mask();
+  const int w = mask.width();
+  const int h = mask.height();
+  prepareWidth(w);
+  const std::uint8_t* explored = mask.data() + mask.index(at);
+  const CellState* known = belief.map().data() + mask.index(at);
+  const auto mark = [&](Cell o) {
+    const int b = o.x + reach_;
+    bits[static_cast<std::size_t>(o.y + reach_) * row_words_ + (b >> 6)] |= std::uint64_t{1}
+                                                                            << (b & 63);
+  };
+  for (int dy = -1; dy <= 1; ++dy) {  // the contact ring
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Cell c = at + Cell{dx, dy};
+      if (c.x >= 0 && c.y >= 0 && c.x < w && c.y < h && mask(c) == 0) mark({dx, dy});
+    }
+  }
+  const BeamTree& tree = beam_trees_[slot];
+  const std::size_t nodes = tree.offset.size();
+  if (ray_visible_.size() < nodes) ray_visible_.resize(nodes);
+  std::uint8_t* vis = ray_visible_.data();
+  const double range = footprint_.model().laser.range;
+  const bool inside = at.x >= reach_ && at.y >= reach_ && at.x + reach_ < w && at.y + reach_ < h;
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const std::int32_t parent = tree.parent[i];
+    bool seen =
+        !(tree.distance[i] > range) &&
+        (parent < 0 || (vis[parent] != 0 && known[tree.index[static_cast<std::size_t>(parent)]] !=
+                                                CellState::Occupied));
+    if (seen && !inside) {
+      const Cell c = at + tree.offset[i];
+      seen = c.x >= 0 && c.y >= 0 && c.x < w && c.y < h;
+    }
+    vis[i] = seen ? 1 : 0;
+    if (seen && explored[tree.index[i]] == 0) mark(tree.offset[i]);
+  }
+}
+
 const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, Cell heading) {
   const Mask& mask = belief.mask();
   const std::size_t here = mask.index(at);
   const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
-  Grid<std::uint32_t>& slot =
-      set_of_[laser_ ? static_cast<std::size_t>((heading.y + 1) * 3 + heading.x + 1) : 0];
-  if (slot.width() != mask.width() || slot.height() != mask.height()) {
-    slot = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
+  const std::size_t slot =
+      laser_ ? slot_of_[static_cast<std::size_t>((heading.y + 1) * 3 + heading.x + 1)] : 0;
+  Grid<std::uint32_t>& sets = set_of_[slot];
+  if (sets.width() != mask.width() || sets.height() != mask.height()) {
+    sets = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
   }
-  std::uint32_t& entry = slot[here];
+  std::uint32_t& entry = sets[here];
   if (entry != 0 && current(sets_[entry - 1], at)) return words_.data() + sets_[entry - 1].begin;
   ++computations_;
   if (entry == 0) {
@@ -193,7 +317,11 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
   std::uint64_t* bits = words_.data() + set.begin;
   std::fill(bits, bits + set_words, std::uint64_t{0});
   if (laser_) {
-    castLaser(belief, at, heading, bits);
+    if (beam_trees_.empty()) {
+      castLaser(belief, at, heading, bits);
+    } else {
+      castBeamTree(belief, at, slot, bits);
+    }
     return bits;
   }
 

@@ -12,16 +12,26 @@
 /// - The unknown cells visible from a cell are kept as a bitset over the
 ///   footprint's box, across decisions: blockers are only ever added, so the
 ///   set stays a superset of the visible unknown cells (intersected with the
-///   mask when used) until an occupied cell is discovered within the box.
+///   mask when used) until an occupied cell is discovered within the box
+///   (blocks of 8 x 8 cells record when and where). For the laser, only until
+///   one is discovered that the set holds: one it does not hold was reached by
+///   no beam, so its being occupied cuts none. (Not so for lines of sight: the
+///   line to a cell may cross another cell whose own line is blocked.)
 /// - A path's cells are the union of those bitsets, taken word by word, and
 ///   read out in increasing cell order.
 /// - The laser's scan also depends on the heading (the step's direction), so
-///   its sets are kept per cell and heading; they are computed by casting the
-///   beams (Footprint::forEachVisible) rather than through the tree.
+///   its sets are kept per cell and heading. Without range noise its beams
+///   form a tree per heading as well (beams share their first cells: at range
+///   25, 360 beams cross about 9000 cells, the tree has far fewer nodes), each
+///   node keeping the smallest distance at which a beam through it enters its
+///   cell; with noise every beam has its own range, so they are cast one by one
+///   (Footprint::forEachVisible).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "scout/grid/grid.hpp"
@@ -65,7 +75,13 @@ class OccludedSweep {
   const std::uint64_t* visibleFrom(const Belief& belief, Cell at, Cell heading);
   /// The same, computed by casting the laser's beams into `bits`.
   void castLaser(const Belief& belief, Cell at, Cell heading, std::uint64_t* bits) const;
-  [[nodiscard]] bool current(const CachedSet& set, Cell at) const;
+  /// The same through the beam tree of heading slot `slot` (no range noise).
+  void castBeamTree(const Belief& belief, Cell at, std::size_t slot, std::uint64_t* bits);
+  void buildBeamTrees();
+  /// Whether no obstacle discovered since the set was computed can change it
+  /// (see the file comment); if none can, the set is brought forward to the
+  /// current update().
+  [[nodiscard]] bool current(CachedSet& set, Cell at) const;
   void resetCache(const Belief& belief);
 
   Footprint footprint_;
@@ -86,6 +102,21 @@ class OccludedSweep {
   std::vector<std::ptrdiff_t> parent_index_;
   std::vector<std::ptrdiff_t> ray_index_;
   int width_ = -1;
+  // The laser's beam trees (no noise), one per heading slot, nodes parents
+  // first: the cell, the parent node (-1: the agent's cell), the smallest
+  // entry distance of the beams through the node, and the cell as an index
+  // offset for a grid width_ wide.
+  struct BeamTree {
+    std::vector<Cell> offset;
+    std::vector<std::int32_t> parent;
+    std::vector<float> distance;
+    std::vector<std::ptrdiff_t> index;
+  };
+  std::vector<BeamTree> beam_trees_;
+  /// Cache slot and tree of each heading slot: its own, or east's when its
+  /// beams are the same cells (identity with noise, where each beam's range
+  /// depends on the heading).
+  std::array<std::size_t, 9> slot_of_{0, 1, 2, 3, 5, 5, 6, 7, 8};
   // The footprint's rows: offsets row_first_[r] .. row_first_[r + 1] are
   // (row_dx_[r] + k, row_dy_[r]) for k = 0, 1, ...
   std::vector<int> row_dx_, row_dy_;
@@ -106,6 +137,8 @@ class OccludedSweep {
   std::vector<std::uint64_t> words_;
   std::vector<std::uint32_t>
       blocker_version_;  ///< per block: update() of its last discovered obstacle
+  /// Per block: the obstacles discovered in it (cell index, update()), in order.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> block_blockers_;
   int blocks_x_ = 0;
   std::uint32_t version_ = 0;
   std::uint64_t identity_ = 0;

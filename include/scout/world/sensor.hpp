@@ -113,6 +113,22 @@ class Footprint {
     }
   }
 
+  /// The laser's beams at one heading: each beam's cells from the agent
+  /// outward (the agent's own cell excluded), with where the beam enters them.
+  struct RayCell {
+    Cell offset;
+    float distance;  ///< where the beam enters the cell [cells]
+  };
+  struct Rays {
+    std::vector<RayCell> cells;        ///< every beam's cells, beam after beam
+    std::vector<std::uint32_t> begin;  ///< beam b: cells[begin[b] .. begin[b + 1])
+  };
+  /// The laser's beams heading along `heading` ({0, 0}: kInitialHeading), at
+  /// their nominal range plus the noise's 3 sigma. Laser footprints only.
+  [[nodiscard]] const Rays& laserRays(Cell heading) const {
+    return rays_.at(headingIndex(heading));
+  }
+
   /// Whether the Bresenham line from `from` to `to` crosses no blocking cell
   /// before `to`; blocked(c) is asked for the cells in between, in order from
   /// `from`, until one blocks. The cells asked depend only on to - from.
@@ -140,15 +156,6 @@ class Footprint {
   }
 
  private:
-  struct RayCell {
-    Cell offset;
-    float distance;  ///< where the beam enters the cell [cells]
-  };
-  struct Rays {
-    std::vector<RayCell> cells;        ///< every beam's cells, beam after beam
-    std::vector<std::uint32_t> begin;  ///< beam b: cells[begin[b] .. begin[b + 1])
-  };
-
   static std::size_t headingIndex(Cell heading) noexcept {
     if (heading.x == 0 && heading.y == 0) heading = kInitialHeading;
     return static_cast<std::size_t>((heading.y + 1) * 3 + heading.x + 1);
