@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Decision and episode times where users work (issue 13): large occluded
-# footprints on rooms 200 x 200, and the ROS building maps at r = 3. One
+# footprints and the laser on rooms 200 x 200, and the ROS building maps at r = 3. One
 # `scout run` each (cost-utility 1:15, map seed 1), with the peak memory.
 # Usage: bench/large_maps.sh BUILD_DIR [all]   ("all" adds warehouse and Levine,
 # which take minutes).
@@ -26,6 +26,7 @@ echo '|---|---:|---:|---:|---:|'
 run 'rooms 200 x 200, square r = 3' --generator rooms --size 200
 run 'rooms 200 x 200, circle r = 10, occlusion' --generator rooms --size 200 --sensor circle -r 10 --occlusion
 run 'rooms 200 x 200, circle r = 25, occlusion' --generator rooms --size 200 --sensor circle -r 25 --occlusion
+run 'rooms 200 x 200, laser 360 degrees, range 25' --generator rooms --size 200 --sensor laser --range 25 --fov 360 --beams 360
 run 'MIT basement (1300 x 1300), r = 3' --map "$data/rosmaps/basement_fixed.map.yaml"
 run 'willow (566 x 608), r = 3' --map "$data/rosmaps/willow-2010-02-18-0.10.yaml"
 if [[ ${2:-} == all ]]; then
