@@ -18,7 +18,7 @@ int main() {
   EpisodeParams episode;  // square sensor r = 3, 4-connected, follow the whole path
   auto planner = makePlanner(defaultPlannerConfig("paper"), episode.sensor);
   const EpisodeRecord record = runEpisode(truth, start, *planner, episode);
-  std::cout << (record.success ? "coverage complete" : "failed: " + record.failure) << " in "
+  std::cout << (record.success() ? "coverage complete" : "failed: " + record.failure) << " in "
             << record.steps << " steps, " << record.decisions << " decisions, "
             << record.meanDecisionTimeUs() << " us per decision\n";
 
@@ -32,5 +32,5 @@ int main() {
     std::cout << "next goal " << best->point << ", " << best->path.size() << " steps, H1 "
               << best->h1 << ", H4 " << best->h4 << '\n';
   }
-  return record.success ? 0 : 1;
+  return record.success() ? 0 : 1;
 }

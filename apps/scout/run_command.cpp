@@ -83,7 +83,7 @@ class RunObserver final : public run::TraceObserver {
 };
 
 void printSummary(const std::string& name, const EpisodeRecord& r) {
-  std::cout << name << ": " << (r.success ? "coverage complete" : "FAILED: " + r.failure) << '\n'
+  std::cout << name << ": " << (r.success() ? "coverage complete" : "FAILED: " + r.failure) << '\n'
             << "  steps " << r.steps << ", decisions " << r.decisions << ", replans " << r.replans
             << ", fallbacks " << r.fallbacks << '\n'
             << "  coverage " << 100.0 * r.coverage() << " % of C = " << r.coverable
@@ -182,7 +182,7 @@ void run(const RunOptions& o, int& exit_code) {
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
-    all_succeeded = all_succeeded && r.record.success;
+    all_succeeded = all_succeeded && r.record.success();
   }
 
   if (!o.out.empty()) {

@@ -172,7 +172,7 @@ void initEpisodes(py::module_& m) {
       m, "EpisodeRecord",
       "The record of one episode: the fields of `scout run`'s summary.json, with the\n"
       "trajectory and the coverage curve as numpy arrays (copies).")
-      .def_property_readonly("success", [](const EpisodeResult& r) { return r.record.success; })
+      .def_property_readonly("success", [](const EpisodeResult& r) { return r.record.success(); })
       .def_property_readonly(
           "failure", [](const EpisodeResult& r) { return r.record.failure; },
           "Why the episode failed ('' on success).")
@@ -249,7 +249,7 @@ void initEpisodes(py::module_& m) {
           "overlay (True), scale [pixels per cell] (0: automatic), gif (True),\n"
           "gif_every [steps] (0: about 200 frames). Returns the paths written.")
       .def("__repr__", [](const EpisodeResult& r) {
-        return "<scout.EpisodeRecord " + std::string(r.record.success ? "success" : "FAILED") +
+        return "<scout.EpisodeRecord " + std::string(r.record.success() ? "success" : "FAILED") +
                ", steps " + std::to_string(r.record.steps) + ", decisions " +
                std::to_string(r.record.decisions) + ">";
       });

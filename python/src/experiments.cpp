@@ -115,7 +115,7 @@ void initExperiments(py::module_& m) {
         c["height"] = column<std::int32_t>(rows, [](const R& r) { return r.height; });
         c["start_x"] = column<std::int32_t>(rows, [](const R& r) { return r.start.x; });
         c["start_y"] = column<std::int32_t>(rows, [](const R& r) { return r.start.y; });
-        c["success"] = column<bool>(rows, [](const R& r) { return r.success; });
+        c["success"] = column<bool>(rows, [](const R& r) { return r.success(); });
         c["failure"] = strings(rows, [](const R& r) { return r.failure; });
         c["steps"] = column<std::int64_t>(rows, [](const R& r) { return r.steps; });
         c["decisions"] = column<std::int64_t>(rows, [](const R& r) { return r.decisions; });

@@ -1,8 +1,10 @@
 #include "scout/episode/episode.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "scout/core/error.hpp"
 #include "scout/episode/episode_start.hpp"
@@ -18,6 +20,45 @@ void checkEpisodeStart(const OccupancyGrid& truth, Cell start) {
                          truth.contains(start) ? "a free cell (this one is inside an obstacle)"
                                                : "a cell inside the map");
   }
+}
+
+void failAtStepCap(EpisodeRecord& record, std::int64_t cap) {
+  record.fail(EpisodeStatus::StepCap, "step cap of " + std::to_string(cap) + " reached");
+}
+
+void failWithoutFrontier(EpisodeRecord& record, std::size_t covered, std::size_t coverable) {
+  record.fail(EpisodeStatus::NoReachableFrontier,
+              "no reachable frontier with " + std::to_string(covered) + " of " +
+                  std::to_string(coverable) + " cells of C explored");
+}
+
+namespace {
+constexpr std::array<std::pair<EpisodeStatus, const char*>, 5> kStatusNames{{
+    {EpisodeStatus::NotFinished, "not_finished"},
+    {EpisodeStatus::Success, "success"},
+    {EpisodeStatus::StepCap, "step_cap"},
+    {EpisodeStatus::NoReachableFrontier, "no_reachable_frontier"},
+    {EpisodeStatus::NoStartCell, "no_start_cell"},
+}};
+}  // namespace
+
+const char* toString(EpisodeStatus status) noexcept {
+  for (const auto& [s, name] : kStatusNames) {
+    if (s == status) return name;
+  }
+  return "unknown";
+}
+
+std::optional<EpisodeStatus> parseEpisodeStatus(std::string_view name) noexcept {
+  for (const auto& [s, n] : kStatusNames) {
+    if (name == n) return s;
+  }
+  return std::nullopt;
+}
+
+void EpisodeRecord::fail(EpisodeStatus why, std::string detail) {
+  status = why;
+  failure = std::move(detail);
 }
 
 const char* toString(ExecutionMode mode) noexcept {
@@ -86,7 +127,7 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
   Decision decision;
   while (!world.done()) {
     if (world.steps() >= cap) {
-      record.failure = "step cap of " + std::to_string(cap) + " reached";
+      failAtStepCap(record, cap);
       break;
     }
     const auto td = Clock::now();
@@ -99,15 +140,14 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
     if (observer) observer->onDecision(decision, world.belief(), world.agent(), world.steps());
     const Candidate* best = decision.best();
     if (best == nullptr) {
-      record.failure = "no reachable frontier with " + std::to_string(world.covered()) + " of " +
-                       std::to_string(target.coverable_count) + " cells of C explored";
+      failWithoutFrontier(record, world.covered(), target.coverable_count);
       break;
     }
     const PathEnd end =
         world.follow(best->path, cap, params.mode == ExecutionMode::RecedingHorizon, onStep);
     record.replans += end == PathEnd::Blocked;
   }
-  record.success = world.done();
+  if (world.done()) record.status = EpisodeStatus::Success;
   record.wall_time_s = secondsSince(t0);
   if (observer) observer->onEnd(world.belief(), world.agent(), record);
   return record;

@@ -63,14 +63,14 @@ void EpisodeStepper::note() {
 void EpisodeStepper::finish() {
   done_ = true;
   pending_ = false;
-  record_.success = world_->done();
+  if (world_->done()) record_.status = EpisodeStatus::Success;
   record_.wall_time_s = nowSeconds() - started_s_;
 }
 
 const Decision& EpisodeStepper::decide() {
   if (done_) throw Error("EpisodeStepper::decide: the episode is over");
   if (world_->steps() >= cap_) {
-    record_.failure = "step cap of " + std::to_string(cap_) + " reached";
+    failAtStepCap(record_, cap_);
     capped_ = true;
     finish();
     decision_.clear();
@@ -85,8 +85,7 @@ const Decision& EpisodeStepper::decide() {
   record_.exhaustive += decision_.exhaustive;
   record_.expansions += static_cast<std::int64_t>(decision_.expansions);
   if (decision_.best() == nullptr) {
-    record_.failure = "no reachable frontier with " + std::to_string(world_->covered()) + " of " +
-                      std::to_string(target_.coverable_count) + " cells of C explored";
+    failWithoutFrontier(record_, world_->covered(), target_.coverable_count);
     finish();
     return decision_;
   }
@@ -132,7 +131,7 @@ std::int64_t EpisodeStepper::walk(const std::vector<Cell>& path) {
   } else if (world_->steps() >= cap_) {
     // runEpisode notices the cap at its next decision; the stepper ends here so
     // that a caller sees the truncation with the step that caused it.
-    record_.failure = "step cap of " + std::to_string(cap_) + " reached";
+    failAtStepCap(record_, cap_);
     capped_ = true;
     finish();
   }

@@ -204,7 +204,7 @@ std::vector<std::array<double, kPaperParamsGamma0.size()>> candidateMaps(
   for (const ResultRow& r : rows) {
     const auto b = block_of.find(r.map_set);
     const auto c = column.find(r.planner);
-    if (b == block_of.end() || c == column.end() || !r.success) continue;
+    if (b == block_of.end() || c == column.end() || !r.success()) continue;
     auto& cell = sums[{b->second, r.map_index}][c->second];
     cell.first += static_cast<double>(r.steps);
     ++cell.second;

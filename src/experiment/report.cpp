@@ -141,7 +141,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     c.decisions += static_cast<double>(r.decisions);
     c.wall_ms += 1e3 * r.wall_time_s;
     MapData& m = c.maps[r.map_index];
-    if (!r.success) {
+    if (!r.success()) {
       ++c.failed;
       continue;
     }

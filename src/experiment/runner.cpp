@@ -289,7 +289,7 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {
-          done.record.failure = "the map has no free cell to start from";
+          done.record.fail(EpisodeStatus::NoStartCell, "the map has no free cell to start from");
         }
         done.record.trajectory = {};  // not stored; only the start is
         {
@@ -343,7 +343,7 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
       store->insert(*todo[f.todo_index], f.width, f.height, f.start, f.record);
       summary.write_s += since(tw);
       ++summary.ran;
-      summary.failed += f.record.success ? 0 : 1;
+      summary.failed += f.record.success() ? 0 : 1;
       summary.episode_s += f.record.wall_time_s;
     }
     batch.clear();

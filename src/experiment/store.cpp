@@ -1,7 +1,9 @@
 #include "scout/experiment/store.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "scout/core/error.hpp"
 #include "sqlite.hpp"
@@ -47,99 +49,10 @@ std::vector<std::uint32_t> decodeCurve(std::string_view bytes) {
   return covered;
 }
 
-bool ResultRow::sameOutcome(const ResultRow& o) const {
-  return job_key == o.job_key && map_set == o.map_set && map_group == o.map_group &&
-         map_index == o.map_index && planner == o.planner && episode == o.episode &&
-         map_seed == o.map_seed && episode_seed == o.episode_seed && width == o.width &&
-         height == o.height && start == o.start && success == o.success && failure == o.failure &&
-         steps == o.steps && decisions == o.decisions && replans == o.replans &&
-         fallbacks == o.fallbacks && exhaustive == o.exhaustive && expansions == o.expansions &&
-         reachable == o.reachable && coverable == o.coverable && steps_to == o.steps_to &&
-         covered == o.covered;
-}
-
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta(
-  key TEXT PRIMARY KEY NOT NULL,
-  value TEXT NOT NULL) STRICT;
-CREATE TABLE IF NOT EXISTS jobs(
-  job_key TEXT PRIMARY KEY NOT NULL,
-  map_set TEXT NOT NULL,
-  map_group TEXT NOT NULL,
-  map_index INTEGER NOT NULL,
-  planner TEXT NOT NULL,
-  episode INTEGER NOT NULL,
-  params TEXT NOT NULL) STRICT;
-CREATE TABLE IF NOT EXISTS results(
-  job_key TEXT PRIMARY KEY NOT NULL REFERENCES jobs(job_key),
-  map_set TEXT NOT NULL,
-  map_group TEXT NOT NULL,
-  map_index INTEGER NOT NULL,
-  planner TEXT NOT NULL,
-  episode INTEGER NOT NULL,
-  map_seed TEXT NOT NULL,
-  episode_seed TEXT NOT NULL,
-  width INTEGER NOT NULL,
-  height INTEGER NOT NULL,
-  start_x INTEGER,
-  start_y INTEGER,
-  success INTEGER NOT NULL,
-  failure TEXT NOT NULL,
-  steps INTEGER NOT NULL,
-  decisions INTEGER NOT NULL,
-  replans INTEGER NOT NULL,
-  fallbacks INTEGER NOT NULL,
-  exhaustive INTEGER NOT NULL,
-  expansions INTEGER NOT NULL,
-  reachable INTEGER NOT NULL,
-  coverable INTEGER NOT NULL,
-  steps_to_90 INTEGER,
-  steps_to_95 INTEGER,
-  steps_to_99 INTEGER,
-  steps_to_100 INTEGER,
-  coverage_curve BLOB NOT NULL,
-  wall_time_s REAL NOT NULL,
-  decision_time_s REAL NOT NULL,
-  finished_at TEXT NOT NULL) STRICT;
-CREATE VIEW IF NOT EXISTS episodes AS
-  SELECT results.*, jobs.params FROM results JOIN jobs USING (job_key);
-)sql";
-
-// Every results column that a rerun of the job must reproduce.
-constexpr const char* kOutcomeColumns[] = {
-    "map_set",      "map_group",     "map_index", "planner",     "episode",     "map_seed",
-    "episode_seed", "width",         "height",    "start_x",     "start_y",     "success",
-    "failure",      "steps",         "decisions", "replans",     "fallbacks",   "exhaustive",
-    "expansions",   "reachable",     "coverable", "steps_to_90", "steps_to_95", "steps_to_99",
-    "steps_to_100", "coverage_curve"};
-
-constexpr const char* kSelectResults =
-    "SELECT job_key, map_set, map_group, map_index, planner, episode, map_seed, episode_seed, "
-    "width, height, start_x, start_y, success, failure, steps, decisions, replans, fallbacks, "
-    "exhaustive, expansions, reachable, coverable, steps_to_90, steps_to_95, steps_to_99, "
-    "steps_to_100, coverage_curve, wall_time_s, decision_time_s, finished_at FROM results "
-    "ORDER BY job_key";
-
-constexpr const char* kInsertResult =
-    "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, "
-    "?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, "
-    "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')) ON CONFLICT(job_key) DO NOTHING";
-
-int openFlags(ResultStore::Mode mode) {
-  switch (mode) {
-    case ResultStore::Mode::Create:
-      return SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
-    case ResultStore::Mode::Existing:
-      return SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
-    case ResultStore::Mode::ReadOnly:
-      break;
-  }
-  return SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX;
-}
+using Role = ResultColumn::Role;
 
 std::uint64_t parseSeed(const std::string& text) {
   try {
@@ -151,12 +64,305 @@ std::uint64_t parseSeed(const std::string& text) {
   throw Error("corrupt seed \"" + text + "\" in the results");
 }
 
-void bindOptional(sql::Statement& s, int i, std::int64_t value) {
-  if (value < 0) {
-    s.bindNull(i);
-  } else {
-    s.bind(i, value);
+// The results table, declared once: each column's name, SQL declaration and
+// role, and how it is bound from and read into a ResultRow. CREATE TABLE,
+// INSERT, SELECT, the merge and ResultRow::sameOutcome are all made from it.
+struct ColumnSpec {
+  ResultColumn column;
+  void (*bind)(sql::Statement& s, int i, const ResultRow& row);
+  void (*read)(const sql::Statement& s, int i, ResultRow& row);
+  bool (*same)(const ResultRow& a, const ResultRow& b);
+  // What INSERT stores instead of a bound value (finished_at); null: a parameter.
+  const char* insert_value = nullptr;
+  // What a database made before the column existed reads instead (status in a
+  // version 1 database); null: the column is there from version 1 on.
+  const char* before = nullptr;
+};
+
+template <auto Member>
+ColumnSpec textColumn(const char* name, const char* declaration = "TEXT NOT NULL",
+                      Role role = Role::Outcome) {
+  return {{name, declaration, role},
+          [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, r.*Member); },
+          [](const sql::Statement& s, int i, ResultRow& r) { r.*Member = s.text(i); },
+          [](const ResultRow& a, const ResultRow& b) { return a.*Member == b.*Member; }};
+}
+
+template <auto Member>
+ColumnSpec integerColumn(const char* name) {
+  return {{name, "INTEGER NOT NULL", Role::Outcome},
+          [](sql::Statement& s, int i, const ResultRow& r) {
+            s.bind(i, static_cast<std::int64_t>(r.*Member));
+          },
+          [](const sql::Statement& s, int i, ResultRow& r) {
+            using T = std::remove_reference_t<decltype(r.*Member)>;
+            r.*Member = static_cast<T>(s.integer(i));
+          },
+          [](const ResultRow& a, const ResultRow& b) { return a.*Member == b.*Member; }};
+}
+
+// Seeds are unsigned 64-bit, so they are stored as decimal TEXT.
+template <auto Member>
+ColumnSpec seedColumn(const char* name) {
+  return {
+      {name, "TEXT NOT NULL", Role::Outcome},
+      [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, std::to_string(r.*Member)); },
+      [](const sql::Statement& s, int i, ResultRow& r) { r.*Member = parseSeed(s.text(i)); },
+      [](const ResultRow& a, const ResultRow& b) { return a.*Member == b.*Member; }};
+}
+
+template <auto Member>
+ColumnSpec timingColumn(const char* name) {
+  return {{name, "REAL NOT NULL", Role::Timing},
+          [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, r.*Member); },
+          [](const sql::Statement& s, int i, ResultRow& r) { r.*Member = s.real(i); },
+          nullptr};
+}
+
+// One coordinate of the start cell: NULL when the map had none ({-1, -1}).
+template <int Cell::*Coordinate>
+ColumnSpec startColumn(const char* name) {
+  return {{name, "INTEGER", Role::Outcome},
+          [](sql::Statement& s, int i, const ResultRow& r) {
+            if (r.start == Cell{-1, -1}) {
+              s.bindNull(i);
+            } else {
+              s.bind(i, std::int64_t{r.start.*Coordinate});
+            }
+          },
+          [](const sql::Statement& s, int i, ResultRow& r) {
+            r.start.*Coordinate = s.isNull(i) ? -1 : static_cast<int>(s.integer(i));
+          },
+          [](const ResultRow& a, const ResultRow& b) {
+            return a.start.*Coordinate == b.start.*Coordinate;
+          }};
+}
+
+// First step reaching milestone M of kCoverageMilestones; NULL when never (-1).
+template <std::size_t M>
+ColumnSpec milestoneColumn(const char* name) {
+  return {{name, "INTEGER", Role::Outcome},
+          [](sql::Statement& s, int i, const ResultRow& r) {
+            if (r.steps_to[M] < 0) {
+              s.bindNull(i);
+            } else {
+              s.bind(i, r.steps_to[M]);
+            }
+          },
+          [](const sql::Statement& s, int i, ResultRow& r) {
+            r.steps_to[M] = s.isNull(i) ? -1 : s.integer(i);
+          },
+          [](const ResultRow& a, const ResultRow& b) { return a.steps_to[M] == b.steps_to[M]; }};
+}
+
+// How a version 1 row (no status column) reads: its failure text, as
+// failAtStepCap, failWithoutFrontier and the runner's missing start wrote it.
+constexpr const char* kStatusBeforeVersion2 =
+    "CASE WHEN success = 1 THEN 'success' "
+    "WHEN failure LIKE 'step cap of % reached' THEN 'step_cap' "
+    "WHEN failure LIKE 'no reachable frontier with %' THEN 'no_reachable_frontier' "
+    "WHEN failure = 'the map has no free cell to start from' THEN 'no_start_cell' "
+    "ELSE NULL END";
+
+const std::vector<ColumnSpec>& columnSpecs() {
+  static const std::vector<ColumnSpec> specs = [] {
+    std::vector<ColumnSpec> c;
+    c.push_back(textColumn<&ResultRow::job_key>(
+        "job_key", "TEXT PRIMARY KEY NOT NULL REFERENCES jobs(job_key)", Role::Key));
+    c.push_back(textColumn<&ResultRow::map_set>("map_set"));
+    c.push_back(textColumn<&ResultRow::map_group>("map_group"));
+    c.push_back(integerColumn<&ResultRow::map_index>("map_index"));
+    c.push_back(textColumn<&ResultRow::planner>("planner"));
+    c.push_back(integerColumn<&ResultRow::episode>("episode"));
+    c.push_back(seedColumn<&ResultRow::map_seed>("map_seed"));
+    c.push_back(seedColumn<&ResultRow::episode_seed>("episode_seed"));
+    c.push_back(integerColumn<&ResultRow::width>("width"));
+    c.push_back(integerColumn<&ResultRow::height>("height"));
+    c.push_back(startColumn<&Cell::x>("start_x"));
+    c.push_back(startColumn<&Cell::y>("start_y"));
+    // success is status == Success, kept for readers of the table; the
+    // status column is what a row reads back.
+    c.push_back(
+        {{"success", "INTEGER NOT NULL", Role::Outcome},
+         [](sql::Statement& s, int i, const ResultRow& r) {
+           s.bind(i, std::int64_t{r.success() ? 1 : 0});
+         },
+         [](const sql::Statement&, int, ResultRow&) {},
+         [](const ResultRow& a, const ResultRow& b) { return a.success() == b.success(); }});
+    c.push_back(textColumn<&ResultRow::failure>("failure"));
+    c.push_back(integerColumn<&ResultRow::steps>("steps"));
+    c.push_back(integerColumn<&ResultRow::decisions>("decisions"));
+    c.push_back(integerColumn<&ResultRow::replans>("replans"));
+    c.push_back(integerColumn<&ResultRow::fallbacks>("fallbacks"));
+    c.push_back(integerColumn<&ResultRow::exhaustive>("exhaustive"));
+    c.push_back(integerColumn<&ResultRow::expansions>("expansions"));
+    c.push_back(integerColumn<&ResultRow::reachable>("reachable"));
+    c.push_back(integerColumn<&ResultRow::coverable>("coverable"));
+    c.push_back(milestoneColumn<0>("steps_to_90"));
+    c.push_back(milestoneColumn<1>("steps_to_95"));
+    c.push_back(milestoneColumn<2>("steps_to_99"));
+    c.push_back(milestoneColumn<3>("steps_to_100"));
+    c.push_back(
+        {{"coverage_curve", "BLOB NOT NULL", Role::Outcome},
+         [](sql::Statement& s, int i, const ResultRow& r) {
+           s.bindBlob(i, encodeCurve(r.covered));
+         },
+         [](const sql::Statement& s, int i, ResultRow& r) { r.covered = decodeCurve(s.blob(i)); },
+         [](const ResultRow& a, const ResultRow& b) { return a.covered == b.covered; }});
+    c.push_back(timingColumn<&ResultRow::wall_time_s>("wall_time_s"));
+    c.push_back(timingColumn<&ResultRow::decision_time_s>("decision_time_s"));
+    ColumnSpec finished =
+        textColumn<&ResultRow::finished_at>("finished_at", "TEXT NOT NULL", Role::Timing);
+    finished.same = nullptr;
+    finished.insert_value = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+    c.push_back(finished);
+    // Version 2. Nullable because ALTER TABLE ADD COLUMN cannot add NOT NULL
+    // without a default; every row written or upgraded has one.
+    c.push_back(
+        {{"status", "TEXT", Role::Outcome},
+         [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, toString(r.status)); },
+         [](const sql::Statement& s, int i, ResultRow& r) {
+           const std::string name = s.isNull(i) ? "" : s.text(i);
+           const std::optional<EpisodeStatus> status = parseEpisodeStatus(name);
+           if (!status || *status == EpisodeStatus::NotFinished) {
+             throw Error("corrupt status \"" + name + "\" of job " + r.job_key + " in the results");
+           }
+           r.status = *status;
+         },
+         [](const ResultRow& a, const ResultRow& b) { return a.status == b.status; },
+         nullptr,
+         kStatusBeforeVersion2});
+    return c;
+  }();
+  return specs;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& c : items) out += (out.empty() ? "" : ", ") + c;
+  return out;
+}
+
+std::vector<std::string> columnNames(Role role) {
+  std::vector<std::string> out;
+  for (const ColumnSpec& c : columnSpecs()) {
+    if (c.column.role == role) out.emplace_back(c.column.name);
   }
+  return out;
+}
+
+std::vector<std::string> allColumnNames() {
+  std::vector<std::string> out;
+  for (const ColumnSpec& c : columnSpecs()) out.emplace_back(c.column.name);
+  return out;
+}
+
+std::string placeholders(std::size_t n) {
+  std::string out;
+  for (std::size_t i = 1; i <= n; ++i) out += (i == 1 ? "?" : ", ?") + std::to_string(i);
+  return out;
+}
+
+std::string createResultsTable() {
+  std::string sql = "CREATE TABLE IF NOT EXISTS results(";
+  const auto& specs = columnSpecs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    sql += std::string(i == 0 ? "\n  " : ",\n  ") + specs[i].column.name + " " +
+           specs[i].column.declaration;
+  }
+  return sql + ") STRICT;\n";
+}
+
+std::string schemaSql() {
+  return R"sql(
+CREATE TABLE IF NOT EXISTS meta(
+  key TEXT PRIMARY KEY NOT NULL,
+  value TEXT NOT NULL) STRICT;
+CREATE TABLE IF NOT EXISTS jobs(
+  job_key TEXT PRIMARY KEY NOT NULL,
+  map_set TEXT NOT NULL,
+  map_group TEXT NOT NULL,
+  map_index INTEGER NOT NULL,
+  planner TEXT NOT NULL,
+  episode INTEGER NOT NULL,
+  params TEXT NOT NULL) STRICT;
+)sql" + createResultsTable() +
+         R"sql(CREATE VIEW IF NOT EXISTS episodes AS
+  SELECT results.*, jobs.params FROM results JOIN jobs USING (job_key);
+)sql";
+}
+
+// INSERT of one row: every column a parameter ?i (its 1-based table position),
+// except those with an insert_value.
+std::string insertResultSql() {
+  std::vector<std::string> values;
+  const auto& specs = columnSpecs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    values.push_back(specs[i].insert_value != nullptr ? specs[i].insert_value
+                                                      : "?" + std::to_string(i + 1));
+  }
+  return "INSERT INTO results(" + joined(allColumnNames()) + ") VALUES (" + joined(values) +
+         ") ON CONFLICT(job_key) DO NOTHING";
+}
+
+ResultRow rowOf(const Job& job, int width, int height, std::optional<Cell> start,
+                const EpisodeRecord& r) {
+  ResultRow row;
+  row.job_key = job.key;
+  row.map_set = job.map_set;
+  row.map_group = job.map_group;
+  row.map_index = job.map_index;
+  row.planner = job.planner;
+  row.episode = job.episode;
+  row.map_seed = job.map_seed;
+  row.episode_seed = job.episode_seed;
+  row.width = width;
+  row.height = height;
+  row.start = start.value_or(Cell{-1, -1});
+  row.status = r.status;
+  row.failure = r.failure;
+  row.steps = r.steps;
+  row.decisions = r.decisions;
+  row.replans = r.replans;
+  row.fallbacks = r.fallbacks;
+  row.exhaustive = r.exhaustive;
+  row.expansions = r.expansions;
+  row.reachable = static_cast<std::int64_t>(r.reachable);
+  row.coverable = static_cast<std::int64_t>(r.coverable);
+  row.steps_to = r.steps_to;
+  row.covered = r.covered;
+  row.wall_time_s = r.wall_time_s;
+  row.decision_time_s = r.decision_time_s;
+  return row;
+}
+
+}  // namespace
+
+std::vector<ResultColumn> resultColumns() {
+  std::vector<ResultColumn> out;
+  for (const ColumnSpec& c : columnSpecs()) out.push_back(c.column);
+  return out;
+}
+
+bool ResultRow::sameOutcome(const ResultRow& o) const {
+  for (const ColumnSpec& c : columnSpecs()) {
+    if (c.column.role != Role::Timing && !c.same(*this, o)) return false;
+  }
+  return true;
+}
+
+namespace {
+
+int openFlags(ResultStore::Mode mode) {
+  switch (mode) {
+    case ResultStore::Mode::Create:
+      return SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
+    case ResultStore::Mode::Existing:
+      return SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+    case ResultStore::Mode::ReadOnly:
+      break;
+  }
+  return SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX;
 }
 
 std::string jsonList(const std::vector<std::string>& items) { return Json(items).dump(); }
@@ -219,6 +425,43 @@ struct ResultStore::Impl {
     }
   }
 
+  [[nodiscard]] bool hasResultColumn(const std::string& name) const {
+    sql::Statement s(const_cast<sql::Database&>(db),
+                     "SELECT 1 FROM pragma_table_info('results') WHERE name=?1");
+    s.bind(1, name);
+    return s.step();
+  }
+
+  // The results columns to SELECT, in table order: a column this database was
+  // made without reads as its `before` expression.
+  [[nodiscard]] std::string selectList() const {
+    std::string out;
+    for (const ColumnSpec& c : columnSpecs()) {
+      const std::string name = c.column.name;
+      const std::string item = c.before != nullptr && !hasResultColumn(name)
+                                   ? "(" + std::string(c.before) + ") AS " + name
+                                   : name;
+      out += (out.empty() ? "" : ", ") + item;
+    }
+    return out;
+  }
+
+  // Before the first write: adds the columns of later schema versions to a
+  // database made by an earlier one, filling them for the rows already there.
+  void upgrade() {
+    if (upgraded) return;
+    sql::Transaction t(db);
+    for (const ColumnSpec& c : columnSpecs()) {
+      const std::string name = c.column.name;
+      if (c.before == nullptr || hasResultColumn(name)) continue;
+      db.exec("ALTER TABLE results ADD COLUMN " + name + " " + c.column.declaration);
+      db.exec("UPDATE results SET " + name + " = (" + c.before + ")");
+    }
+    setMeta("schema_version", std::to_string(kSchemaVersion));
+    t.commit();
+    upgraded = true;
+  }
+
   std::string computeFingerprint() {
     std::vector<std::pair<std::string, std::string>> all;
     sql::Statement s(db, "SELECT job_key, params FROM jobs");
@@ -230,6 +473,7 @@ struct ResultStore::Impl {
   Mode mode;
   sql::Database db;
   std::unique_ptr<sql::Statement> insert;
+  bool upgraded = false;
 };
 
 ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) {
@@ -254,10 +498,12 @@ void ResultStore::requireInitialized() const {
     throw Error(path().string() + ": not a scout results database (no job list in it)");
   }
   const auto version = meta("schema_version");
-  if (version != std::to_string(kSchemaVersion)) {
-    throw Error(path().string() + ": results schema version " + version.value_or("?") +
-                ", this scout reads version " + std::to_string(kSchemaVersion));
+  for (int v = kOldestSchemaVersion; v <= kSchemaVersion; ++v) {
+    if (version == std::to_string(v)) return;
   }
+  throw Error(path().string() + ": results schema version " + version.value_or("?") +
+              ", this scout reads versions " + std::to_string(kOldestSchemaVersion) + " to " +
+              std::to_string(kSchemaVersion));
 }
 
 std::optional<std::string> ResultStore::meta(const std::string& key) const {
@@ -289,7 +535,7 @@ std::string ResultStore::fingerprint() const { return meta("fingerprint").value_
 
 void ResultStore::initialize(const std::vector<Job>& jobs, const StoreMeta& meta) {
   sql::Transaction t(impl_->db);
-  impl_->db.exec(kSchema);
+  impl_->db.exec(schemaSql());
   impl_->insertJobs(jobs);
   impl_->setMeta("schema_version", std::to_string(kSchemaVersion));
   sql::Statement now(impl_->db, "SELECT strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
@@ -301,6 +547,7 @@ void ResultStore::initialize(const std::vector<Job>& jobs, const StoreMeta& meta
 }
 
 void ResultStore::addJobs(const std::vector<Job>& jobs, const StoreMeta& meta) {
+  impl_->upgrade();
   sql::Transaction t(impl_->db);
   impl_->insertJobs(jobs);
   impl_->writeMeta(meta);
@@ -329,36 +576,17 @@ std::size_t ResultStore::resultCount() const {
 }
 
 bool ResultStore::insert(const Job& job, int width, int height, std::optional<Cell> start,
-                         const EpisodeRecord& r) {
-  if (!impl_->insert) impl_->insert = std::make_unique<sql::Statement>(impl_->db, kInsertResult);
-  sql::Statement& s = *impl_->insert;
-  s.bind(1, job.key)
-      .bind(2, job.map_set)
-      .bind(3, job.map_group)
-      .bind(4, std::int64_t{job.map_index})
-      .bind(5, job.planner)
-      .bind(6, std::int64_t{job.episode})
-      .bind(7, std::to_string(job.map_seed))
-      .bind(8, std::to_string(job.episode_seed))
-      .bind(9, std::int64_t{width})
-      .bind(10, std::int64_t{height});
-  if (start) {
-    s.bind(11, std::int64_t{start->x}).bind(12, std::int64_t{start->y});
-  } else {
-    s.bindNull(11).bindNull(12);
+                         const EpisodeRecord& record) {
+  if (!impl_->insert) {
+    impl_->upgrade();
+    impl_->insert = std::make_unique<sql::Statement>(impl_->db, insertResultSql());
   }
-  s.bind(13, std::int64_t{r.success ? 1 : 0})
-      .bind(14, r.failure)
-      .bind(15, r.steps)
-      .bind(16, r.decisions)
-      .bind(17, r.replans)
-      .bind(18, r.fallbacks)
-      .bind(19, r.exhaustive)
-      .bind(20, r.expansions)
-      .bind(21, static_cast<std::int64_t>(r.reachable))
-      .bind(22, static_cast<std::int64_t>(r.coverable));
-  for (int m = 0; m < 4; ++m) bindOptional(s, 23 + m, r.steps_to[static_cast<std::size_t>(m)]);
-  s.bindBlob(27, encodeCurve(r.covered)).bind(28, r.wall_time_s).bind(29, r.decision_time_s);
+  sql::Statement& s = *impl_->insert;
+  const ResultRow row = rowOf(job, width, height, start, record);
+  const auto& specs = columnSpecs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].insert_value == nullptr) specs[i].bind(s, static_cast<int>(i) + 1, row);
+  }
   // One statement outside BEGIN ... COMMIT is one transaction.
   s.run();
   s.reset();
@@ -367,56 +595,17 @@ bool ResultStore::insert(const Job& job, int width, int height, std::optional<Ce
 
 std::vector<ResultRow> ResultStore::results() const {
   std::vector<ResultRow> rows;
-  sql::Statement s(impl_->db, kSelectResults);
+  sql::Statement s(impl_->db, "SELECT " + impl_->selectList() + " FROM results ORDER BY job_key");
+  const auto& specs = columnSpecs();
   while (s.step()) {
     ResultRow r;
-    r.job_key = s.text(0);
-    r.map_set = s.text(1);
-    r.map_group = s.text(2);
-    r.map_index = static_cast<int>(s.integer(3));
-    r.planner = s.text(4);
-    r.episode = static_cast<int>(s.integer(5));
-    r.map_seed = parseSeed(s.text(6));
-    r.episode_seed = parseSeed(s.text(7));
-    r.width = static_cast<int>(s.integer(8));
-    r.height = static_cast<int>(s.integer(9));
-    r.start = s.isNull(10) ? Cell{-1, -1}
-                           : Cell{static_cast<int>(s.integer(10)), static_cast<int>(s.integer(11))};
-    r.success = s.integer(12) != 0;
-    r.failure = s.text(13);
-    r.steps = s.integer(14);
-    r.decisions = s.integer(15);
-    r.replans = s.integer(16);
-    r.fallbacks = s.integer(17);
-    r.exhaustive = s.integer(18);
-    r.expansions = s.integer(19);
-    r.reachable = s.integer(20);
-    r.coverable = s.integer(21);
-    for (int m = 0; m < 4; ++m) {
-      r.steps_to[static_cast<std::size_t>(m)] = s.isNull(22 + m) ? -1 : s.integer(22 + m);
-    }
-    r.covered = decodeCurve(s.blob(26));
-    r.wall_time_s = s.real(27);
-    r.decision_time_s = s.real(28);
-    r.finished_at = s.text(29);
+    for (std::size_t i = 0; i < specs.size(); ++i) specs[i].read(s, static_cast<int>(i), r);
     rows.push_back(std::move(r));
   }
   return rows;
 }
 
 namespace {
-
-std::string joined(const std::vector<std::string>& columns, const std::string& prefix = "") {
-  std::string out;
-  for (const std::string& c : columns) out += (out.empty() ? "" : ", ") + prefix + c;
-  return out;
-}
-
-std::string placeholders(std::size_t n) {
-  std::string out;
-  for (std::size_t i = 1; i <= n; ++i) out += (i == 1 ? "?" : ", ?") + std::to_string(i);
-  return out;
-}
 
 bool sameValue(sqlite3_value* a, sqlite3_value* b) {
   const int type = sqlite3_value_type(a);
@@ -439,17 +628,6 @@ bool sameValue(sqlite3_value* a, sqlite3_value* b) {
              (na == 0 || std::memcmp(pa, pb, static_cast<std::size_t>(na)) == 0);
     }
   }
-}
-
-// Column lists of the results table: the key, what a rerun reproduces, the rest.
-std::vector<std::string> outcomeColumns() {
-  return {std::begin(kOutcomeColumns), std::end(kOutcomeColumns)};
-}
-std::vector<std::string> allResultColumns() {
-  std::vector<std::string> all{"job_key"};
-  for (const char* c : kOutcomeColumns) all.emplace_back(c);
-  for (const char* c : {"wall_time_s", "decision_time_s", "finished_at"}) all.emplace_back(c);
-  return all;
 }
 
 }  // namespace
@@ -495,10 +673,16 @@ ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesyste
                   "): only databases of the same config, extended the same way, merge");
     }
   }
-  const std::vector<std::string> all = allResultColumns();
-  const std::vector<std::string> outcome = outcomeColumns();
+  const std::vector<std::string> all = allColumnNames();
+  const std::vector<std::string> outcome = columnNames(Role::Outcome);
+  // Where each outcome column is in `all` (the order rows are read in).
+  std::vector<int> outcome_at;
+  for (const std::string& name : outcome) {
+    outcome_at.push_back(static_cast<int>(std::find(all.begin(), all.end(), name) - all.begin()));
+  }
   const int n = static_cast<int>(all.size());
   MergeCounts counts;
+  impl_->upgrade();
   // One transaction over every input: a conflict anywhere leaves this
   // database as it was.
   sql::Transaction t(impl_->db);
@@ -508,7 +692,8 @@ ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesyste
   sql::Statement existing(impl_->db,
                           "SELECT " + joined(outcome) + " FROM results WHERE job_key = ?1");
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    sql::Statement read(sources[i].impl_->db, "SELECT " + joined(all) + " FROM results");
+    sql::Statement read(sources[i].impl_->db,
+                        "SELECT " + sources[i].impl_->selectList() + " FROM results");
     while (read.step()) {
       for (int c = 0; c < n; ++c) {
         if (sqlite3_bind_value(insert.raw(), c + 1, sqlite3_column_value(read.raw(), c)) !=
@@ -527,7 +712,7 @@ ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesyste
       if (!existing.step()) impl_->db.fail("merge: row of " + key + " vanished");
       for (std::size_t c = 0; c < outcome.size(); ++c) {
         if (!sameValue(sqlite3_column_value(existing.raw(), static_cast<int>(c)),
-                       sqlite3_column_value(read.raw(), static_cast<int>(c) + 1))) {
+                       sqlite3_column_value(read.raw(), outcome_at[c]))) {
           throw Error("conflicting results for job " + key + " (column " + outcome[c] +
                       "): " + inputs[i].string() +
                       " and the rows merged before it disagree; a job is "
@@ -547,10 +732,13 @@ void ResultStore::initializeFrom(const std::filesystem::path& other) {
   const ResultStore src(other, Mode::ReadOnly);
   src.requireInitialized();
   sql::Transaction t(impl_->db);
-  impl_->db.exec(kSchema);
+  impl_->db.exec(schemaSql());
   copyTable(src, "jobs",
             {"job_key", "map_set", "map_group", "map_index", "planner", "episode", "params"});
   copyTable(src, "meta", {"key", "value"});
+  // The tables are this build's, whichever version the other one was.
+  impl_->setMeta("schema_version", std::to_string(kSchemaVersion));
+  impl_->upgraded = true;
   t.commit();
 }
 

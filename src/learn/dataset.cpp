@@ -303,7 +303,7 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
         ep.seed = episodeSeed(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
-        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
+        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
       }
     }
     const std::size_t n = arrays.labels.size();
@@ -326,7 +326,7 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
         ep.seed = episodeSeed(e);
         Recorder recorder(p, oracle, ep.seed, states, labels, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
-        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success}});
+        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
       }
     }
     report.samples = labels.size();

@@ -38,7 +38,7 @@ OccupancyGrid mapFor(int family, std::uint64_t seed) {
 
 void expectValidEpisode(const OccupancyGrid& truth, const EpisodeRecord& r,
                         Connectivity connectivity) {
-  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_TRUE(r.success()) << r.failure;
   EXPECT_EQ(r.coverage(), 1.0);
   ASSERT_EQ(static_cast<std::size_t>(r.steps) + 1, r.trajectory.size());
   ASSERT_EQ(r.covered.size(), r.trajectory.size());
@@ -137,7 +137,7 @@ TEST(Episode, ReplansWhenThePathRunsIntoAnObstacle) {
     ep.sensor.radius = 1;
     auto planner = makePlanner(defaultPlannerConfig("max-gain"), ep.sensor);
     const EpisodeRecord r = runEpisode(truth, *drawStartCell(truth, seed), *planner, ep);
-    EXPECT_TRUE(r.success);
+    EXPECT_TRUE(r.success());
     replans += r.replans;
   }
   EXPECT_GT(replans, 0);
@@ -149,7 +149,7 @@ TEST(Episode, StepCapMarksTheEpisodeFailed) {
   ep.max_steps = 10;
   auto planner = makePlanner(defaultPlannerConfig("paper"), ep.sensor);
   const EpisodeRecord r = runEpisode(truth, Cell{0, 0}, *planner, ep);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.steps, 10);
   EXPECT_NE(r.failure.find("step cap"), std::string::npos);
   EXPECT_LT(r.coverage(), 1.0);
@@ -159,7 +159,7 @@ TEST(Episode, AlreadyCoveredNeedsNoStep) {
   const OccupancyGrid truth(3, 3, CellState::Free);
   auto planner = makePlanner(defaultPlannerConfig("paper"), SensorModel{});
   const EpisodeRecord r = runEpisode(truth, Cell{1, 1}, *planner, EpisodeParams{});
-  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.success());
   EXPECT_EQ(r.steps, 0);
   EXPECT_EQ(r.decisions, 0);
 }

@@ -50,7 +50,7 @@ void makeFixture(const fs::path& db) {
       if (j.planner == planner && j.map_index == map && j.episode == e) job = &j;
     }
     EpisodeRecord r;
-    r.success = success;
+    r.status = success ? EpisodeStatus::Success : EpisodeStatus::StepCap;
     r.failure = success ? "" : "step cap of 5000 reached";
     r.steps = steps;
     r.coverable = 50;

@@ -191,7 +191,7 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
     CompareWithReference compare(config.frontier.evaluator, v.sensor, &model);
     const EpisodeRecord fast = runEpisode(truth, start, *planner, ep, &compare);
     if (::testing::Test::HasFatalFailure()) return;
-    EXPECT_TRUE(fast.success) << fast.failure;
+    EXPECT_TRUE(fast.success()) << fast.failure;
     EXPECT_GT(compare.decisions, 0);
     // The whole episode with the reference planner takes the same steps.
     config.frontier.reference = true;

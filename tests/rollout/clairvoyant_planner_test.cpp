@@ -37,7 +37,7 @@ TEST(ClairvoyantPlanner, ChoicesDoNotDependOnTheThreadCount) {
   const Map m = randomMap(24, 4);
   const EpisodeRecord one = runBound(m, 1, 11);
   const EpisodeRecord three = runBound(m, 3, 11);
-  ASSERT_TRUE(one.success);
+  ASSERT_TRUE(one.success());
   EXPECT_EQ(one.trajectory, three.trajectory);
 }
 

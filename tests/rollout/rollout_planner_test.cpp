@@ -55,7 +55,7 @@ EpisodeRecord runRollout(int threads, const std::string& prior) {
 TEST(RolloutPlanner, CompletesAndDoesNotDependOnThreads) {
   for (const char* prior : {"rectangles", "free"}) {
     const EpisodeRecord one = runRollout(1, prior);
-    ASSERT_TRUE(one.success) << prior;
+    ASSERT_TRUE(one.success()) << prior;
     EXPECT_EQ(one.trajectory, runRollout(2, prior).trajectory) << prior;
   }
 }

@@ -5,7 +5,9 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scout/planner/planner.hpp"
@@ -32,10 +34,24 @@ struct EpisodeParams {
   void validate() const;
 };
 
+/// How an episode ended. The names (toString) are stored in results databases
+/// and never change; a new kind of failure is a new value at the end.
+enum class EpisodeStatus : std::uint8_t {
+  NotFinished,          ///< still running (a record being filled)
+  Success,              ///< every cell of C explored
+  StepCap,              ///< the step cap was reached first
+  NoReachableFrontier,  ///< a decision found no reachable frontier point
+  NoStartCell,          ///< the map has no free cell to start from (experiments)
+};
+/// "not_finished", "success", "step_cap", "no_reachable_frontier", "no_start_cell".
+const char* toString(EpisodeStatus status) noexcept;
+/// The inverse of toString; nullopt for any other text.
+std::optional<EpisodeStatus> parseEpisodeStatus(std::string_view name) noexcept;
+
 /// Everything measured in one episode.
 struct EpisodeRecord {
-  bool success = false;
-  std::string failure;     ///< why it failed ("" on success)
+  EpisodeStatus status = EpisodeStatus::NotFinished;
+  std::string failure;     ///< the failure's detail ("" on success)
   std::int64_t steps = 0;  ///< [steps]
   std::int64_t decisions = 0;
   std::int64_t replans = 0;     ///< paths abandoned because the next cell was occupied
@@ -52,6 +68,10 @@ struct EpisodeRecord {
   std::vector<Cell> trajectory;
   /// First step reaching 90 / 95 / 99 / 100 % of C, -1 if never reached.
   std::array<std::int64_t, 4> steps_to{-1, -1, -1, -1};
+
+  [[nodiscard]] bool success() const noexcept { return status == EpisodeStatus::Success; }
+  /// Ends the record as failed: `why` is not Success, `detail` says what happened.
+  void fail(EpisodeStatus why, std::string detail);
 
   [[nodiscard]] double coverage() const noexcept {
     return coverable == 0 || covered.empty()

@@ -8,7 +8,9 @@
 ///   jobs(job_key PRIMARY KEY, map_set, map_group, map_index, planner, episode,
 ///        params)                     the planned job list; params is canonical JSON
 ///   results(job_key PRIMARY KEY REFERENCES jobs, ...)
-///                                    one row per finished episode (columns below)
+///                                    one row per finished episode; its columns
+///                                    are declared once, in store.cpp, and listed
+///                                    by resultColumns()
 ///   episodes                         a view: results joined with jobs.params
 ///
 /// Every finished episode is one INSERT in its own transaction and job_key is
@@ -19,6 +21,11 @@
 /// covered[s-1] for s = 1 .. steps, each as an unsigned LEB128 varint (explored
 /// cells of C after each step; see encodeCurve). wall_time_s, decision_time_s
 /// and finished_at are the only columns that differ between runs of one job.
+///
+/// Schema versions: 1 had no status column (the failure's kind was only in the
+/// failure text); 2 adds status, the EpisodeStatus name, as the last column.
+/// Version 1 databases are read as they are (status derived from success and
+/// failure) and are upgraded in place when opened for writing.
 
 #include <cstdint>
 #include <filesystem>
@@ -34,7 +41,23 @@
 
 namespace scout::experiment {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
+/// The oldest schema version this build still reads.
+inline constexpr int kOldestSchemaVersion = 1;
+
+/// One column of the results table.
+struct ResultColumn {
+  enum class Role : std::uint8_t {
+    Key,      ///< job_key
+    Outcome,  ///< what a rerun of the job reproduces (merge compares these)
+    Timing,   ///< differs between runs of one job (wall times, finished_at)
+  };
+  const char* name;
+  const char* declaration;  ///< SQL type and constraints, as in CREATE TABLE
+  Role role;
+};
+/// The results table's columns, in table order.
+std::vector<ResultColumn> resultColumns();
 
 /// Coverage-curve BLOB codec (format in the file comment).
 std::string encodeCurve(const std::vector<std::uint32_t>& covered);
@@ -53,9 +76,9 @@ struct ResultRow {
   std::uint64_t episode_seed = 0;
   int width = 0;   ///< [cells]
   int height = 0;  ///< [cells]
-  Cell start;
-  bool success = false;
-  std::string failure;
+  Cell start;      ///< {-1, -1} in a stored row when the map had no start cell
+  EpisodeStatus status = EpisodeStatus::NotFinished;
+  std::string failure;     ///< the failure's detail
   std::int64_t steps = 0;  ///< [steps]
   std::int64_t decisions = 0;
   std::int64_t replans = 0;
@@ -70,6 +93,7 @@ struct ResultRow {
   double decision_time_s = 0;                            ///< [s]
   std::string finished_at;                               ///< UTC, ISO 8601
 
+  [[nodiscard]] bool success() const noexcept { return status == EpisodeStatus::Success; }
   /// Equal in every column except the timings and finished_at.
   [[nodiscard]] bool sameOutcome(const ResultRow& other) const;
 };
