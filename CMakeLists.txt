@@ -82,11 +82,12 @@ add_library(scout_io
   src/io/movingai_map.cpp
   src/io/ros_map.cpp
   src/io/grey_image.cpp
+  src/io/png_codec.cpp
 )
 add_library(scout::io ALIAS scout_io)
 target_link_libraries(scout_io PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG yaml-cpp)
 
-# --- scout::viz: pictures and animations (libpng, giflib). --------------------------
+# --- scout::viz: pictures and animations (PNG through scout::io's codec, giflib). ----
 find_package(GIF REQUIRED)
 add_library(scout_viz
   src/viz/image.cpp
@@ -95,7 +96,7 @@ add_library(scout_viz
   src/viz/episode_frame.cpp
 )
 add_library(scout::viz ALIAS scout_viz)
-target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> PNG::PNG GIF::GIF)
+target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_io GIF::GIF)
 
 # --- scout::experiment: configs, runner, results store, statistics, reports. --------
 find_package(SQLite3 REQUIRED)

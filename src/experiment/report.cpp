@@ -55,6 +55,7 @@ struct GroupData {
   std::size_t planned = 0;
   std::size_t episodes = 0;
   std::size_t failed = 0;
+  std::map<std::string, std::size_t> failed_by_status;
   double decisions = 0;
   double wall_ms = 0;
   std::set<int> sizes_w;
@@ -143,6 +144,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     MapData& m = c.maps[r.map_index];
     if (!r.success()) {
       ++c.failed;
+      ++c.failed_by_status[toString(r.status)];
       continue;
     }
     m.steps.push_back(static_cast<double>(r.steps));
@@ -183,6 +185,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     g.planned = c.planned;
     g.episodes = c.episodes;
     g.failed = c.failed;
+    g.failed_by_status = c.failed_by_status;
     if (c.episodes > 0) {
       g.decisions = c.decisions / static_cast<double>(c.episodes);
       g.wall_ms = c.wall_ms / static_cast<double>(c.episodes);
@@ -287,6 +290,7 @@ std::string reportMarkdown(const Report& r) {
       << " CI of S | Wilcoxon p |\n"
       << "|---|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---:|\n";
   bool flagged_failed = false;
+  std::map<std::string, std::size_t> failed_by_status;  // over every row
   bool flagged_incomplete = false;
   for (const GroupStats& g : r.rows) {
     std::string episodes = std::to_string(g.episodes);
@@ -298,6 +302,7 @@ std::string reportMarkdown(const Report& r) {
     if (g.failed > 0) {
       failed += " (!)";
       flagged_failed = true;
+      for (const auto& [status, n] : g.failed_by_status) failed_by_status[status] += n;
     }
     out << "| " << g.map_set << " | " << g.map_group << " | " << g.planner << " | " << g.maps
         << " | " << episodes << " | " << failed << " | " << fixed(g.mu, 1) << " | "
@@ -322,7 +327,12 @@ std::string reportMarkdown(const Report& r) {
   if (flagged_failed) {
     out << "\n(!) failed: episodes that hit the step cap or found no reachable frontier; they "
            "are left out of every mean above, and a map with no successful episode is left out "
-           "of mu.\n";
+           "of mu.";
+    std::string kinds;
+    for (const auto& [status, n] : failed_by_status) {
+      kinds += (kinds.empty() ? "" : ", ") + status + " " + std::to_string(n);
+    }
+    out << " By kind: " << kinds << ".\n";
   }
   if (flagged_incomplete) {
     out << "\n(!) episodes: not every planned job has a result yet (run the experiment again "
@@ -380,6 +390,7 @@ std::string reportJson(const Report& r) {
     row["planned"] = g.planned;
     row["episodes"] = g.episodes;
     row["failed"] = g.failed;
+    row["failed_by_status"] = g.failed_by_status;
     row["maps"] = g.maps;
     row["mu"] = number(g.mu);
     row["sigma"] = number(g.sigma);

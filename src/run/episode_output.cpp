@@ -125,6 +125,7 @@ viz::Image renderSnapshot(const EpisodeOutput& out, std::int64_t step, bool over
 nlohmann::ordered_json recordToJson(const EpisodeRecord& r) {
   nlohmann::ordered_json j;
   j["success"] = r.success();
+  j["status"] = toString(r.status);
   j["failure"] = r.failure;
   j["steps"] = r.steps;
   j["decisions"] = r.decisions;

@@ -1,59 +1,18 @@
 #include "scout/viz/image.hpp"
 
-#include <png.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include <cstdint>
 #include <limits>
-#include <system_error>
 
 #include "scout/core/error.hpp"
+#include "scout/io/atomic_file.hpp"
+#include "scout/io/png_codec.hpp"
 
 namespace scout::viz {
 namespace {
 
-// Rows are handed to libpng straight from the image, which needs packed RGB.
+// Rows are handed to the PNG encoder straight from the image, which needs packed RGB.
 static_assert(sizeof(Rgb) == 3 && alignof(Rgb) == 1);
-
-constexpr std::size_t kMessageSize = 200;
-
-[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
-  std::snprintf(static_cast<char*>(png_get_error_ptr(png)), kMessageSize, "%s", message);
-  png_longjmp(png, 1);
-}
-
-// libpng warnings (none are expected for plain RGB) would otherwise go to stderr.
-void onPngWarning(png_structp, png_const_charp) {}
-
-// libpng reports errors by longjmp, so this function keeps only trivially
-// destructible locals; on failure it returns false with the reason in `message`.
-bool encodePng(std::FILE* file, const Image& image, char* message) {
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (info == nullptr) {
-    std::snprintf(message, kMessageSize, "out of memory");
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()),
-               static_cast<png_uint_32>(image.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < image.height(); ++y) {
-    png_write_row(png, reinterpret_cast<png_const_bytep>(&image(Cell{0, y})));
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
 
 [[noreturn]] void failWrite(const std::filesystem::path& path, const std::string& why) {
   throw Error("cannot write " + path.string() + ": " + why);
@@ -66,22 +25,9 @@ void writePng(const std::filesystem::path& path, const Image& image) {
     failWrite(path, "empty image (" + std::to_string(image.width()) + " x " +
                         std::to_string(image.height()) + " pixels)");
   }
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) failWrite(path, std::strerror(errno));
-  char message[kMessageSize] = {};
-  const bool encoded = encodePng(file, image, message);
-  // fclose flushes, so a full disk may only show up here.
-  const bool closed = std::fclose(file) == 0;
-  const std::string close_error = closed ? "" : std::strerror(errno);
-  std::error_code error;
-  if (encoded && closed) std::filesystem::rename(temporary, path, error);
-  if (!encoded || !closed || error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    failWrite(path, !encoded ? message : !closed ? close_error : error.message());
-  }
+  io::writeFileAtomically(path,
+                          io::encodePng(image.width(), image.height(), 3,
+                                        reinterpret_cast<const std::uint8_t*>(&image(Cell{0, 0}))));
 }
 
 Image upscale(const Image& image, int factor) {

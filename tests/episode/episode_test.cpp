@@ -151,7 +151,8 @@ TEST(Episode, StepCapMarksTheEpisodeFailed) {
   const EpisodeRecord r = runEpisode(truth, Cell{0, 0}, *planner, ep);
   EXPECT_FALSE(r.success());
   EXPECT_EQ(r.steps, 10);
-  EXPECT_NE(r.failure.find("step cap"), std::string::npos);
+  EXPECT_EQ(r.status, EpisodeStatus::StepCap);
+  EXPECT_EQ(r.failure, "step cap of 10 reached");
   EXPECT_LT(r.coverage(), 1.0);
 }
 

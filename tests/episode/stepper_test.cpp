@@ -54,7 +54,7 @@ TEST_P(StepperMatchesRunEpisode, SameRecord) {
     EXPECT_EQ(got.fallbacks, expected.fallbacks);
     EXPECT_EQ(got.expansions, expected.expansions);
     EXPECT_EQ(got.steps_to, expected.steps_to);
-    EXPECT_EQ(got.success(), expected.success());
+    EXPECT_EQ(got.status, expected.status);
     EXPECT_EQ(got.failure, expected.failure);
     EXPECT_EQ(stepper.capped(), c.max_steps != 0 && !expected.success());
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "experiment_test_support.hpp"
@@ -98,6 +99,8 @@ TEST(ReportTest, MuSigmaSAndIntervalsByHand) {
   EXPECT_NEAR(b.steps_to[0], 100, 1e-12);
 
   EXPECT_EQ(v.failed, 1u);  // reported ...
+  EXPECT_EQ(v.failed_by_status, (std::map<std::string, std::size_t>{{"step_cap", 1}}));
+  EXPECT_TRUE(b.failed_by_status.empty());
   EXPECT_EQ(v.episodes, 7u);
   EXPECT_NEAR(v.mu, 550.0 / 3, 1e-9);  // ... and not averaged in
   EXPECT_NEAR(v.sigma, (90.0 * 90 + 190 * 190 + 270 * 270) / 3 - (550.0 / 3) * (550.0 / 3), 1e-9);
@@ -140,6 +143,7 @@ TEST(ReportTest, WritesTablesAndExplainsMissingMatplotlib) {
   const std::string md = reportMarkdown(report);
   EXPECT_NE(md.find("| s | 10x10 | v | 3 | 7 of 9 (!) | 1 (!) | 183.3 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| b (3 maps) | 8.33 | [0.87, 15.80] | 0.2500 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("By kind: step_cap 1."), std::string::npos) << md;
   PlotOptions plots;
   plots.python = "/nonexistent/python3";
   const WrittenReport written = writeReport(report, dir / "out", plots);

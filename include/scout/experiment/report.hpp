@@ -13,6 +13,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct GroupStats {
   std::size_t planned = 0;   ///< episodes in the job list
   std::size_t episodes = 0;  ///< episodes with a result
   std::size_t failed = 0;    ///< of which failed (not in mu)
+  /// The failed episodes by kind: EpisodeStatus name (toString) -> count.
+  std::map<std::string, std::size_t> failed_by_status;
   std::size_t maps = 0;      ///< maps with at least one successful episode
   double mu = 0;             ///< [steps] mean over maps of the per-map mean steps
   double sigma = 0;          ///< [steps^2] the paper's "variance" of per-map means
