@@ -33,8 +33,10 @@ target_compile_options(scout_warnings INTERFACE
 include(GNUInstallDirs)
 
 # --- scout::core: grid, world, search. No heavy dependencies. ---------------------
+find_package(Threads REQUIRED)
 add_library(scout_core
   src/core/random.cpp
+  src/core/worker_pool.cpp
   src/grid/components.cpp
   src/grid/start_cell.cpp
   src/grid/random_rectangles.cpp
@@ -72,7 +74,8 @@ target_include_directories(scout_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(scout_core PUBLIC cxx_std_20)
-target_link_libraries(scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+# The worker pool (core/worker_pool.hpp) starts threads.
+target_link_libraries(scout_core PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:scout_warnings>)
 
 # --- scout::io: map file formats (libpng, yaml-cpp). -------------------------------
 find_package(PNG REQUIRED)
@@ -102,7 +105,6 @@ target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scou
 find_package(SQLite3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Threads REQUIRED)
 add_library(scout_experiment
   src/experiment/config.cpp
   src/experiment/jobs.cpp

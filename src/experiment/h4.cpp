@@ -6,9 +6,9 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "scout/core/error.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/paper.hpp"
 
@@ -276,8 +276,8 @@ std::map<std::string, H4FireStats> measureFireRates(
   std::map<std::string, H4FireStats> out;
   std::mutex mutex;
   std::size_t next = 0;
-  std::exception_ptr error;
-  const auto work = [&] {
+  bool failed = false;  // after an error, no new job starts
+  runWorkers(static_cast<std::size_t>(std::max(1, threads)), [&](std::size_t /*worker*/) {
     std::map<std::size_t, std::unique_ptr<FutureReturnModel>> models;
     std::size_t cached_map = SIZE_MAX;
     OccupancyGrid map;
@@ -286,7 +286,7 @@ std::map<std::string, H4FireStats> measureFireRates(
         std::size_t i = 0;
         {
           const std::lock_guard lock(mutex);
-          if (next >= jobs.size() || error) return;
+          if (next >= jobs.size() || failed) return;
           i = next++;
         }
         const Job& job = jobs[i];
@@ -308,15 +308,13 @@ std::map<std::string, H4FireStats> measureFireRates(
         out[p.label].add(observer.stats());
       }
     } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
+      {
+        const std::lock_guard lock(mutex);
+        failed = true;
+      }
+      throw;  // runWorkers rethrows the first
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  });
   return out;
 }
 

@@ -13,11 +13,11 @@
 #include <ostream>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "progress.hpp"
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
@@ -315,19 +315,31 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
   Progress progress(options.progress == ProgressStyle::None ? nullptr : log, bar, todo.size(),
                     "scout experiment");
   const auto t0 = Clock::now();
-  std::vector<std::thread> threads;
-  // Workers must be stopped and joined on every way out, errors included.
-  struct Joiner {
-    std::vector<std::thread>& threads;
+  // Thread w of the pool is worker w - 1 (its own models).
+  BackgroundWorkers pool(static_cast<std::size_t>(workers), [&](std::size_t w) { work(w - 1); });
+  // Declared after the pool, so destroyed first: on every way out, errors
+  // included, the workers stop after their current episode, then are joined.
+  struct StopOnExit {
     std::atomic<bool>& stop;
-    ~Joiner() {
-      stop = true;
-      for (std::thread& t : threads) {
-        if (t.joinable()) t.join();
-      }
+    ~StopOnExit() { stop = true; }
+  } stop_on_exit{stop};
+  const int started = static_cast<int>(pool.started());
+  {
+    const std::lock_guard lock(mutex);
+    active -= workers - started;
+  }
+  if (started < workers && log != nullptr) {
+    *log << "scout experiment: " << started << " of " << workers
+         << " threads started; the jobs run on " << std::max(started, 1) << '\n';
+  }
+  if (started == 0) {
+    // No thread could start: the jobs run here, then are stored below.
+    {
+      const std::lock_guard lock(mutex);
+      active = 1;
     }
-  } joiner{threads, stop};
-  for (int w = 0; w < workers; ++w) threads.emplace_back(work, static_cast<std::size_t>(w));
+    work(0);
+  }
 
   std::deque<Finished> batch;
   while (true) {

@@ -1,7 +1,6 @@
 #include "scout/learn/dataset.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,10 +10,10 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
@@ -303,7 +302,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
         ep.seed = episodeSeed(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
-        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
+        episodes.push_back(
+            {{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
       }
     }
     const std::size_t n = arrays.labels.size();
@@ -326,7 +326,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
         ep.seed = episodeSeed(e);
         Recorder recorder(p, oracle, ep.seed, states, labels, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
-        episodes.push_back({{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
+        episodes.push_back(
+            {{"episode_seed", ep.seed}, {"steps", r.steps}, {"success", r.success()}});
       }
     }
     report.samples = labels.size();
@@ -581,33 +582,14 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
   std::mutex mutex;
   std::size_t done = summary.maps_resumed;
   const std::size_t total = summary.maps_resumed + todo.size();
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::atomic<bool> stop{false};
-  const auto work = [&] {
-    try {
-      for (std::size_t t = next++; t < todo.size() && !stop; t = next++) {
-        const DatasetMapReport r = generateShard(params, todo[t], shards);
-        const std::lock_guard lock(mutex);
-        reports[static_cast<std::size_t>(r.map)] = r;
-        ++done;
-        if (progress) progress(r, done, total);
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-    }
-  };
-  const std::size_t workers = std::min(todo.size(), static_cast<std::size_t>(params.jobs));
-  if (workers <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> threads;
-    for (std::size_t w = 0; w < workers; ++w) threads.emplace_back(work);
-    for (std::thread& t : threads) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  parallelFor(todo.size(), static_cast<std::size_t>(params.jobs),
+              [&](std::size_t /*worker*/, std::size_t t) {
+                const DatasetMapReport r = generateShard(params, todo[t], shards);
+                const std::lock_guard lock(mutex);
+                reports[static_cast<std::size_t>(r.map)] = r;
+                ++done;
+                if (progress) progress(r, done, total);
+              });
   summary.maps_generated = todo.size();
   double seconds = 0;
   for (const DatasetMapReport& r : reports) {

@@ -1,16 +1,13 @@
 #include "scout/learn/oracle.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/frontier/frontier.hpp"
 #include "scout/grid/motion.hpp"
 #include "scout/search/multi_goal.hpp"
@@ -316,26 +313,8 @@ void Oracle::labelAll(const Mask& mask, Cell agent, std::span<const Cell> points
   const auto one = [&](Workspace& ws, std::size_t i) {
     labels[i] = labelOne(ws, mask, agent, points[i], deriveSeed(seed, i));
   };
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < points.size(); ++i) one(*workspaces_[0], i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::vector<std::thread> threads;
-  for (std::size_t w = 0; w < workers; ++w) {
-    threads.emplace_back([&, w] {
-      try {
-        for (std::size_t i = next++; i < points.size(); i = next++) one(*workspaces_[w], i);
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallelFor(points.size(), workers,
+              [&](std::size_t worker, std::size_t i) { one(*workspaces_[worker], i); });
 }
 
 }  // namespace scout::learn

@@ -1,14 +1,11 @@
 #include "scout/rollout/rollout.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/episode/exploration.hpp"
 
 namespace scout {
@@ -77,35 +74,12 @@ void RolloutEvaluator::evaluate(const RolloutMap& world, const Belief& belief, C
   const std::size_t seeds = static_cast<std::size_t>(seeds_);
   std::vector<double> cost(n * seeds, 0.0);
   std::vector<std::int64_t> steps(n * seeds, 0);
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;
-  std::exception_ptr error;
-  const auto work = [&](std::size_t worker) {
-    try {
-      for (std::size_t t = next.fetch_add(1); t < n * seeds; t = next.fetch_add(1)) {
-        const Candidate& c = candidates[t / seeds];
-        if (!c.reachable) continue;
-        cost[t] = rolloutOnce(world, belief, agent, c.path, deriveSeed(seed, t % seeds), worker,
-                              &steps[t]);
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-      next.store(n * seeds);
-    }
-  };
-  const std::size_t helpers = std::min(workers_.size(), n * seeds) - 1;
-  std::vector<std::thread> threads;
-  for (std::size_t h = 0; h < helpers; ++h) {
-    try {
-      threads.emplace_back(work, h + 1);
-    } catch (const std::system_error&) {
-      break;  // fewer threads: the remaining work runs on those that started
-    }
-  }
-  work(0);
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  parallelFor(n * seeds, workers_.size(), [&](std::size_t worker, std::size_t t) {
+    const Candidate& c = candidates[t / seeds];
+    if (!c.reachable) return;
+    cost[t] =
+        rolloutOnce(world, belief, agent, c.path, deriveSeed(seed, t % seeds), worker, &steps[t]);
+  });
   for (std::size_t i = 0; i < n; ++i) {
     RolloutCost& out = costs[i];
     out = RolloutCost{};
