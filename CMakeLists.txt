@@ -37,6 +37,7 @@ find_package(Threads REQUIRED)
 add_library(scout_core
   src/core/random.cpp
   src/core/worker_pool.cpp
+  src/core/seed_rules.cpp
   src/grid/components.cpp
   src/grid/start_cell.cpp
   src/grid/random_rectangles.cpp

@@ -41,7 +41,7 @@ struct Episode {
 
 Episode paperMap(std::uint64_t seed) {
   Episode e{generateRandomRectangles(RandomRectanglesParams{}, seed), {}};
-  e.start = *drawStartCell(e.truth, deriveSeed(seed, kStartCellSalt));
+  e.start = *drawStartCell(e.truth, startCellSeed(seed));
   return e;
 }
 

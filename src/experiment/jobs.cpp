@@ -8,25 +8,12 @@
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/seed_rules.hpp"
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
 
 namespace scout::experiment {
-
-std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index) {
-  const std::uint64_t size_salt =
-      65536ULL * static_cast<std::uint64_t>(size.width) + static_cast<std::uint64_t>(size.height);
-  return deriveSeed(deriveSeed(base_seed, size_salt), static_cast<std::uint64_t>(index));
-}
-
-std::uint64_t fileMapSeed(std::uint64_t base_seed, int index) {
-  return deriveSeed(base_seed, static_cast<std::uint64_t>(index));
-}
-
-std::uint64_t episodeSeed(std::uint64_t map_seed, int episode) {
-  return deriveSeed(deriveSeed(map_seed, kEpisodeSalt), static_cast<std::uint64_t>(episode));
-}
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
   for (const char c : bytes) {
@@ -145,7 +132,8 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
       for (const MapSize size : set.sizes) {
         const std::string group = std::to_string(size.width) + "x" + std::to_string(size.height);
         for (int j = 0; j < set.count; ++j) {
-          MapEntry m{group, j, size, generatedMapSeed(set.base_seed, size, j), Json{}};
+          MapEntry m{group, j, size, generatedMapSeed(set.base_seed, size.width, size.height, j),
+                     Json{}};
           m.json["set"] = set.name;
           m.json.update(mapGeneratorJson(*set.generator));
           m.json["width"] = size.width;
@@ -235,7 +223,7 @@ std::optional<Cell> jobStart(const ExperimentConfig& config, const Job& job,
                              const OccupancyGrid& map) {
   const std::uint64_t seed =
       config.world.start == StartPolicy::PerMap ? job.map_seed : job.episode_seed;
-  return drawStartCell(map, deriveSeed(seed, kStartSalt));
+  return drawStartCell(map, startCellSeed(seed));
 }
 
 EpisodeParams jobEpisodeParams(const ExperimentConfig& config, const Job& job) {

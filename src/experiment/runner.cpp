@@ -17,6 +17,7 @@
 #include "progress.hpp"
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/seed_rules.hpp"
 #include "scout/core/worker_pool.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/grid/random_rectangles.hpp"
@@ -172,7 +173,7 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   probe.density_min = probe.density_max = 0.25;
   probe.max_obstacle_size = 4;
   const OccupancyGrid map = generateRandomRectangles(probe, 1);
-  const std::optional<Cell> start = drawStartCell(map, deriveSeed(1, kStartSalt));
+  const std::optional<Cell> start = drawStartCell(map, startCellSeed(1));
   EpisodeParams params;
   params.sensor = config.world.sensor;
   params.connectivity = config.world.connectivity;

@@ -13,6 +13,7 @@
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/seed_rules.hpp"
 #include "scout/core/worker_pool.hpp"
 #include "scout/episode/episode.hpp"
 #include "scout/grid/map_generator_json.hpp"
@@ -31,7 +32,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr std::uint64_t kEpisodeSalt = 0x45504953;
 constexpr const char* kFormat = "scout-h3-dataset";
 constexpr const char* kCostToGoDatasetFormat = "scout-ctg-dataset";
 constexpr int kFormatVersion = 1;
@@ -42,9 +42,7 @@ std::pair<int, int> mapSize(const MapGeneratorParams& g) {
 
 std::uint64_t mapSeed(const DatasetParams& p, int j) {
   const auto [w, h] = mapSize(p.generator);
-  return deriveSeed(deriveSeed(p.base_seed, 65536ULL * static_cast<std::uint64_t>(w) +
-                                                static_cast<std::uint64_t>(h)),
-                    static_cast<std::uint64_t>(j));
+  return generatedMapSeed(p.base_seed, w, h, j);
 }
 
 // The generator and the map size (one size per dataset), in the key order the
@@ -69,10 +67,10 @@ Json paramsJson(const DatasetParams& p) {
   j["maps"] = generatorJson(p.generator);
   j["maps"]["count"] = p.maps;
   j["maps"]["base_seed"] = p.base_seed;
-  j["maps"]["seed_rule"] = "map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)";
-  j["maps"]["start_rule"] = "drawStartCell(map, deriveSeed(map_seed, 0x5747))";
+  j["maps"]["seed_rule"] = seedRuleText().map_seed;
+  j["maps"]["start_rule"] = seedRuleText().start_cell;
   j["episodes"] = p.episodes;
-  j["episode_seed_rule"] = "deriveSeed(deriveSeed(map_seed, 0x45504953), e)";
+  j["episode_seed_rule"] = seedRuleText().episode_seed;
   j["oracle_seed_rule"] =
       "candidate i of decision q: deriveSeed(deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q), "
       "i)";
@@ -273,16 +271,13 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
   report.map = j;
   report.map_seed = mapSeed(p, j);
   const OccupancyGrid truth = generateMap(p.generator, report.map_seed);
-  const std::optional<Cell> start =
-      drawStartCell(truth, deriveSeed(report.map_seed, kStartCellSalt));
+  const std::optional<Cell> start = drawStartCell(truth, startCellSeed(report.map_seed));
   const std::string base = shardName(j);
   Json episodes = Json::array();
   EpisodeParams ep;
   ep.sensor = p.oracle.sensor;
   ep.connectivity = p.oracle.connectivity;
-  const auto episodeSeed = [&](int e) {
-    return deriveSeed(deriveSeed(report.map_seed, kEpisodeSalt), static_cast<std::uint64_t>(e));
-  };
+  const auto episodeSeedOf = [&](int e) { return episodeSeed(report.map_seed, e); };
   PlannerConfig config = p.planner;
   config.frontier.evaluator.connectivity = p.oracle.connectivity;
   if (p.label == DatasetLabel::CostToGo) {
@@ -299,7 +294,7 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       for (int e = 0; e < p.episodes; ++e) {
         auto planner =
             makeExplorationPlanner(config, ep.sensor, PlannerResources{model.get(), &truth});
-        ep.seed = episodeSeed(e);
+        ep.seed = episodeSeedOf(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
         episodes.push_back(
@@ -323,7 +318,7 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       config.frontier.evaluator.weights.gamma = 0;
       for (int e = 0; e < p.episodes; ++e) {
         auto planner = makePlanner(config, op.sensor);
-        ep.seed = episodeSeed(e);
+        ep.seed = episodeSeedOf(e);
         Recorder recorder(p, oracle, ep.seed, states, labels, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
         episodes.push_back(

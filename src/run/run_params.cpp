@@ -161,7 +161,7 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
 
 Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed) {
   if (given) return *given;
-  const std::optional<Cell> drawn = drawStartCell(truth, deriveSeed(seed, kStartCellSalt));
+  const std::optional<Cell> drawn = drawStartCell(truth, startCellSeed(seed));
   if (!drawn) throw Error("the map has no free cell to start from");
   return *drawn;
 }

@@ -1,1 +1,1 @@
-scout_add_test_module(scout_core_tests random_test.cpp worker_pool_test.cpp)
+scout_add_test_module(scout_core_tests random_test.cpp seed_rules_test.cpp worker_pool_test.cpp)

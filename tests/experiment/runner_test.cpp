@@ -35,10 +35,9 @@ TEST(JobsTest, SeedsKeysAndShards) {
   std::set<std::string> keys;
   for (const Job& j : jobs) {
     keys.insert(j.key);
-    EXPECT_EQ(j.map_seed,
-              deriveSeed(deriveSeed(7, 65536 * 30 + 30), static_cast<std::uint64_t>(j.map_index)));
-    EXPECT_EQ(j.episode_seed, deriveSeed(deriveSeed(j.map_seed, kEpisodeSalt),
-                                         static_cast<std::uint64_t>(j.episode)));
+    // The core's rules (tests/core/seed_rules_test.cpp freezes their values).
+    EXPECT_EQ(j.map_seed, generatedMapSeed(7, 30, 30, j.map_index));
+    EXPECT_EQ(j.episode_seed, episodeSeed(j.map_seed, j.episode));
   }
   EXPECT_EQ(keys.size(), jobs.size());
   EXPECT_EQ(jobs[0].key, "rect/30x30/0/cu/0");
@@ -48,7 +47,7 @@ TEST(JobsTest, SeedsKeysAndShards) {
   EXPECT_EQ(jobs[2].planner, "var");
   // The per-map start is the one `scout run --seed MAP_SEED` draws.
   const OccupancyGrid map = buildMap(c, jobs[0]);
-  EXPECT_EQ(*jobStart(c, jobs[0], map), *drawStartCell(map, deriveSeed(jobs[0].map_seed, 0x5747)));
+  EXPECT_EQ(*jobStart(c, jobs[0], map), *drawStartCell(map, startCellSeed(jobs[0].map_seed)));
   // Shards are disjoint and cover every job.
   for (const int k : {1, 2, 3, 7}) {
     std::size_t covered = 0;

@@ -41,7 +41,7 @@ void forEachDecision(int width, int height, std::uint64_t seed, const DecisionTa
   g.width = width;
   g.height = height;
   const OccupancyGrid truth = generateRandomRectangles(g, seed);
-  const Cell start = *drawStartCell(truth, deriveSeed(seed, kStartCellSalt));
+  const Cell start = *drawStartCell(truth, startCellSeed(seed));
   auto planner = makePlanner(defaultPlannerConfig("cost-utility"), SensorModel{});
   DecisionTap tap(check);
   EpisodeParams ep;

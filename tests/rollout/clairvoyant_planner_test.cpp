@@ -20,7 +20,7 @@ Map randomMap(int side, std::uint64_t seed) {
   RandomRectanglesParams g;
   g.width = g.height = side;
   Map m{generateRandomRectangles(g, seed), {}};
-  m.start = *drawStartCell(m.truth, deriveSeed(seed, kStartCellSalt));
+  m.start = *drawStartCell(m.truth, startCellSeed(seed));
   return m;
 }
 

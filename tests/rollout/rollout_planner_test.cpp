@@ -41,7 +41,7 @@ EpisodeRecord runRollout(int threads, const std::string& prior) {
   RandomRectanglesParams g;
   g.width = g.height = 20;
   const OccupancyGrid truth = generateRandomRectangles(g, 6);
-  const Cell start = *drawStartCell(truth, deriveSeed(6, kStartCellSalt));
+  const Cell start = *drawStartCell(truth, startCellSeed(6));
   PlannerConfig config = defaultPlannerConfig("rollout");
   config.lookahead.samples = 2;
   config.lookahead.prior = prior;

@@ -30,7 +30,7 @@ DecisionState stateAfter(int side, std::uint64_t seed, int decisions) {
   RandomRectanglesParams g;
   g.width = g.height = side;
   DecisionState s{generateRandomRectangles(g, seed), {}, Belief(side, side), {}, {}};
-  s.agent = *drawStartCell(s.truth, deriveSeed(seed, kStartCellSalt));
+  s.agent = *drawStartCell(s.truth, startCellSeed(seed));
   s.target = coverageTarget(s.truth, s.agent, Connectivity::Four);
   const SensorModel sensor;
   const Footprint footprint(sensor);

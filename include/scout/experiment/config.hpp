@@ -4,13 +4,12 @@
 /// compared with. Read from TOML (toml++); every unknown key, wrong type and
 /// out-of-range value is a ParseError "FILE:LINE: KEY: expected ...".
 ///
-/// Seeds (all derived with scout::deriveSeed, so they never depend on the order
-/// in which jobs run or on the number of threads):
-///   generated map j of size W x H:  map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)
-///   map file j of a list / folder:  map_seed = deriveSeed(base_seed, j)
-///   episode e on a map:             episode_seed = deriveSeed(deriveSeed(map_seed, kEpisodeSalt),
-///   e) start cell, per map:            drawStartCell(map, deriveSeed(map_seed, kStartSalt)) start
-///   cell, per episode:        drawStartCell(map, deriveSeed(episode_seed, kStartSalt))
+/// Seeds (the rules of core/seed_rules.hpp, shared with datasets and `scout run`):
+///   generated map j of size W x H:  map_seed = generatedMapSeed(base_seed, W, H, j)
+///   map file j of a list / folder:  map_seed = fileMapSeed(base_seed, j)
+///   episode e on a map:             episode_seed = episodeSeed(map_seed, e)
+///   start cell, per map:            drawStartCell(map, startCellSeed(map_seed))
+///   start cell, per episode:        drawStartCell(map, startCellSeed(episode_seed))
 /// The per-map start is the one `scout run --seed MAP_SEED` uses. The episode
 /// seed does not depend on the planner, so every planner sees the same maps,
 /// starts and sampling streams (paired comparisons). Map sets used for training
@@ -31,11 +30,6 @@
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout::experiment {
-
-/// Salt of the start-cell seed; the same one `scout run` uses.
-inline constexpr std::uint64_t kStartSalt = kStartCellSalt;
-/// Salt of the per-map stream of episode seeds ("EPIS").
-inline constexpr std::uint64_t kEpisodeSalt = 0x45504953;
 
 /// Where episodes start.
 enum class StartPolicy : std::uint8_t {

@@ -45,9 +45,6 @@ std::string worldParamsJson(const WorldParams& world);
 std::string lookaheadParamsJson(const PlannerConfig& config);
 
 /// Seeds (see config.hpp).
-std::uint64_t generatedMapSeed(std::uint64_t base_seed, MapSize size, int index);
-std::uint64_t fileMapSeed(std::uint64_t base_seed, int index);
-std::uint64_t episodeSeed(std::uint64_t map_seed, int episode);
 
 /// 64-bit FNV-1a of bytes; used for fingerprints, file hashes and shards (not
 /// for security).

@@ -5,16 +5,14 @@
 #include <cstdint>
 #include <optional>
 
+#include "scout/core/seed_rules.hpp"
 #include "scout/grid/grid.hpp"
 
 namespace scout {
 
-/// Salt of the start cell's seed: a map with seed S starts at
-/// drawStartCell(map, deriveSeed(S, kStartCellSalt)) in `scout run`, experiments
-/// and datasets alike, so one map seed names one start everywhere.
-inline constexpr std::uint64_t kStartCellSalt = 0x5747;
-
-/// Start cell drawn from `seed`; std::nullopt when the map has no free cell.
+/// Start cell drawn from `seed`; a map with seed S starts at
+/// drawStartCell(map, startCellSeed(S)) (core/seed_rules.hpp) in `scout run`,
+/// experiments and datasets alike. std::nullopt when the map has no free cell.
 /// Among equally large components the one whose first cell comes first in
 /// row-major order is used; its cells are drawn from in row-major order.
 std::optional<Cell> drawStartCell(const OccupancyGrid& truth, std::uint64_t seed);

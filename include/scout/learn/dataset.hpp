@@ -14,11 +14,11 @@
 /// its .json last), so an interrupted run resumes where it stopped; when every
 /// map is done the shards are merged into the files above and removed.
 ///
-/// Seeds. Training map j of size W x H has seed
-///   map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)
-/// (the rule of the experiment module, so a base seed names one set of maps
-/// everywhere); its start cell is drawStartCell(map, deriveSeed(map_seed, 0x5747));
-/// episode e runs with seed deriveSeed(deriveSeed(map_seed, 0x45504953), e); the
+/// Seeds (the rules of core/seed_rules.hpp, shared with experiments, so a base
+/// seed names one set of maps everywhere). Training map j of size W x H has seed
+///   map_seed = generatedMapSeed(base_seed, W, H, j);
+/// its start cell is drawStartCell(map, startCellSeed(map_seed)); episode e
+/// runs with seed episodeSeed(map_seed, e); the
 /// oracle's subtree of candidate i at the q-th decision of that episode is
 /// rooted at deriveSeed(deriveSeed(deriveSeed(episode_seed, kOracleSalt), q), i).
 /// The default base seed kTrainingBaseSeed is used by no evaluation config.
