@@ -32,12 +32,32 @@ target_compile_options(scout_warnings INTERFACE
 
 include(GNUInstallDirs)
 
+# Shipped files (configs/, models/, scripts/) are found at run time in
+# <dir>/${SCOUT_SHARE_SUBDIR} above the executable or in $SCOUT_SHARE_DIR
+# (core/data_dir.hpp); no source-tree path is compiled into a library. The
+# build tree gets share/scout with links to the source folders, so the tool
+# and the tests run from it as they would from an install.
+set(SCOUT_SHARE_SUBDIR "${CMAKE_INSTALL_DATADIR}/scout")
+if(IS_ABSOLUTE "${SCOUT_SHARE_SUBDIR}")
+  message(FATAL_ERROR "CMAKE_INSTALL_DATADIR must be relative to the prefix (got ${CMAKE_INSTALL_DATADIR})")
+endif()
+set(SCOUT_SHIPPED_DIRS configs models scripts)
+file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/${SCOUT_SHARE_SUBDIR}")
+foreach(dir IN LISTS SCOUT_SHIPPED_DIRS)
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${dir}" "${PROJECT_BINARY_DIR}/${SCOUT_SHARE_SUBDIR}/${dir}"
+       SYMBOLIC)
+endforeach()
+
+# The version, from project(VERSION), for the headers and the results store.
+configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/scout/core/version.hpp" @ONLY)
+
 # --- scout::core: grid, world, search. No heavy dependencies. ---------------------
 find_package(Threads REQUIRED)
 add_library(scout_core
   src/core/random.cpp
   src/core/worker_pool.cpp
   src/core/seed_rules.cpp
+  src/core/data_dir.cpp
   src/grid/components.cpp
   src/grid/start_cell.cpp
   src/grid/random_rectangles.cpp
@@ -73,7 +93,10 @@ add_library(scout_core
 add_library(scout::core ALIAS scout_core)
 target_include_directories(scout_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_source_files_properties(src/core/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SCOUT_SHARE_SUBDIR=\"${SCOUT_SHARE_SUBDIR}\"")
 target_compile_features(scout_core PUBLIC cxx_std_20)
 # The worker pool (core/worker_pool.hpp) starts threads.
 target_link_libraries(scout_core PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:scout_warnings>)
@@ -125,10 +148,6 @@ add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3 scout_learn
                               tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
-# Configs name H3 models relative to themselves or to the source tree.
-target_compile_definitions(scout_experiment PRIVATE
-  SCOUT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report.py"
-  SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # --- scout::learn: the learned H3. scout_learn_core (oracle, states, datasets)
 # needs no libtorch; scout_learn (the CNN: training, inference) keeps every
@@ -172,11 +191,6 @@ add_library(scout_run
 add_library(scout::run ALIAS scout_run)
 target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_experiment)
-# `scout run --planner paper` (and scout.run_episode) use the shipped H3 model when
-# it is there, `--planner learned` the shipped cost-to-go model.
-target_compile_definitions(scout_run PRIVATE
-  SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt"
-  SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
 
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
@@ -201,10 +215,6 @@ if(SCOUT_BUILD_CLI)
   )
   target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_run scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
-  # `scout run --planner paper` uses the shipped H3 model when it is there.
-  target_compile_definitions(scout PRIVATE
-    SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt"
-    SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
 endif()
 
 if(SCOUT_BUILD_TESTS)
@@ -234,9 +244,22 @@ endif()
 set_target_properties(scout_core PROPERTIES EXPORT_NAME core)
 set_target_properties(scout_io PROPERTIES EXPORT_NAME io)
 set_target_properties(scout_viz PROPERTIES EXPORT_NAME viz)
+# `cmake --install` installs what find_package(scout) exports (scout::core,
+# scout::io, scout::viz with their headers), the tool, and the shipped files
+# the tool finds at <prefix>/${SCOUT_SHARE_SUBDIR}.
 install(TARGETS scout_core scout_io scout_viz EXPORT scoutTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/scout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(module core grid world search frontier heuristic planner episode rollout io viz)
+  install(DIRECTORY include/scout/${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scout)
+endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/include/scout/core/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scout/core)
+if(SCOUT_BUILD_CLI)
+  install(TARGETS scout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+foreach(dir IN LISTS SCOUT_SHIPPED_DIRS)
+  install(DIRECTORY ${dir} DESTINATION ${SCOUT_SHARE_SUBDIR} USE_SOURCE_PERMISSIONS)
+endforeach()
 install(EXPORT scoutTargets NAMESPACE scout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scout)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/scoutConfig.cmake.in

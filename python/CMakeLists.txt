@@ -56,7 +56,7 @@ if(SCOUT_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES
     LABELS "python;e2e"
     TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SCOUT_SHARE_DIR=${PROJECT_BINARY_DIR}/${SCOUT_SHARE_SUBDIR}")
   # The examples run (small) so that they cannot rot.
   set(example_dir ${PROJECT_SOURCE_DIR}/examples/python)
   add_test(NAME python_example_compare_planners

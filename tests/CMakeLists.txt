@@ -45,6 +45,7 @@ add_subdirectory(cli)
 add_subdirectory(experiment)
 add_subdirectory(learn)
 add_subdirectory(fuzz)
+add_subdirectory(install)
 
 # `make check` and the sanitizer tiers build only the executables with unit tests.
 get_property(unit_targets GLOBAL PROPERTY SCOUT_unit_TEST_TARGETS)

@@ -1,10 +1,13 @@
 #pragma once
+#include <cstdlib>
 #include <string>
 #include <utility>
 /// Each subcommand of the scout tool registers itself on the CLI11 app. A
 /// command's callback returns the process exit code through `exit_code`.
 
 #include <CLI/CLI.hpp>
+
+#include "scout/core/data_dir.hpp"
 
 namespace scout::cli {
 
@@ -17,6 +20,19 @@ void addReproduceCommand(CLI::App& app, int& exit_code);
 void addReproduceH4Command(CLI::App& reproduce, int& exit_code);
 void addDatasetCommand(CLI::App& app, int& exit_code);
 void addTrainCommand(CLI::App& app, int& exit_code);
+
+/// The shipped H3 model (core/data_dir.hpp), or its name relative to the
+/// current folder when no shipped files are found.
+inline std::string defaultH3Model() {
+  return shippedFile("models/h3_d40_T1.pt").value_or("models/h3_d40_T1.pt").string();
+}
+
+/// The default cache folder of `scout reproduce`: $SCOUT_REPRODUCE_CACHE when
+/// set, else build/reproduce-cache in the current folder.
+inline std::string defaultReproduceCache() {
+  const char* env = std::getenv("SCOUT_REPRODUCE_CACHE");
+  return env != nullptr && *env != '\0' ? env : "build/reproduce-cache";
+}
 
 /// Parses a shard option "I/K" (1 <= I <= K); throws ParameterError naming --shard.
 std::pair<int, int> parseShard(const std::string& text);

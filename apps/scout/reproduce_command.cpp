@@ -206,8 +206,8 @@ struct LearnedCli {
   bool quick = false;
   std::string db;
   int jobs = defaultJobs();
-  std::string work = "build/reproduce-cache";
-  std::string model = SCOUT_DEFAULT_MODEL;
+  std::string work = defaultReproduceCache();
+  std::string model = defaultH3Model();
   int maps = 0;
   int episodes = 0;
   std::string out;
@@ -517,7 +517,7 @@ struct BeyondCli {
   std::string db;
   int jobs = defaultJobs();
   std::string config = defaultBeyondConfig().string();
-  std::string work = "build/reproduce-cache";
+  std::string work = defaultReproduceCache();
   std::string out;
   bool quiet = false;
 };

@@ -30,7 +30,7 @@ struct H4Cli {
   std::string reading;
   std::string db;
   int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  std::string model = SCOUT_DEFAULT_MODEL;
+  std::string model = defaultH3Model();
   int maps = 0;
   int episodes = 0;
   std::string write_config;
@@ -79,7 +79,7 @@ Ran runAndCount(const H4Cli& o, const ExperimentConfig& config,
 void writeConfig(const ExperimentConfig& config, const std::string& header,
                  const std::filesystem::path& path) {
   std::string text = configToToml(config);
-  const std::string root = std::filesystem::path(SCOUT_DEFAULT_MODEL)
+  const std::string root = std::filesystem::path(defaultH3Model())
                                .lexically_normal()
                                .parent_path()
                                .parent_path()

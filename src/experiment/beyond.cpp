@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/learned.hpp"
 
@@ -73,7 +74,7 @@ std::string boundName(const std::string& label) {
 }  // namespace
 
 std::filesystem::path defaultBeyondConfig() {
-  return std::filesystem::path(SCOUT_SOURCE_DIR) / "configs" / "beyond.toml";
+  return shippedFile("configs/beyond.toml").value_or("configs/beyond.toml");
 }
 
 double paperPublishedS(int side) {

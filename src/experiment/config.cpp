@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
@@ -483,8 +484,9 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   return set;
 }
 
-// A relative model path is looked up beside the config, then in the source
-// tree, so configs in any folder can name the shipped "models/h3_d40_T1.pt".
+// A relative model path is looked up beside the config, then among the shipped
+// files (core/data_dir.hpp), so configs in any folder can name the shipped
+// "models/h3_d40_T1.pt".
 std::filesystem::path resolveModel(TableReader& r, const std::string& text,
                                    const std::filesystem::path& base_dir) {
   const std::filesystem::path path(text);
@@ -493,7 +495,7 @@ std::filesystem::path resolveModel(TableReader& r, const std::string& text,
     tried.push_back(path);
   } else {
     tried.push_back(base_dir / path);
-    tried.push_back(std::filesystem::path(SCOUT_SOURCE_DIR) / path);
+    if (const auto share = shareDir()) tried.push_back(*share / path);
   }
   for (const std::filesystem::path& p : tried) {
     if (std::filesystem::is_regular_file(p)) return p.lexically_normal();

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/io/atomic_file.hpp"
 
@@ -481,7 +482,7 @@ std::filesystem::path plotScript(const PlotOptions& plots) {
   if (const char* env = std::getenv("SCOUT_PLOT_SCRIPT"); env != nullptr && *env != '\0') {
     return env;
   }
-  return SCOUT_PLOT_SCRIPT;
+  return shippedFile("scripts/plot_report.py").value_or("scripts/plot_report.py");
 }
 
 }  // namespace
@@ -507,8 +508,10 @@ WrittenReport writeReport(const Report& report, const std::filesystem::path& dir
   }
   const std::filesystem::path script = plotScript(plots);
   if (!std::filesystem::is_regular_file(script)) {
-    written.plot_message = "plots skipped: the plotting script " + script.string() +
-                           " is missing (set SCOUT_PLOT_SCRIPT to scripts/plot_report.py)";
+    written.plot_message =
+        "plots skipped: the plotting script " + script.string() +
+        " is missing (set SCOUT_PLOT_SCRIPT to scripts/plot_report.py, or SCOUT_SHARE_DIR to "
+        "the folder holding scripts/)";
     return written;
   }
   const std::string python = findPython(plots);

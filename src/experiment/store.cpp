@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "scout/core/error.hpp"
+#include "scout/core/version.hpp"
 #include "sqlite.hpp"
 
 namespace scout::experiment {
@@ -402,7 +403,7 @@ struct ResultStore::Impl {
     setMeta("baselines", Json(meta.baselines).dump());
     setMeta("behaviour", Json(meta.behaviour).dump());
     setMeta("map_sets", jsonList(meta.map_sets));
-    setMeta("scout_version", "0.1.0");
+    setMeta("scout_version", kVersion);
     sql::Statement now(db, "SELECT strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
     now.step();
     setMeta("updated_at", now.text(0));

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
+#include "scout/core/version.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
@@ -68,17 +70,13 @@ RunModel loadRunModel(const RunParams& o, const std::vector<std::string>& planne
   const bool learned = named("learned");
   RunModel out;
   out.path = o.model;
-#ifdef SCOUT_DEFAULT_COST_TO_GO_MODEL
-  if (out.path.empty() && learned && std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
-    out.path = SCOUT_DEFAULT_COST_TO_GO_MODEL;
+  // The shipped models (core/data_dir.hpp), when they are there.
+  if (out.path.empty() && learned) {
+    out.path = shippedFile("models/cost_to_go.json").value_or("").string();
   }
-#endif
-#ifdef SCOUT_DEFAULT_MODEL
-  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && named("paper") &&
-      std::filesystem::exists(SCOUT_DEFAULT_MODEL)) {
-    out.path = SCOUT_DEFAULT_MODEL;
+  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && named("paper")) {
+    out.path = shippedFile("models/h3_d40_T1.pt").value_or("").string();
   }
-#endif
   if (out.path.empty()) return out;
   if (learned) {
     out.model = learn::CostToGoModel::load(out.path);
@@ -143,7 +141,7 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
   map_json["width"] = truth.width();
   map_json["height"] = truth.height();
   nlohmann::ordered_json params;
-  params["scout_version"] = "0.1.0";
+  params["scout_version"] = kVersion;
   params["map"] = map_json;
   params["start"] = {start.x, start.y};
   params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";

@@ -95,7 +95,8 @@ std::string bandsCsv(const Report& report);
 
 struct PlotOptions {
   bool enabled = true;
-  /// The plotting script; "" = $SCOUT_PLOT_SCRIPT, else the one in the source tree.
+  /// The plotting script; "" = $SCOUT_PLOT_SCRIPT, else the shipped one
+  /// (scripts/plot_report.py in core/data_dir.hpp's folder).
   std::filesystem::path script;
   /// Python interpreter; "" = $SCOUT_PYTHON, else the first of python3 and
   /// /usr/bin/python3 that can import matplotlib.
