@@ -25,15 +25,16 @@ std::vector<Cell> lineTo(Cell offset) {
 
 }  // namespace
 
-OccludedSweep::OccludedSweep(const Footprint& footprint) : footprint_(footprint) {
-  if (!footprint_.model().occlusion) {
-    throw ParameterError("sensor occlusion", "false", "true for the occluded sweep");
+OccludedSweep::OccludedSweep(const Footprint& footprint)
+    : footprint_(footprint), laser_(footprint.model().shape == SensorShape::Laser) {
+  if (!footprint_.model().castsRays()) {
+    throw ParameterError("sensor occlusion", "false", "true (or the laser) for the occluded sweep");
   }
   for (const Cell o : footprint_.offsets())
     reach_ = std::max({reach_, std::abs(o.x), std::abs(o.y)});
   rows_ = 2 * reach_ + 1;
   row_words_ = (rows_ + 63) / 64;
-  buildRayTree();
+  if (!laser_) buildRayTree();
 }
 
 void OccludedSweep::buildRayTree() {
@@ -104,7 +105,9 @@ void OccludedSweep::prepareWidth(int width) {
 
 void OccludedSweep::resetCache(const Belief& belief) {
   const Mask& mask = belief.mask();
-  set_of_ = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
+  set_of_.assign(laser_ ? 9 : 1, Grid<std::uint32_t>());
+  map_width_ = mask.width();
+  map_height_ = mask.height();
   sets_.clear();
   words_.clear();
   blocks_x_ = (mask.width() + kBlock - 1) / kBlock;
@@ -120,7 +123,7 @@ void OccludedSweep::resetCache(const Belief& belief) {
 void OccludedSweep::update(const Belief& belief) {
   const Mask& mask = belief.mask();
   const auto& log = belief.exploredLog();
-  if (set_of_.width() != mask.width() || set_of_.height() != mask.height() ||
+  if (map_width_ != mask.width() || map_height_ != mask.height() ||
       belief.identity() != identity_ || log.size() < log_position_ ||
       version_ == std::numeric_limits<std::uint32_t>::max() ||
       words_.size() * sizeof(std::uint64_t) > kCacheBytes) {
@@ -142,8 +145,8 @@ void OccludedSweep::update(const Belief& belief) {
 bool OccludedSweep::current(const CachedSet& set, Cell at) const {
   const int bx0 = std::max(0, at.x - reach_) / kBlock;
   const int by0 = std::max(0, at.y - reach_) / kBlock;
-  const int bx1 = std::min(set_of_.width() - 1, at.x + reach_) / kBlock;
-  const int by1 = std::min(set_of_.height() - 1, at.y + reach_) / kBlock;
+  const int bx1 = std::min(map_width_ - 1, at.x + reach_) / kBlock;
+  const int by1 = std::min(map_height_ - 1, at.y + reach_) / kBlock;
   for (int by = by0; by <= by1; ++by) {
     const std::uint32_t* row = blocker_version_.data() + static_cast<std::size_t>(by) * blocks_x_;
     for (int bx = bx0; bx <= bx1; ++bx) {
@@ -153,11 +156,31 @@ bool OccludedSweep::current(const CachedSet& set, Cell at) const {
   return true;
 }
 
-const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at) {
+void OccludedSweep::castLaser(const Belief& belief, Cell at, Cell heading,
+                              std::uint64_t* bits) const {
+  const Mask& mask = belief.mask();
+  const Grid<CellState>& known = belief.map();
+  footprint_.forEachVisible(
+      mask.width(), mask.height(), at, heading,
+      [&known](Cell c) { return known(c) == CellState::Occupied; },
+      [&](Cell c) {
+        const int b = c.x - at.x + reach_;
+        bits[static_cast<std::size_t>(c.y - at.y + reach_) * row_words_ + (b >> 6)] |=
+            std::uint64_t{1} << (b & 63);
+      },
+      [&mask](Cell c) { return mask(c) != 0; });
+}
+
+const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, Cell heading) {
   const Mask& mask = belief.mask();
   const std::size_t here = mask.index(at);
   const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
-  std::uint32_t& entry = set_of_[here];
+  Grid<std::uint32_t>& slot =
+      set_of_[laser_ ? static_cast<std::size_t>((heading.y + 1) * 3 + heading.x + 1) : 0];
+  if (slot.width() != mask.width() || slot.height() != mask.height()) {
+    slot = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
+  }
+  std::uint32_t& entry = slot[here];
   if (entry != 0 && current(sets_[entry - 1], at)) return words_.data() + sets_[entry - 1].begin;
   ++computations_;
   if (entry == 0) {
@@ -169,6 +192,10 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at) {
   set.version = version_;
   std::uint64_t* bits = words_.data() + set.begin;
   std::fill(bits, bits + set_words, std::uint64_t{0});
+  if (laser_) {
+    castLaser(belief, at, heading, bits);
+    return bits;
+  }
 
   const int w = mask.width();
   const int h = mask.height();
@@ -244,7 +271,7 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at) {
   return bits;
 }
 
-void OccludedSweep::sweep(const Belief& belief, std::span<const Cell> path,
+void OccludedSweep::sweep(const Belief& belief, Cell agent, std::span<const Cell> path,
                           std::vector<std::uint32_t>& newly,
                           std::vector<std::uint32_t>* last_only) {
   if (path.empty()) return;
@@ -263,7 +290,8 @@ void OccludedSweep::sweep(const Belief& belief, std::span<const Cell> path,
   // Bit x + 64 of a union row is cell x: one word of margin on the left.
   for (std::size_t s = 0; s < path.size(); ++s) {
     const Cell at = path[s];
-    const std::uint64_t* bits = visibleFrom(belief, at);
+    // The heading at a step is the step's direction, as in the real scan.
+    const std::uint64_t* bits = visibleFrom(belief, at, at - (s == 0 ? agent : path[s - 1]));
     const bool last = last_only != nullptr && s + 1 == path.size();
     for (int dy = -reach_; dy <= reach_; ++dy) {
       const int y = at.y + dy;
