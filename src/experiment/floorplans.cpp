@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 
 namespace scout::experiment {
 
 std::filesystem::path defaultFloorplansConfig() {
-  return std::filesystem::path(SCOUT_SOURCE_DIR) / "configs" / "floorplans.toml";
+  return shippedFile("configs/floorplans.toml").value_or("configs/floorplans.toml");
 }
 
 ExperimentConfig floorplansConfig(const std::filesystem::path& toml,

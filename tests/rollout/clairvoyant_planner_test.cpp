@@ -20,7 +20,7 @@ Map randomMap(int side, std::uint64_t seed) {
   RandomRectanglesParams g;
   g.width = g.height = side;
   Map m{generateRandomRectangles(g, seed), {}};
-  m.start = *drawStartCell(m.truth, deriveSeed(seed, kStartCellSalt));
+  m.start = *drawStartCell(m.truth, startCellSeed(seed));
   return m;
 }
 
@@ -37,7 +37,7 @@ TEST(ClairvoyantPlanner, ChoicesDoNotDependOnTheThreadCount) {
   const Map m = randomMap(24, 4);
   const EpisodeRecord one = runBound(m, 1, 11);
   const EpisodeRecord three = runBound(m, 3, 11);
-  ASSERT_TRUE(one.success);
+  ASSERT_TRUE(one.success());
   EXPECT_EQ(one.trajectory, three.trajectory);
 }
 

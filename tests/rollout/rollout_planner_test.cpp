@@ -41,7 +41,7 @@ EpisodeRecord runRollout(int threads, const std::string& prior) {
   RandomRectanglesParams g;
   g.width = g.height = 20;
   const OccupancyGrid truth = generateRandomRectangles(g, 6);
-  const Cell start = *drawStartCell(truth, deriveSeed(6, kStartCellSalt));
+  const Cell start = *drawStartCell(truth, startCellSeed(6));
   PlannerConfig config = defaultPlannerConfig("rollout");
   config.lookahead.samples = 2;
   config.lookahead.prior = prior;
@@ -55,7 +55,7 @@ EpisodeRecord runRollout(int threads, const std::string& prior) {
 TEST(RolloutPlanner, CompletesAndDoesNotDependOnThreads) {
   for (const char* prior : {"rectangles", "free"}) {
     const EpisodeRecord one = runRollout(1, prior);
-    ASSERT_TRUE(one.success) << prior;
+    ASSERT_TRUE(one.success()) << prior;
     EXPECT_EQ(one.trajectory, runRollout(2, prior).trajectory) << prior;
   }
 }

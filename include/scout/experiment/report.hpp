@@ -13,6 +13,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct GroupStats {
   std::size_t planned = 0;   ///< episodes in the job list
   std::size_t episodes = 0;  ///< episodes with a result
   std::size_t failed = 0;    ///< of which failed (not in mu)
+  /// The failed episodes by kind: EpisodeStatus name (toString) -> count.
+  std::map<std::string, std::size_t> failed_by_status;
   std::size_t maps = 0;      ///< maps with at least one successful episode
   double mu = 0;             ///< [steps] mean over maps of the per-map mean steps
   double sigma = 0;          ///< [steps^2] the paper's "variance" of per-map means
@@ -92,7 +95,8 @@ std::string bandsCsv(const Report& report);
 
 struct PlotOptions {
   bool enabled = true;
-  /// The plotting script; "" = $SCOUT_PLOT_SCRIPT, else the one in the source tree.
+  /// The plotting script; "" = $SCOUT_PLOT_SCRIPT, else the shipped one
+  /// (scripts/plot_report.py in core/data_dir.hpp's folder).
   std::filesystem::path script;
   /// Python interpreter; "" = $SCOUT_PYTHON, else the first of python3 and
   /// /usr/bin/python3 that can import matplotlib.
