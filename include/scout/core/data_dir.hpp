@@ -4,8 +4,10 @@
 /// the source tree is compiled in; the folder is, in this order:
 ///   1. $SCOUT_SHARE_DIR, when set and not empty;
 ///   2. the first <dir>/share/scout (the install's data directory,
-///      CMAKE_INSTALL_DATADIR/scout) in the running executable's folder or one
-///      of the four above it: an installed <prefix>/bin/scout finds
+///      CMAKE_INSTALL_DATADIR/scout) in the folder of the file this code was
+///      loaded from (the tool, or the Python extension module), then of the
+///      running executable, or in one of the four above: an installed
+///      <prefix>/bin/scout finds
 ///      <prefix>/share/scout, and in a build tree the tool (build/scout) and the
 ///      tests (build/tests/MODULE/...) find build/share/scout, which the build
 ///      links to the source tree's folders.
