@@ -206,6 +206,10 @@ MapFile readHouseExpoMap(const std::filesystem::path& path, const HouseExpoParam
     root = Json::parse(bytes);
   } catch (const Json::parse_error& e) {
     throw ParseError(file, ParseError::ByteOffset{e.byte}, "not valid JSON");
+  } catch (const Json::exception& e) {
+    // A number beyond a double's range (out_of_range 406) is found while
+    // parsing but is not a parse_error (found by fuzz_houseexpo).
+    throw ParseError(file, std::string("not valid JSON: ") + e.what());
   }
   const PlanReader r(file);
   if (!root.is_object()) throw ParseError(file, "expected a JSON object (a HouseExpo plan)");

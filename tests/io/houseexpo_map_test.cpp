@@ -194,6 +194,9 @@ TEST(HouseExpoMap, RejectsMalformedFilesNamingFileAndKey) {
          "'bbox'");
   expect(R"({"verts": [[0, 0], [1, 0], [1, 1]], "room_category": 3})", "'room_category'");
   expect(R"({"verts": [[0, 0], )", "not valid JSON");
+  // A number beyond a double's range (found by fuzz_houseexpo: it escaped as
+  // nlohmann's out_of_range and terminated the process).
+  expect(R"({"verts": [[0, 0], [3e992, 0], [1, 1]]})", "not valid JSON");
   expect(R"([1, 2])", "JSON object");
   EXPECT_THROW(readPlan(dir, planJson({{0, 0}, {1, 0}, {1, 1}}), 0), ParameterError);
 }
