@@ -241,8 +241,7 @@ bool AStar::onTiedPath(const PassabilityGrid& passable, Cell start, Cell goal, s
     bool found = false;
     if (toGoal(m) < toGoal(c)) {
       found = node[m].stamp == closed && node[m].g == g;  // f = length - 2: settled
-    } else {
-      if (g + toGoal(m) != length) continue;  // cannot happen on a grid; kept for safety
+    } else {  // a step farther from the goal: f = length again
       const int r = known(m, g);
       if (r < 0) {
         tied_stack_.emplace_back(m, 0);
