@@ -225,10 +225,8 @@ bool OccludedSweep::current(CachedSet& set, Cell at) const {
         const int dx = static_cast<int>(it->first % w) - at.x;
         const int dy = static_cast<int>(it->first / w) - at.y;
         if (std::abs(dx) > reach_ || std::abs(dy) > reach_) continue;
-        const int b = dx + reach_;
-        if ((bits[static_cast<std::size_t>(dy + reach_) * row_words_ + (b >> 6)] >> (b & 63)) & 1) {
-          return false;
-        }
+        std::uint64_t bit = 0;
+        if (bits[boxWord({dx, dy}, bit)] & bit) return false;
       }
     }
   }
@@ -244,9 +242,8 @@ void OccludedSweep::castLaser(const Belief& belief, Cell at, Cell heading,
       mask.width(), mask.height(), at, heading,
       [&known](Cell c) { return known(c) == CellState::Occupied; },
       [&](Cell c) {
-        const int b = c.x - at.x + reach_;
-        bits[static_cast<std::size_t>(c.y - at.y + reach_) * row_words_ + (b >> 6)] |=
-            std::uint64_t{1} << (b & 63);
+        std::uint64_t bit = 0;
+        bits[boxWord(c - at, bit)] |= bit;
       },
       [&mask](Cell c) { return mask(c) != 0; });
 }
@@ -263,9 +260,8 @@ void OccludedSweep::castBeamTree(const Belief& belief, Cell at, std::size_t slot
   const std::uint8_t* explored = mask.data() + mask.index(at);
   const CellState* known = belief.map().data() + mask.index(at);
   const auto mark = [&](Cell o) {
-    const int b = o.x + reach_;
-    bits[static_cast<std::size_t>(o.y + reach_) * row_words_ + (b >> 6)] |= std::uint64_t{1}
-                                                                            << (b & 63);
+    std::uint64_t bit = 0;
+    bits[boxWord(o, bit)] |= bit;
   };
   for (int dy = -1; dy <= 1; ++dy) {  // the contact ring
     for (int dx = -1; dx <= 1; ++dx) {
@@ -392,9 +388,8 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
   const std::vector<Cell>& offsets = footprint_.offsets();
   for (const std::uint32_t i : unknown_) {
     if (vis[node_of_[i]] == 0) continue;
-    const int b = offsets[i].x + reach_;
-    bits[static_cast<std::size_t>(offsets[i].y + reach_) * row_words_ + (b >> 6)] |=
-        std::uint64_t{1} << (b & 63);
+    std::uint64_t bit = 0;
+    bits[boxWord(offsets[i], bit)] |= bit;
   }
   return bits;
 }

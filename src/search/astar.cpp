@@ -24,6 +24,13 @@ bool passableCell(const PassabilityGrid& passable, Cell c) {
   return passable.contains(c) && passable(c) != 0;
 }
 
+// Manhattan distance from the cell at row-major `index` (grid `width` wide) to `to`.
+std::uint32_t manhattan(std::size_t index, std::size_t width, Cell to) {
+  const auto y = static_cast<int>(index / width);
+  const auto x = static_cast<int>(index - static_cast<std::size_t>(y) * width);
+  return static_cast<std::uint32_t>(std::abs(x - to.x) + std::abs(y - to.y));
+}
+
 }  // namespace
 
 AStar::AStar(SearchOptions options) : options_(options) { validate(options_); }
@@ -86,12 +93,9 @@ void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathRes
                        if (node[n].stamp == closed) return node[n].g == g;
                        // Not settled: n's f is at least the length, so n can only
                        // be at distance g with f exactly the length.
-                       const auto y = static_cast<int>(n / width);
-                       const auto x = static_cast<int>(n - static_cast<std::size_t>(y) * width);
-                       const auto to_goal =
-                           static_cast<std::uint32_t>(std::abs(x - goal.x) + std::abs(y - goal.y));
-                       return g + to_goal == length && onTiedPath(passable, start, goal, length,
-                                                                  static_cast<std::uint32_t>(n));
+                       return g + manhattan(n, width, goal) == length &&
+                              onTiedPath(passable, start, goal, length,
+                                         static_cast<std::uint32_t>(n));
                      });
   } else {
     if (!searchEight(passable, start, goal)) {
@@ -182,18 +186,8 @@ bool AStar::onTiedPath(const PassabilityGrid& passable, Cell start, Cell goal, s
   const std::uint32_t open = open_stamp_;
   const std::uint32_t closed = open_stamp_ + 1;
   const std::uint32_t ruled_out = open_stamp_ + 2;
-  const auto toGoal = [&](std::uint32_t i) {
-    const std::uint32_t y = i / width;
-    const std::uint32_t x = i - y * width;
-    return static_cast<std::uint32_t>(std::abs(static_cast<int>(x) - goal.x) +
-                                      std::abs(static_cast<int>(y) - goal.y));
-  };
-  const auto toStart = [&](std::uint32_t i) {
-    const std::uint32_t y = i / width;
-    const std::uint32_t x = i - y * width;
-    return static_cast<std::uint32_t>(std::abs(static_cast<int>(x) - start.x) +
-                                      std::abs(static_cast<int>(y) - start.y));
-  };
+  const auto toGoal = [&](std::uint32_t i) { return manhattan(i, width, goal); };
+  const auto toStart = [&](std::uint32_t i) { return manhattan(i, width, start); };
   // 1: at distance g (= length - toGoal) for sure, 0: not, -1: not known yet.
   const auto known = [&](std::uint32_t i, std::uint32_t g) -> int {
     FourNode& cell = node[i];

@@ -69,6 +69,13 @@ class OccludedSweep {
   static constexpr int kBlock = 8;  ///< side of the blocks that record discoveries [cells]
 
   void buildRayTree();
+  /// The word of a box bitset holding offset o (relative to the box's centre
+  /// cell), with `bit` set to o's bit in it.
+  [[nodiscard]] std::size_t boxWord(Cell o, std::uint64_t& bit) const noexcept {
+    const int b = o.x + reach_;
+    bit = std::uint64_t{1} << (b & 63);
+    return static_cast<std::size_t>(o.y + reach_) * row_words_ + static_cast<std::size_t>(b >> 6);
+  }
   void prepareWidth(int width);
   /// The bitset of unknown cells visible from `at` (rows_ x row_words_ words),
   /// heading along `heading` (the laser only).
