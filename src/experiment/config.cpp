@@ -8,12 +8,14 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/planner/planner_config_json.hpp"
 
 namespace scout::experiment {
 
@@ -528,8 +530,10 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
     r.fail("name", e.what());
   }
   const std::string planner = r.requiredString("planner");
+  const std::optional<std::string> model = r.string("model");
   try {
-    spec.config = defaultPlannerConfig(planner);
+    // A model without an explicit gamma takes the registry's gamma for it.
+    spec.config = defaultPlannerConfig(planner, model.has_value() && !r.has("gamma"));
   } catch (const ParameterError& e) {
     r.fail("planner", e.what());
   }
@@ -539,10 +543,14 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   if (auto v = r.number("beta")) w.beta = *v;
   if (auto v = r.number("gamma")) w.gamma = *v;
   if (auto v = r.number("delta")) w.delta = *v;
-  if (auto model = r.string("model")) {
+  if (model) {
     spec.model.path = resolveModel(r, *model, base_dir);
-    // The paper's H3 weight; an explicit gamma (also 0) wins.
-    if (!r.has("gamma")) w.gamma = 1;
+    // An explicit gamma (also 0) wins; a planner that the registry gives no
+    // H3 weight for a model would silently ignore it.
+    if (!r.has("gamma") && !spec.config.needsModel()) {
+      r.fail("model", "the \"" + planner + "\" planner reads no model by default; give gamma" +
+                          " (> 0 to use it) or leave the model out");
+    }
   }
   spec.model.d = r.integerIn("d", 0, 1, 4096);
   if (spec.model.d != 0 && spec.model.path.empty()) {
@@ -720,6 +728,41 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   return config;
 }
 
+namespace {
+
+// A JSON value of plannerConfigJson as TOML (numbers keep integer or float).
+toml::array tomlArray(const nlohmann::ordered_json& array);
+void insertJson(toml::table& t, const std::string& key, const nlohmann::ordered_json& v) {
+  if (v.is_boolean()) {
+    t.insert(key, v.get<bool>());
+  } else if (v.is_number_integer()) {
+    t.insert(key, v.get<std::int64_t>());
+  } else if (v.is_number_float()) {
+    t.insert(key, v.get<double>());
+  } else if (v.is_string()) {
+    t.insert(key, v.get<std::string>());
+  } else if (v.is_array()) {
+    t.insert(key, tomlArray(v));
+  } else {
+    throw std::logic_error("configToToml: no TOML form for key " + key);
+  }
+}
+toml::array tomlArray(const nlohmann::ordered_json& array) {
+  toml::array out;
+  for (const auto& v : array) {
+    if (v.is_number_integer()) {
+      out.push_back(v.get<std::int64_t>());
+    } else if (v.is_number_float()) {
+      out.push_back(v.get<double>());
+    } else {
+      throw std::logic_error("configToToml: an array of numbers expected");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string configToToml(const ExperimentConfig& c) {
   toml::table root;
   if (!c.name.empty()) root.insert("name", c.name);
@@ -782,46 +825,21 @@ std::string configToToml(const ExperimentConfig& c) {
     toml::table t;
     t.insert("name", p.label);
     t.insert("planner", p.config.name);
-    if (p.config.name != "nearest") {
-      const EvaluatorParams& e = p.config.frontier.evaluator;
-      t.insert("alpha", e.weights.alpha);
-      t.insert("beta", e.weights.beta);
-      t.insert("gamma", e.weights.gamma);
-      t.insert("delta", e.weights.delta);
-      t.insert("N", p.config.frontier.sampling.n);
-      t.insert("k", p.config.frontier.sampling.k);
-      t.insert("filter_mask", toString(e.filter_mask));
-      const PocketFilterParams defaults;
-      if (e.filters.combine != defaults.combine) {
-        t.insert("filter_combine", toString(e.filters.combine));
+    // The planner's one serializer; TOML spells two look-ahead keys its own way.
+    const nlohmann::ordered_json j = plannerConfigJson(p.config);
+    for (const auto& [key, value] : j.items()) {
+      if (key == "name" || key == "lookahead") continue;
+      insertJson(t, key, value);
+    }
+    if (j.contains("lookahead")) {
+      for (const auto& [key, value] : j["lookahead"].items()) {
+        insertJson(t, key == "seeds" ? "rollout_seeds" : key, value);
       }
-      if (e.filters.set != defaults.set) t.insert("filter_set", toString(e.filters.set));
-      if (e.filters.counts != defaults.counts)
-        t.insert("filter_counts", toString(e.filters.counts));
-      if (e.filters.compare != defaults.compare) {
-        t.insert("filter_compare", toString(e.filters.compare));
-      }
-      t.insert("filter_sizes",
-               toml::array{e.filters.sizes[0], e.filters.sizes[1], e.filters.sizes[2]});
-      t.insert("filter_thresholds", toml::array{e.filters.thresholds[0], e.filters.thresholds[1],
-                                                e.filters.thresholds[2]});
-      t.insert("reference", p.config.frontier.reference);
-      if (!p.model.path.empty()) {
-        t.insert("model", std::filesystem::absolute(p.model.path).string());
-        if (p.model.d != 0) t.insert("d", p.model.d);
-      }
-      if (p.config.isLookahead()) {
-        const LookaheadParams& l = p.config.lookahead;
-        t.insert("base", l.base);
-        t.insert("horizon", l.horizon);
-        t.insert("rollout_seeds", l.seeds);
-        t.insert("rollout_threads", l.threads);
-        if (p.config.name == "rollout") {
-          t.insert("samples", l.samples);
-          t.insert("prior", l.prior);
-          t.insert("budget_ms", l.budget_ms);
-        }
-      }
+      t.insert("rollout_threads", p.config.lookahead.threads);
+    }
+    if (p.config.name != "nearest" && !p.model.path.empty()) {
+      t.insert("model", std::filesystem::absolute(p.model.path).string());
+      if (p.model.d != 0) t.insert("d", p.model.d);
     }
     if (!p.baseline.empty()) t.insert("baseline", p.baseline);
     if (!p.map_sets.empty()) {

@@ -13,6 +13,7 @@
 #include "scout/grid/map_generator_json.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
+#include "scout/planner/planner_config_json.hpp"
 #include "scout/world/sensor_json.hpp"
 
 namespace scout::experiment {
@@ -52,59 +53,21 @@ Json worldJson(const WorldParams& w) {
   return j;
 }
 
-Json lookaheadJson(const PlannerConfig& c) {
-  const LookaheadParams& l = c.lookahead;
-  Json j;
-  j["base"] = l.base;
-  j["horizon"] = l.horizon;
-  j["seeds"] = l.seeds;
-  if (c.name == "rollout") {
-    j["samples"] = l.samples;
-    j["prior"] = l.prior;
-    j["budget_ms"] = l.budget_ms;
-  }
-  return j;
-}
-
 Json plannerJson(const PlannerSpec& p) {
   Json j;
   j["label"] = p.label;
-  j["name"] = p.config.name;
-  if (p.config.name != "nearest") {
-    const EvaluatorParams& e = p.config.frontier.evaluator;
-    j["alpha"] = e.weights.alpha;
-    j["beta"] = e.weights.beta;
-    j["gamma"] = e.weights.gamma;
-    j["delta"] = e.weights.delta;
-    j["N"] = p.config.frontier.sampling.n;
-    j["k"] = p.config.frontier.sampling.k;
-    j["filter_mask"] = toString(e.filter_mask);
-    j["filter_sizes"] = e.filters.sizes;
-    j["filter_thresholds"] = e.filters.thresholds;
-    // The other H4 readings only when they differ from the default, so the
-    // params (and fingerprints) of jobs made before these options stay the same.
-    const PocketFilterParams defaults;
-    if (e.filters.combine != defaults.combine) j["filter_combine"] = toString(e.filters.combine);
-    if (e.filters.set != defaults.set) j["filter_set"] = toString(e.filters.set);
-    if (e.filters.counts != defaults.counts) j["filter_counts"] = toString(e.filters.counts);
-    if (e.filters.compare != defaults.compare) j["filter_compare"] = toString(e.filters.compare);
-    j["reference"] = p.config.frontier.reference;
-    if (p.config.isLookahead()) j["lookahead"] = lookaheadJson(p.config);
-    // The file's name and content hash, not its folder: moving a checkout
-    // keeps the jobs, retraining the model changes them.
-    if (!p.model.path.empty()) {
-      j["h3_model"] = {
-          {"file", p.model.path.filename().string()}, {"d", p.model.d}, {"fnv1a64", p.model.hash}};
-    }
+  j.update(plannerConfigJson(p.config));
+  // The file's name and content hash, not its folder: moving a checkout
+  // keeps the jobs, retraining the model changes them.
+  if (p.config.name != "nearest" && !p.model.path.empty()) {
+    j["h3_model"] = {
+        {"file", p.model.path.filename().string()}, {"d", p.model.d}, {"fnv1a64", p.model.hash}};
   }
   return j;
 }
 
 }  // namespace
 
-std::string lookaheadParamsJson(const PlannerConfig& config) {
-  return lookaheadJson(config).dump();
-}
 std::string plannerParamsJson(const PlannerSpec& planner) { return plannerJson(planner).dump(); }
 std::string worldParamsJson(const WorldParams& world) { return worldJson(world).dump(); }
 

@@ -56,11 +56,32 @@ void requireFeatureSpace(std::size_t candidates, std::size_t values) {
 
 }  // namespace
 
+CostToGoViews viewsOfInputs(std::span<const int> inputs) {
+  CostToGoViews views{{false, false, false}};
+  for (const int k : inputs) {
+    if (k >= kCostToGoScalars && k < kCostToGoFeatures) {
+      views.view[(k - kCostToGoScalars) / (2 * kBlocks)] = true;
+    }
+  }
+  return views;
+}
+
 void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> candidates,
-                               std::span<float> out) {
+                               std::span<float> out, CostToGoViews views) {
   requireFeatureSpace(candidates.size(), out.size());
   const int w = belief.width();
   const int h = belief.height();
+  // Unknown cells now: the mask's zeros.
+  const std::size_t unknown_now =
+      static_cast<std::size_t>(w) * static_cast<std::size_t>(h) - belief.exploredCount();
+  if (!views.any()) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      float* f = out.data() + i * kCostToGoFeatures;
+      scalars(belief, candidates[i], unknown_now - candidates[i].newly_explored.size(), f);
+      std::fill(f + kCostToGoScalars, f + kCostToGoFeatures, 0.0f);
+    }
+    return;
+  }
   const std::size_t stride = static_cast<std::size_t>(w) + 1;
   unknown_.assign(stride * (static_cast<std::size_t>(h) + 1), 0);
   occupied_.assign(unknown_.size(), 0);
@@ -88,7 +109,6 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
                                    table[y1 * stride + x0] + table[y0 * stride + x0],
                                inside};
   };
-  const std::size_t unknown_now = static_cast<std::size_t>(unknown_[stride * h + w]);
   // The global view's blocks by column and row.
   std::vector<int> column_block(static_cast<std::size_t>(w)),
       row_block(static_cast<std::size_t>(h));
@@ -108,17 +128,24 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
       const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
       const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
       for (int v = 0; v < 2; ++v) {
+        if (!views.view[v]) continue;
         const int size = v == 0 ? 4 : 12;
         const int dx = x - (c.point.x - size * kSide / 2);
         const int dy = y - (c.point.y - size * kSide / 2);
         if (dx < 0 || dy < 0 || dx >= size * kSide || dy >= size * kSide) continue;
         ++fresh[v][(dy / size) * kSide + dx / size];
       }
-      ++fresh[2][row_block[static_cast<std::size_t>(y)] * kSide +
-                 column_block[static_cast<std::size_t>(x)]];
+      if (views.view[2]) {
+        ++fresh[2][row_block[static_cast<std::size_t>(y)] * kSide +
+                   column_block[static_cast<std::size_t>(x)]];
+      }
     }
     for (int v = 0; v < 3; ++v) {
       float* view = f + kCostToGoScalars + v * 2 * kBlocks;
+      if (!views.view[v]) {
+        std::fill(view, view + 2 * kBlocks, 0.0f);
+        continue;
+      }
       for (int by = 0; by < kSide; ++by) {
         for (int bx = 0; bx < kSide; ++bx) {
           const Rect r = block(v, bx, by, c.point, w, h);

@@ -123,6 +123,7 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
         }
       }
     }
+    model->used_views_ = viewsOfInputs(model->used_inputs_);
     return model;
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(file, std::string("malformed cost-to-go model: ") + e.what());
@@ -167,7 +168,7 @@ void CostToGoModel::predict(const Belief& belief, std::span<const Candidate> can
                             std::span<double> h3) {
   requireSize("H3 outputs", h3.size(), candidates.size());
   buffer_.resize(candidates.size() * kCostToGoFeatures);
-  features_.compute(belief, candidates, buffer_);
+  features_.compute(belief, candidates, buffer_, used_views_);
   predictFeatures(buffer_, h3);
   for (double& v : h3) v = -v;
 }

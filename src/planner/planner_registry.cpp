@@ -8,14 +8,54 @@
 
 namespace scout {
 
+namespace {
+
+// The one table of planners. `model_gamma`: the H3 weight a planner takes when
+// it is given a model and no explicit gamma; this is where "the paper's planner
+// with a model means gamma = 1" is stated, for configs, the CLI and Python.
+struct PlannerEntry {
+  const char* name;
+  PlannerKind kind;
+  HeuristicWeights weights;  // alpha : beta : gamma : delta
+  double model_gamma;
+};
+constexpr PlannerEntry kPlanners[] = {
+    {"paper", PlannerKind::Classic, {1, 12, 0, 20}, 1},
+    {"cost-utility", PlannerKind::Classic, {1, 15, 0, 0}, 0},
+    {"max-gain", PlannerKind::Classic, {1, 0, 0, 0}, 0},
+    {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0},  // weights unused
+    {"bound", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
+    {"rollout", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
+    {"learned", PlannerKind::Learned, {0, 0, 1, 0}, 1},
+};
+
+const PlannerEntry* findPlanner(const std::string& name) {
+  for (const PlannerEntry& e : kPlanners) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::vector<std::string> classicPlannerNames() {
-  return {"paper", "cost-utility", "max-gain", "nearest"};
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : kPlanners) {
+    if (e.kind == PlannerKind::Classic) names.emplace_back(e.name);
+  }
+  return names;
 }
 
 std::vector<std::string> plannerNames() {
-  std::vector<std::string> names = classicPlannerNames();
-  for (const char* extra : {"bound", "rollout", "learned"}) names.emplace_back(extra);
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : kPlanners) names.emplace_back(e.name);
   return names;
+}
+
+PlannerKind plannerKind(const std::string& name) {
+  const PlannerEntry* e = findPlanner(name);
+  if (e == nullptr) throw ParameterError("planner", name, "one of the registered planners");
+  return e->kind;
 }
 
 namespace {
@@ -48,24 +88,24 @@ void PlannerConfig::validate() const {
   if (isLookahead()) lookahead.validate();
 }
 
-bool PlannerConfig::needsModel() const noexcept {
-  return name == "learned" || (name != "nearest" && frontier.evaluator.weights.gamma > 0);
+bool PlannerConfig::isLookahead() const noexcept {
+  const PlannerEntry* e = findPlanner(name);
+  return e != nullptr && e->kind == PlannerKind::Lookahead;
 }
 
-PlannerConfig defaultPlannerConfig(const std::string& name) {
+bool PlannerConfig::needsModel() const noexcept {
+  const PlannerEntry* e = findPlanner(name);
+  if (e != nullptr && e->kind == PlannerKind::Learned) return true;
+  return name != "nearest" && frontier.evaluator.weights.gamma > 0;
+}
+
+PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model) {
   requireOneOf("planner", name, plannerNames());
+  const PlannerEntry& e = *findPlanner(name);
   PlannerConfig config;
   config.name = name;
-  HeuristicWeights& w = config.frontier.evaluator.weights;
-  if (name == "paper") {
-    w = {1, 12, 0, 20};
-  } else if (name == "cost-utility" || name == "bound" || name == "rollout") {
-    w = {1, 15, 0, 0};
-  } else if (name == "max-gain") {
-    w = {1, 0, 0, 0};
-  } else if (name == "learned") {
-    w = {0, 0, 1, 0};
-  }
+  config.frontier.evaluator.weights = e.weights;
+  if (with_model) config.frontier.evaluator.weights.gamma = e.model_gamma;
   return config;
 }
 

@@ -11,6 +11,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/model.hpp"
+#include "scout/planner/planner_config_json.hpp"
 #include "scout/world/sensor_json.hpp"
 
 namespace scout::run {
@@ -22,10 +23,9 @@ Connectivity parseConnectivity(int connectivity) {
 }
 
 PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool have_model) {
-  PlannerConfig config = defaultPlannerConfig(name);
+  PlannerConfig config = defaultPlannerConfig(name, have_model);
   config.lookahead = o.lookahead;
   HeuristicWeights& w = config.frontier.evaluator.weights;
-  if (have_model && name == "paper") w.gamma = 1;
   if (!std::isnan(o.alpha)) w.alpha = o.alpha;
   if (!std::isnan(o.beta)) w.beta = o.beta;
   if (!std::isnan(o.gamma)) w.gamma = o.gamma;
@@ -113,32 +113,10 @@ PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int sc
 
 nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& model_path,
                                    int model_d) {
-  nlohmann::ordered_json j;
-  j["name"] = c.name;
-  if (c.name != "nearest") {
-    const HeuristicWeights& w = c.frontier.evaluator.weights;
-    j["alpha"] = w.alpha;
-    j["beta"] = w.beta;
-    j["gamma"] = w.gamma;
-    j["delta"] = w.delta;
-    j["N"] = c.frontier.sampling.n;
-    j["k"] = c.frontier.sampling.k;
-    j["filter_mask"] = toString(c.frontier.evaluator.filter_mask);
-    const PocketFilterParams& f = c.frontier.evaluator.filters;
-    j["filter_combine"] = toString(f.combine);
-    j["filter_set"] = toString(f.set);
-    j["filter_counts"] = toString(f.counts);
-    j["filter_compare"] = toString(f.compare);
-    j["filter_sizes"] = c.frontier.evaluator.filters.sizes;
-    j["filter_thresholds"] = c.frontier.evaluator.filters.thresholds;
-    j["reference_evaluation"] = c.frontier.reference;
-    if (w.gamma != 0 && !model_path.empty()) {
-      j["h3_model"] = model_path;
-      if (model_d != 0) j["h3_model_d"] = model_d;
-    }
-    if (c.isLookahead()) {
-      j["lookahead"] = nlohmann::ordered_json::parse(experiment::lookaheadParamsJson(c));
-    }
+  nlohmann::ordered_json j = plannerConfigJson(c);
+  if (c.name != "nearest" && c.needsModel() && !model_path.empty()) {
+    j["h3_model"] = model_path;
+    if (model_d != 0) j["h3_model_d"] = model_d;
   }
   return j;
 }

@@ -261,6 +261,64 @@ planner = "cost-utility"
   EXPECT_EQ(fingerprintOf(parseExperimentConfig(golden, "golden.toml", ".")), "697e692c686bc87d");
 }
 
+// Golden value computed at main 0f1d336, before the planner parameters had one
+// serializer: every registered planner without a model, with non-default
+// weights, sampling, H4 readings, reference evaluation and look-ahead options,
+// keeps its job params and so the fingerprint of every database made with it.
+TEST(ConfigTest, EveryPlannerKindKeepsItsFingerprint) {
+  const std::string golden = R"(
+name = "golden-planners"
+episodes = 1
+[[map_sets]]
+name = "gen"
+base_seed = 7
+generator = "rectangles"
+size = 30
+count = 1
+[[planners]]
+name = "p"
+planner = "paper"
+alpha = 2.5
+beta = 11
+delta = 7
+N = 9
+k = 4
+filter_reading = "temp.count.all.free.gt"
+filter_sizes = [5, 7, 9]
+filter_thresholds = [20, 40, 70]
+reference = true
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+[[planners]]
+name = "mg"
+planner = "max-gain"
+[[planners]]
+name = "nf"
+planner = "nearest"
+[[planners]]
+name = "b"
+planner = "bound"
+base = "nearest"
+horizon = 40
+rollout_seeds = 3
+rollout_threads = 2
+[[planners]]
+name = "r"
+planner = "rollout"
+beta = 12
+horizon = 30
+samples = 2
+prior = "free"
+budget_ms = 5
+)";
+  const ExperimentConfig c = parseExperimentConfig(golden, "golden.toml", ".");
+  EXPECT_EQ(fingerprintOf(c), "fa224c95a78d32ba");
+  // The TOML a config is written back as parses to the same jobs.
+  EXPECT_EQ(fingerprintOf(parseExperimentConfig(configToToml(c), "again.toml", ".")),
+            fingerprintOf(c));
+}
+
 TEST(ConfigTest, LaserKeysAndFloorPlanResolution) {
   const std::string text = R"(
 name = "laser"

@@ -67,6 +67,23 @@ TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   EXPECT_EQ(fingerprintOf(back), fingerprintOf(half));
 }
 
+TEST(LearnedConfigTest, AModelThePlannerWouldIgnoreIsRefused) {
+  // The registry gives cost-utility no H3 weight for a model: without an
+  // explicit gamma the model would be loaded and never read.
+  std::string text = modelConfig("");
+  text.replace(text.find("planner = \"paper\""), 17, "planner = \"cost-utility\"");
+  const auto [line, what] = parseFailure(text + "model = \"models/h3_d40_T1.pt\"\n");
+  EXPECT_EQ(line, 15u);
+  EXPECT_NE(what.find("planners[1].model: the \"cost-utility\" planner reads no model by default"),
+            std::string::npos)
+      << what;
+  // With an explicit gamma it is the user's choice, also gamma = 0.
+  const ExperimentConfig c =
+      parseExperimentConfig(text + "model = \"models/h3_d40_T1.pt\"\ngamma = 0\n", "exp.toml", "/");
+  EXPECT_EQ(c.planners[1].config.frontier.evaluator.weights.gamma, 0);
+  EXPECT_EQ(c.planners[1].model.d, 40);
+}
+
 TEST(LearnedConfigTest, ModelErrorsNameTheKeyAndLine) {
   // The second planner table is on lines 12 to 14; the keys under test follow.
   const auto [missing_line, missing] = parseFailure(modelConfig("model = \"no/such.pt\"\n"));

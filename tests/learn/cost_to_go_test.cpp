@@ -65,6 +65,44 @@ TEST(CostToGoFeatures, FastEqualsReferenceOnRecordedDecisions) {
   EXPECT_GT(decisions, 20U);
 }
 
+TEST(CostToGoFeatures, ViewsLeftOutAreZeroAndTheRestUnchanged) {
+  constexpr int kViewSize = 2 * kCostToGoViewSide * kCostToGoViewSide;
+  CostToGoFeatures full, part;
+  std::size_t decisions = 0;
+  forEachDecision(50, 50, 29, [&](const Belief& b, const Decision& d) {
+    std::vector<float> all(d.candidates.size() * kCostToGoFeatures);
+    full.compute(b, d.candidates, all);
+    for (int subset = 0; subset < 8; ++subset) {
+      const CostToGoViews views{{(subset & 1) != 0, (subset & 2) != 0, (subset & 4) != 0}};
+      std::vector<float> some(all.size(), -1.0f);
+      part.compute(b, d.candidates, some, views);
+      for (std::size_t i = 0; i < d.candidates.size(); ++i) {
+        for (int k = 0; k < kCostToGoFeatures; ++k) {
+          const std::size_t at = i * kCostToGoFeatures + static_cast<std::size_t>(k);
+          const bool kept = k < kCostToGoScalars || views.view[(k - kCostToGoScalars) / kViewSize];
+          ASSERT_EQ(some[at], kept ? all[at] : 0.0f) << "subset " << subset << ", feature " << k;
+        }
+      }
+    }
+    ++decisions;
+  });
+  EXPECT_GT(decisions, 10U);
+}
+
+TEST(CostToGoFeatures, ViewsOfInputsNamesTheViewsHoldingThem) {
+  constexpr int kViewSize = 2 * kCostToGoViewSide * kCostToGoViewSide;
+  const std::vector<int> scalars_only{0, 3, 7};
+  EXPECT_FALSE(viewsOfInputs(scalars_only).any());
+  const std::vector<int> local_and_global{1, kCostToGoScalars, kCostToGoFeatures - 1};
+  const CostToGoViews v = viewsOfInputs(local_and_global);
+  EXPECT_TRUE(v.view[0]);
+  EXPECT_FALSE(v.view[1]);
+  EXPECT_TRUE(v.view[2]);
+  const std::vector<int> middle{kCostToGoScalars + kViewSize};
+  EXPECT_TRUE(viewsOfInputs(middle).view[1]);
+  EXPECT_FALSE(viewsOfInputs(middle).view[0]);
+}
+
 // A model with seeded random weights, written as scripts/train_cost_to_go.py would.
 fs::path writeRandomModel(const fs::path& dir, std::uint64_t seed) {
   Rng rng(seed);

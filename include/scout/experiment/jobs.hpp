@@ -38,11 +38,10 @@ struct Job {
 /// their content into the params, so editing a map file changes its jobs.
 std::vector<Job> expandJobs(const ExperimentConfig& config);
 
-/// The canonical JSON of a planner and of a world, as in Job::params.
+/// The canonical JSON of a planner (its label, planner/planner_config_json.hpp,
+/// and its model's file and hash) and of a world, as in Job::params.
 std::string plannerParamsJson(const PlannerSpec& planner);
 std::string worldParamsJson(const WorldParams& world);
-/// The look-ahead parameters of a "bound" or "rollout" planner as JSON, as in Job::params.
-std::string lookaheadParamsJson(const PlannerConfig& config);
 
 /// Seeds (see config.hpp).
 

@@ -41,11 +41,23 @@ inline constexpr int kCostToGoViewSide = 8;
 inline constexpr int kCostToGoFeatures =
     kCostToGoScalars + 3 * 2 * kCostToGoViewSide * kCostToGoViewSide;  // 392
 
+/// The views (0 local, 1 middle, 2 global) that compute() fills. A model
+/// whose first layer gives a view zero weight needs none of it, and skipping
+/// it is most of a decision's cost (the 8 scalars are always filled).
+struct CostToGoViews {
+  bool view[3] = {true, true, true};
+  [[nodiscard]] bool any() const noexcept { return view[0] || view[1] || view[2]; }
+};
+/// The views that hold at least one of these feature indices.
+CostToGoViews viewsOfInputs(std::span<const int> inputs);
+
 class CostToGoFeatures {
  public:
   /// Features of every candidate of one decision, kCostToGoFeatures floats
-  /// each, candidate after candidate.
-  void compute(const Belief& belief, std::span<const Candidate> candidates, std::span<float> out);
+  /// each, candidate after candidate. The values of a view left out of
+  /// `views` are written as 0.
+  void compute(const Belief& belief, std::span<const Candidate> candidates, std::span<float> out,
+               CostToGoViews views = {});
 
  private:
   std::vector<std::int32_t> unknown_;   // summed-area table, (W + 1) x (H + 1)

@@ -68,6 +68,7 @@ class CostToGoModel final : public FutureReturnModel {
   std::vector<float> inv_std_;
   std::vector<Layer> layers_;
   std::vector<int> used_inputs_;  // inputs with a non-zero first-layer weight
+  CostToGoViews used_views_;      // the views holding one of them
   double scale_ = 1;
   double shift_ = 0;
   CostToGoFeatures features_;

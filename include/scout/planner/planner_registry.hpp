@@ -1,16 +1,20 @@
 #pragma once
-/// Planners by name, so the CLI and experiment configs can pick one.
+// clang-format off
+/// Planners by name, so the CLI and experiment configs can pick one. The one
+/// table of them is kPlanners in planner_registry.cpp:
 ///
-/// | name         | what it is                                     | defaults                     |
-/// |--------------|------------------------------------------------|------------------------------|
-/// | paper        | the paper's planner: H1, H2, H3, H4            | 1 : 12 : 0 : 20 (gamma = 1
-/// with a model) | | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2         | 1 : 15 (the
-/// paper's baseline) | | max-gain     | maximum information gain: H1 only               | 1 : 0 |
-/// | nearest      | Yamauchi 1997: nearest frontier by path length  | - |
+/// | name         | what it is                                         | alpha : beta : gamma : delta |
+/// |--------------|----------------------------------------------------|------------------------------|
+/// | paper        | the paper's planner: H1, H2, H3, H4                | 1 : 12 : 0 : 20, gamma 1 with a model |
+/// | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2            | 1 : 15 (the paper's baseline) |
+/// | max-gain     | maximum information gain: H1 only                  | 1 : 0 |
+/// | nearest      | Yamauchi 1997: nearest frontier by path length     | - |
 /// | bound        | clairvoyant one-step rollout over a base policy (needs the true map) | 1 : 15 |
 /// | rollout      | the same rollout on maps hypothesised from a prior | 1 : 15 |
-/// | learned      | frontier planner ranking by a learned cost-to-go | 1 : 15 : 1 |
+/// | learned      | frontier planner ranking by a learned cost-to-go   | 0 : 0 : 1 |
 
+// clang-format on
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +48,13 @@ struct LookaheadParams {
   void validate() const;
 };
 
+/// What kind of planner a registered name is.
+enum class PlannerKind : std::uint8_t {
+  Classic,    ///< a frontier planner or the nearest frontier; also a rollout base policy
+  Lookahead,  ///< simulates rollouts per candidate (rollout/)
+  Learned,    ///< a frontier planner ranking by a cost-to-go model
+};
+
 struct PlannerConfig {
   std::string name = "paper";
   FrontierPlannerParams frontier;  ///< ignored by "nearest"
@@ -53,12 +64,17 @@ struct PlannerConfig {
   /// others when gamma > 0.
   [[nodiscard]] bool needsModel() const noexcept;
   /// "bound" and "rollout": the planner runs simulations (rollout/).
-  [[nodiscard]] bool isLookahead() const noexcept { return name == "bound" || name == "rollout"; }
+  [[nodiscard]] bool isLookahead() const noexcept;
 };
 
 std::vector<std::string> plannerNames();
-/// Defaults of a named planner; throws ParameterError for an unknown name.
-PlannerConfig defaultPlannerConfig(const std::string& name);
+/// Defaults of a named planner (the table above); throws ParameterError for an
+/// unknown name. `with_model`: the planner is given an H3 model and no explicit
+/// gamma, so it takes the table's gamma for that case (the paper's planner:
+/// gamma = 1; the others keep theirs).
+PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model = false);
+/// The kind of a registered planner; throws ParameterError for an unknown name.
+PlannerKind plannerKind(const std::string& name);
 /// The classic planners and their base policies; the look-ahead planners
 /// ("bound", "rollout") are built by makeExplorationPlanner (rollout/), which
 /// can hand them a map. "learned" is the frontier planner with a cost-to-go

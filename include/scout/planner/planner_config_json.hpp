@@ -1,0 +1,61 @@
+#pragma once
+/// A planner's parameters as JSON, the one form every record uses: experiment
+/// job parameters (and so the fingerprints of every results database), run
+/// summaries (summary.json) and the TOML a config is written back as.
+/// Header-only, so scout::core itself needs no JSON library; include it where
+/// nlohmann-json is.
+///
+/// Keys, in order: name; for every planner but "nearest": alpha, beta, gamma,
+/// delta, N, k, filter_mask, filter_sizes, filter_thresholds, then
+/// filter_combine, filter_set, filter_counts and filter_compare only where they
+/// differ from the default reading (so jobs made before those options keep
+/// their params), reference; for "bound" and "rollout" a "lookahead" object
+/// (base, horizon, seeds, and for "rollout" samples, prior, budget_ms). Worker
+/// threads are left out: choices do not depend on them. The model is the
+/// caller's to add (its file, or its name and hash).
+
+#include <nlohmann/json.hpp>
+
+#include "scout/planner/planner_registry.hpp"
+
+namespace scout {
+
+inline nlohmann::ordered_json lookaheadJson(const PlannerConfig& c) {
+  const LookaheadParams& l = c.lookahead;
+  nlohmann::ordered_json j;
+  j["base"] = l.base;
+  j["horizon"] = l.horizon;
+  j["seeds"] = l.seeds;
+  if (c.name == "rollout") {
+    j["samples"] = l.samples;
+    j["prior"] = l.prior;
+    j["budget_ms"] = l.budget_ms;
+  }
+  return j;
+}
+
+inline nlohmann::ordered_json plannerConfigJson(const PlannerConfig& c) {
+  nlohmann::ordered_json j;
+  j["name"] = c.name;
+  if (c.name == "nearest") return j;
+  const EvaluatorParams& e = c.frontier.evaluator;
+  j["alpha"] = e.weights.alpha;
+  j["beta"] = e.weights.beta;
+  j["gamma"] = e.weights.gamma;
+  j["delta"] = e.weights.delta;
+  j["N"] = c.frontier.sampling.n;
+  j["k"] = c.frontier.sampling.k;
+  j["filter_mask"] = toString(e.filter_mask);
+  j["filter_sizes"] = e.filters.sizes;
+  j["filter_thresholds"] = e.filters.thresholds;
+  const PocketFilterParams defaults;
+  if (e.filters.combine != defaults.combine) j["filter_combine"] = toString(e.filters.combine);
+  if (e.filters.set != defaults.set) j["filter_set"] = toString(e.filters.set);
+  if (e.filters.counts != defaults.counts) j["filter_counts"] = toString(e.filters.counts);
+  if (e.filters.compare != defaults.compare) j["filter_compare"] = toString(e.filters.compare);
+  j["reference"] = c.frontier.reference;
+  if (c.isLookahead()) j["lookahead"] = lookaheadJson(c);
+  return j;
+}
+
+}  // namespace scout

@@ -1,0 +1,1 @@
+scout_add_test_module(scout_planner_tests planner_registry_test.cpp planner_config_json_test.cpp)
