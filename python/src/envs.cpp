@@ -4,18 +4,16 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstring>
 #include <exception>
 #include <functional>
-#include <mutex>
 #include <numeric>
 #include <optional>
 #include <thread>
 
 #include "scout/core/error.hpp"
+#include "scout/core/worker_pool.hpp"
 #include "scout/episode/stepper.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/run/map_request.hpp"
@@ -305,87 +303,6 @@ std::unique_ptr<EnvCore> makeEnv(const py::object& grid, const py::object& start
   return env;
 }
 
-/// Runs fn(i) for i in [0, n) on a fixed set of worker threads. Exceptions
-/// are collected and the first (lowest index) is rethrown by run().
-class WorkerPool {
- public:
-  explicit WorkerPool(int threads) {
-    for (int t = 0; t < threads; ++t) workers_.emplace_back([this] { loop(); });
-  }
-  ~WorkerPool() {
-    {
-      std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& w : workers_) w.join();
-  }
-  WorkerPool(const WorkerPool&) = delete;
-  WorkerPool& operator=(const WorkerPool&) = delete;
-
-  template <typename Fn>
-  void run(std::size_t n, const Fn& fn) {
-    errors_.assign(n, nullptr);
-    task_ = [&fn](std::size_t i) { fn(i); };
-    {
-      std::lock_guard lock(mutex_);
-      next_ = 0;
-      count_ = n;
-      remaining_ = n;
-      ++generation_;
-    }
-    wake_.notify_all();
-    {
-      std::unique_lock lock(mutex_);
-      done_.wait(lock, [this] { return remaining_ == 0; });
-    }
-    task_ = nullptr;
-    for (const std::exception_ptr& e : errors_) {
-      if (e) std::rethrow_exception(e);
-    }
-  }
-
- private:
-  void loop() {
-    std::uint64_t seen = 0;
-    for (;;) {
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-      }
-      for (;;) {
-        std::size_t i = 0;
-        {
-          std::lock_guard lock(mutex_);
-          if (next_ >= count_) break;
-          i = next_++;
-        }
-        try {
-          task_(i);
-        } catch (...) {
-          errors_[i] = std::current_exception();
-        }
-        std::lock_guard lock(mutex_);
-        if (--remaining_ == 0) done_.notify_all();
-      }
-    }
-  }
-
-  std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::condition_variable done_;
-  std::function<void(std::size_t)> task_;
-  std::vector<std::exception_ptr> errors_;
-  std::size_t next_ = 0;
-  std::size_t count_ = 0;
-  std::size_t remaining_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
-};
-
 py::dict singleObservation(const EnvCore& env) {
   py::dict obs;
   CellArray mask({env.height(), env.width()});
@@ -450,7 +367,7 @@ class VectorCore {
     for (int i = 0; i < k; ++i)
       envs_.push_back(makeEnv(grid, start, planner, py::dict(kwargs.attr("copy")())));
     threads = std::min(threads, k);
-    if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
+    if (threads > 1) pool_ = std::make_unique<PersistentWorkers>(static_cast<std::size_t>(threads));
     next_seed_.resize(static_cast<std::size_t>(k));
   }
 
@@ -595,7 +512,7 @@ class VectorCore {
   }
 
   std::vector<std::unique_ptr<EnvCore>> envs_;
-  std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<PersistentWorkers> pool_;  // core/worker_pool.hpp
   std::vector<std::uint64_t> next_seed_;
   std::uint64_t base_;
   std::vector<double> rewards_;

@@ -102,5 +102,38 @@ TEST(WorkerPoolTest, FirstExceptionIsRethrownAfterEveryWorkerStopped) {
   EXPECT_THROW(pool.join(), std::logic_error);
 }
 
+TEST(PersistentWorkersTest, EveryIndexOnceInEveryBatchWhateverTheThreads) {
+  for (const int allowed : {0, 1, 3}) {
+    PersistentWorkers pool(4, failingAfter(allowed));
+    EXPECT_EQ(pool.threads(), static_cast<std::size_t>(allowed) + 1);
+    for (std::size_t batch = 0; batch < 50; ++batch) {
+      const std::size_t n = batch % 7;  // also empty and single-item batches
+      std::vector<std::atomic<int>> calls(n);
+      pool.run(n, [&](std::size_t i) { ++calls[i]; });
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(calls[i].load(), 1) << batch << ", " << i;
+    }
+  }
+}
+
+TEST(PersistentWorkersTest, TheLowestFailingIndexIsRethrownAndThePoolGoesOn) {
+  PersistentWorkers pool(3);
+  for (int round = 0; round < 20; ++round) {
+    std::atomic<int> done{0};
+    try {
+      pool.run(40, [&](std::size_t i) {
+        if (i == 29 || i == 11) throw std::runtime_error("item " + std::to_string(i));
+        ++done;
+      });
+      FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "item 11");
+    }
+    EXPECT_EQ(done.load(), 38);  // every other index still ran
+  }
+  std::atomic<int> after{0};
+  pool.run(5, [&](std::size_t) { ++after; });
+  EXPECT_EQ(after.load(), 5);
+}
+
 }  // namespace
 }  // namespace scout

@@ -9,7 +9,9 @@
 /// threads it got, down to none. Callers hand work out by index (a shared
 /// counter), so which worker runs an item never changes its result.
 
+#include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -62,5 +64,43 @@ std::size_t runWorkers(std::size_t threads, const std::function<void(std::size_t
 void parallelFor(std::size_t n, std::size_t threads,
                  const std::function<void(std::size_t worker, std::size_t i)>& body,
                  const ThreadStarter& start = {});
+
+/// Threads kept alive between batches, for a caller that hands out many small
+/// batches (the Python vector environment steps every environment once per
+/// call, where starting threads each time would cost more than the step).
+/// run(n, body) calls body(i) once for every i in [0, n) on the kept threads
+/// and the calling thread, waits for all, and rethrows the exception of the
+/// lowest index that threw (the same one whatever the thread count).
+class PersistentWorkers {
+ public:
+  /// `threads` counts the calling thread: threads - 1 helpers are started
+  /// (fewer when a start fails; with none, run() works alone).
+  explicit PersistentWorkers(std::size_t threads, const ThreadStarter& start = {});
+  ~PersistentWorkers();
+  PersistentWorkers(const PersistentWorkers&) = delete;
+  PersistentWorkers& operator=(const PersistentWorkers&) = delete;
+
+  /// The calling thread plus the helpers that started.
+  [[nodiscard]] std::size_t threads() const noexcept { return helpers_.size() + 1; }
+  /// Not reentrant: one batch at a time, from one thread.
+  void run(std::size_t n, const std::function<void(std::size_t i)>& body);
+
+ private:
+  void helperLoop();
+  void takeIndices();  // runs indices of the current batch until none is left
+  void stopAndJoin() noexcept;
+
+  std::vector<std::thread> helpers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  const std::function<void(std::size_t)>* body_ = nullptr;
+  std::vector<std::exception_ptr> errors_;  // by index
+  std::size_t next_ = 0;
+  std::size_t count_ = 0;
+  std::size_t remaining_ = 0;
+  std::uint64_t batch_ = 0;
+  bool stop_ = false;
+};
 
 }  // namespace scout
