@@ -67,17 +67,18 @@ sanitize: deps $(ASAN_BUILD_DIR)/CMakeCache.txt
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L unit
 
-# ThreadSanitizer on the threaded code: the runner, the oracle and the dataset
-# builders (their unit tests).
+# ThreadSanitizer on the threaded code: the runner, the oracle, the dataset
+# builders, the worker pools and the rollout evaluator (their unit tests).
 TSAN_BUILD_DIR ?= build-tsan
-TSAN_TESTS ?= RunnerTest|Oracle|Dataset|CostToGoDataset
+TSAN_TESTS ?= RunnerTest|Oracle|Dataset|CostToGoDataset|WorkerPool|PersistentWorkers|Rollout|Clairvoyant
 $(TSAN_BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(TSAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=None -DSCOUT_WITH_TORCH=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS) -fsanitize=thread" \
 	  -DSCOUT_BUILD_BENCHMARKS=OFF -DSCOUT_BUILD_EXAMPLES=OFF -DSCOUT_BUILD_PYTHON=OFF
 
 sanitize-thread: deps $(TSAN_BUILD_DIR)/CMakeCache.txt
-	cmake --build $(TSAN_BUILD_DIR) -j $(JOBS) --target scout_experiment_tests scout_learn_core_tests
+	cmake --build $(TSAN_BUILD_DIR) -j $(JOBS) --target scout_experiment_tests scout_learn_core_tests \
+	  scout_core_tests scout_rollout_tests
 	cd $(TSAN_BUILD_DIR) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --output-on-failure -j $(JOBS) -L unit -R '$(TSAN_TESTS)'
 

@@ -1,6 +1,7 @@
 #pragma once
 /// The one way scout runs work on several threads (the experiment runner, the
-/// oracle, the dataset builder, the rollout evaluator, the H4 sweeps).
+/// oracle, the dataset builder, the rollout evaluator, the H4 sweeps, the
+/// Python vector environment).
 ///
 /// Exception-safe: every thread started is joined on every way out, and the
 /// first exception a worker throws is rethrown on the calling thread once all
