@@ -57,6 +57,72 @@ void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParam
   }
 }
 
+void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const SamplingParams& params,
+                          Rng& rng, std::vector<Cell>& chosen) {
+  const auto n = static_cast<std::size_t>(params.n);
+  const auto k = static_cast<std::size_t>(params.k);
+  thread_local std::vector<DistanceKey> keys;
+  keys.clear();
+  for (const Cell c : frontier) keys.push_back(distanceKey(c, agent));
+  const auto cell = [](const DistanceKey& key) {
+    return Cell{static_cast<int>(key.second & 0xFFFFFFFFu), static_cast<int>(key.second >> 32)};
+  };
+  chosen.clear();
+  if (keys.size() <= n) {
+    std::sort(keys.begin(), keys.end());
+    for (const DistanceKey& key : keys) chosen.push_back(cell(key));
+    return;
+  }
+  // The reference shuffles the rest (ranks k .. size - 1 in distance order)
+  // with a partial Fisher-Yates. The draws depend only on the sizes, so they
+  // are replayed on ranks first: slot i of the rest holds rank k + i until a
+  // swap moves another rank there (the few moved slots are kept in `moved`).
+  const std::size_t rest = keys.size() - k;
+  std::vector<std::pair<std::size_t, std::size_t>> moved;  // (slot, rank), a handful
+  const auto rankAt = [&moved](std::size_t slot) {
+    for (const auto& [s, r] : moved) {
+      if (s == slot) return r;
+    }
+    return slot;
+  };
+  const auto put = [&moved](std::size_t slot, std::size_t rank) {
+    for (auto& [s, r] : moved) {
+      if (s == slot) {
+        r = rank;
+        return;
+      }
+    }
+    moved.emplace_back(slot, rank);
+  };
+  std::vector<std::size_t> drawn;  // ranks within the rest, in the order drawn
+  for (std::size_t i = 0; i < n - k; ++i) {
+    const std::size_t j = i + rng.index(rest - i);
+    const std::size_t at_i = rankAt(i);
+    const std::size_t at_j = rankAt(j);
+    put(i, at_j);
+    put(j, at_i);
+    drawn.push_back(at_j);
+  }
+  // Select every needed rank: the k nearest and the drawn ones, largest first,
+  // each selection narrowing the range of the next.
+  std::vector<std::size_t> needed(drawn.size());
+  for (std::size_t d = 0; d < drawn.size(); ++d) needed[d] = k + drawn[d];
+  std::sort(needed.begin(), needed.end());
+  auto end = keys.end();
+  for (auto it = needed.rbegin(); it != needed.rend(); ++it) {
+    const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(*it);
+    std::nth_element(keys.begin(), nth, end);
+    end = nth;
+  }
+  if (k > 0) {
+    const auto kth = keys.begin() + static_cast<std::ptrdiff_t>(k);
+    if (kth < end) std::nth_element(keys.begin(), kth, end);
+    std::sort(keys.begin(), kth);
+  }
+  for (std::size_t i = 0; i < k; ++i) chosen.push_back(cell(keys[i]));
+  for (const std::size_t r : drawn) chosen.push_back(cell(keys[k + r]));
+}
+
 std::vector<Cell> sampleFrontier(std::vector<Cell>& frontier, Cell agent,
                                  const SamplingParams& params, Rng& rng) {
   std::vector<Cell> chosen;

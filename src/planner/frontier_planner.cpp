@@ -1,6 +1,7 @@
 #include "scout/planner/frontier_planner.hpp"
 
 #include "scout/frontier/frontier.hpp"
+#include "scout/frontier/sampling.hpp"
 
 namespace scout {
 
@@ -46,11 +47,22 @@ void FrontierPlanner::decide(const PlanningContext& context, Decision& decision)
     decision.candidates.clear();
     return;
   }
-  sampleFrontier(frontier_, context.agent, params_.sampling, context.rng, decision.sampled);
+  if (params_.reference) {
+    sampleFrontier(frontier_, context.agent, params_.sampling, context.rng, decision.sampled);
+  } else {
+    // The same points without sorting the frontier; the order the reference
+    // leaves it in is made only when the whole frontier is evaluated below.
+    rng_before_ = context.rng;
+    selectFrontierSample(frontier_, context.agent, params_.sampling, context.rng, decision.sampled);
+  }
   decision.chosen = evaluate(context, decision.sampled, decision.candidates);
   decision.expansions = params_.reference ? 0 : evaluator_.expansions();
   if (decision.chosen < 0 && decision.sampled.size() < frontier_.size()) {
-    // No sampled point is reachable: try every frontier cell before giving up.
+    // No sampled point is reachable: try every frontier cell before giving up,
+    // in the reference's order (it decides ties).
+    if (!params_.reference) {
+      sampleFrontier(frontier_, context.agent, params_.sampling, *rng_before_, decision.sampled);
+    }
     decision.exhaustive = true;
     decision.chosen = evaluate(context, frontier_, decision.candidates);
     decision.expansions += params_.reference ? 0 : evaluator_.expansions();

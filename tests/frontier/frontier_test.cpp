@@ -113,6 +113,57 @@ TEST(Sampling, NearestKThenRandomDistinctRest) {
       << "the draw must not depend on the order the frontier was listed in";
 }
 
+// The selection without a sort against the reference's sort and shuffle:
+// the same points in the same order and the same draws from the RNG, for
+// frontiers below, at and far above N, any k (also 0 and N), in any order,
+// with equal distances everywhere (a ring around the agent).
+TEST(Sampling, SelectionEqualsTheSortAndShuffle) {
+  Rng make(4);
+  int cases = 0;
+  for (int size : {1, 5, 15, 16, 17, 40, 300, 5000}) {
+    for (const SamplingParams params :
+         {SamplingParams{15, 12}, SamplingParams{15, 0}, SamplingParams{15, 15},
+          SamplingParams{1, 0}, SamplingParams{1, 1}, SamplingParams{40, 7}}) {
+      for (int layout = 0; layout < 3; ++layout) {
+        std::vector<Cell> frontier;
+        std::vector<char> used(400 * 400, 0);
+        while (static_cast<int>(frontier.size()) < size) {
+          Cell c{static_cast<int>(make.index(400)), static_cast<int>(make.index(400))};
+          if (layout == 2) {  // a ring: many equal distances, ties by position
+            const int r = 3 + static_cast<int>(make.index(3));
+            const int a = static_cast<int>(make.index(static_cast<std::size_t>(8 * r)));
+            c = a < 2 * r   ? Cell{200 - r + a, 200 - r}
+                : a < 4 * r ? Cell{200 + r, 200 - r + (a - 2 * r)}
+                : a < 6 * r ? Cell{200 + r - (a - 4 * r), 200 + r}
+                            : Cell{200 - r, 200 + r - (a - 6 * r)};
+            if (static_cast<int>(frontier.size()) >= 8 * 5 + 8 * 4 + 8 * 3) break;
+          }
+          auto& u = used[static_cast<std::size_t>(c.y) * 400 + static_cast<std::size_t>(c.x)];
+          if (u) continue;
+          u = 1;
+          frontier.push_back(c);
+        }
+        if (layout == 1)
+          std::sort(frontier.begin(), frontier.end(),
+                    [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+        const Cell agent{200, 200};
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+          Rng reference_rng(seed), fast_rng(seed);
+          std::vector<Cell> reordered = frontier;
+          std::vector<Cell> expected, got;
+          sampleFrontier(reordered, agent, params, reference_rng, expected);
+          selectFrontierSample(frontier, agent, params, fast_rng, got);
+          ASSERT_EQ(got, expected) << size << " cells, N " << params.n << ", k " << params.k
+                                   << ", layout " << layout << ", seed " << seed;
+          ASSERT_EQ(fast_rng.bits(), reference_rng.bits()) << "the same draws";
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 8 * 6 * 3 * 3);
+}
+
 TEST(Sampling, ValidatesNAndK) {
   EXPECT_THROW((SamplingParams{5, 6}.validate()), ParameterError);
   EXPECT_THROW((SamplingParams{0, 0}.validate()), ParameterError);

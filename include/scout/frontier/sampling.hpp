@@ -1,6 +1,7 @@
 #pragma once
 /// Choosing the N frontier points a decision evaluates.
 
+#include <span>
 #include <vector>
 
 #include "scout/core/random.hpp"
@@ -22,6 +23,13 @@ struct SamplingParams {
 /// the rest in distance order). `frontier` is reordered in place.
 void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParams& params, Rng& rng,
                     std::vector<Cell>& chosen);
+/// The same choice as sampleFrontier (the same points in the same order, the
+/// same draws from `rng`) without sorting or reordering the frontier: a
+/// selection of the k nearest and of the drawn distance ranks, linear in the
+/// frontier's size. On large maps the frontier holds tens of thousands of
+/// cells and its full sort was half of a decision.
+void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const SamplingParams& params,
+                          Rng& rng, std::vector<Cell>& chosen);
 /// Convenience: the chosen points as a fresh vector.
 std::vector<Cell> sampleFrontier(std::vector<Cell>& frontier, Cell agent,
                                  const SamplingParams& params, Rng& rng);

@@ -4,6 +4,7 @@
 /// The cost-utility and maximum-gain baselines are this planner with other
 /// weights.
 
+#include <optional>
 #include <string>
 
 #include "scout/frontier/frontier_tracker.hpp"
@@ -44,6 +45,7 @@ class FrontierPlanner final : public Planner {
   CandidateEvaluator evaluator_;
   FrontierTracker tracker_;
   std::vector<Cell> frontier_;
+  std::optional<Rng> rng_before_;  // the episode's RNG before this decision's draws
 };
 
 }  // namespace scout
