@@ -144,10 +144,6 @@ add_library(scout_experiment
   src/experiment/merge.cpp
   src/experiment/statistics.cpp
   src/experiment/report.cpp
-  src/experiment/paper.cpp
-  src/experiment/learned.cpp
-  src/experiment/beyond.cpp
-  src/experiment/h4.cpp
   src/experiment/floorplans.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
@@ -187,6 +183,23 @@ else()
 endif()
 add_library(scout::learn ALIAS scout_learn)
 
+# --- scout::paper: the paper's reproduction. Its designs (configs/paper_*.toml,
+# read at run time), published numbers, side-by-side tables, the calibration,
+# the H3 models of its sweeps, the readings of H4 and the experiments beyond
+# it; above scout::experiment and scout::learn. --------------------------------
+add_library(scout_paper
+  src/paper/published.cpp
+  src/paper/designs.cpp
+  src/paper/comparison.cpp
+  src/paper/calibration.cpp
+  src/paper/models.cpp
+  src/paper/h4.cpp
+  src/paper/beyond.cpp
+)
+add_library(scout::paper ALIAS scout_paper)
+target_link_libraries(scout_paper PUBLIC scout_experiment scout_core
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_learn nlohmann_json::nlohmann_json)
+
 # --- scout::run: what `scout run` does with its parameters (validation, the H3
 # model rule, summary.json, pictures), shared by the CLI and the Python package. ----
 add_library(scout_run
@@ -201,7 +214,7 @@ target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
 set_target_properties(scout_core scout_io scout_viz scout_experiment scout_learn_core scout_learn
-                      scout_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      scout_run scout_paper PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
@@ -219,7 +232,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_run scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

@@ -10,10 +10,9 @@
 #include "commands.hpp"
 #include "map_options.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/beyond.hpp"
-#include "scout/experiment/learned.hpp"
-#include "scout/experiment/paper.hpp"
 #include "scout/learn/dataset.hpp"
+#include "scout/paper/beyond.hpp"
+#include "scout/paper/published.hpp"
 
 namespace scout::cli {
 namespace {
@@ -46,7 +45,7 @@ struct DatasetOptions {
 };
 
 void refuseEvaluationSeeds(std::uint64_t base) {
-  using namespace scout::experiment;
+  using namespace scout::paper;
   const auto in = [base](std::uint64_t first, int count) {
     return base >= first && base < first + static_cast<std::uint64_t>(count);
   };

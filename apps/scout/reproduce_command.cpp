@@ -2,34 +2,36 @@
 // (gamma = 0) next to the published numbers, and the search for the
 // random-rectangles generator defaults that reproduce it. `scout reproduce
 // gamma1 | state-size | horizon | delta | map-sizes`: the learned (H3)
-// experiments, building the H3 models they need under a cache folder.
+// experiments, building the H3 models they need under a cache folder. The
+// designs, the published numbers, the model recipes and the tables are the
+// library's (scout::paper); this file parses the flags and prints.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <variant>
 
 #include "commands.hpp"
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/beyond.hpp"
 #include "scout/experiment/floorplans.hpp"
-#include "scout/experiment/learned.hpp"
-#include "scout/experiment/paper.hpp"
 #include "scout/experiment/runner.hpp"
-#include "scout/learn/dataset.hpp"
-#include "scout/learn/train.hpp"
+#include "scout/paper/beyond.hpp"
+#include "scout/paper/calibration.hpp"
+#include "scout/paper/comparison.hpp"
+#include "scout/paper/designs.hpp"
+#include "scout/paper/models.hpp"
 
 namespace scout::cli {
 namespace {
 
 using namespace scout::experiment;
+using namespace scout::paper;
 
 int defaultJobs() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
 
@@ -79,18 +81,27 @@ struct ParamsCli {
   bool quiet = false;
 };
 
+// The generator parameters of a map set of random rectangles.
+const RandomRectanglesParams& rectangles(const MapSetSpec& set) {
+  if (!set.generator || !std::holds_alternative<RandomRectanglesParams>(*set.generator)) {
+    throw Error("map set " + set.name + " is not of random rectangles");
+  }
+  return std::get<RandomRectanglesParams>(*set.generator);
+}
+
 void paramsCommand(const ParamsCli& o, int& exit_code) {
-  ParamsExperiment e;
+  DesignOverrides overrides;
   if (o.quick) {
     // Every map of the full design, one episode each: sigma is a map-to-map
     // quantity, so fewer maps would say less than fewer episodes.
-    e.episodes = 1;
+    overrides.episodes = 1;
   }
-  if (o.maps > 0) e.maps = o.maps;
-  if (o.episodes > 0) e.episodes = o.episodes;
-  e.base_seed = o.seed;
-  e.start = parseStart(o.start);
-  const ExperimentConfig config = paramsExperimentConfig(e);
+  if (o.maps > 0) overrides.maps = o.maps;
+  if (o.episodes > 0) overrides.episodes = o.episodes;
+  overrides.base_seed = o.seed;
+  overrides.start = parseStart(o.start);
+  const ExperimentConfig config = loadDesign(PaperDesign::Params, overrides);
+  const MapSetSpec& set = config.map_sets.at(0);
   const ResultsFile db(o.db, "scout-reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary run = runExperiment(config, runOptions(db.path(), o.jobs, o.quiet));
@@ -98,15 +109,15 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ResultStore store(db.path(), ResultStore::Mode::ReadOnly);
   const Report report = buildReport(store);
-  const std::vector<ReproductionRow> rows = compareWithPaper(report, e.map_set);
-  const RandomRectanglesParams& g = e.generator;
+  const std::vector<ReproductionRow> rows = compareWithPaper(report, set.name);
+  const RandomRectanglesParams& g = rectangles(set);
   std::printf(
       "Paper, table \"parameter variation\", gamma = 0: %d maps of 50 x 50 x %d episodes, "
       "cost-utility alpha*H1 - beta*H2, N = 15, k = 12, no H4, square sensor r = 3, "
       "4-connected, follow-path, %s starts; maps: rectangles, density in [%.2f, %.2f], "
       "s_max %d, base seed %llu.\n\n",
-      e.maps, e.episodes, toString(e.start), g.density_min, g.density_max, g.max_obstacle_size,
-      static_cast<unsigned long long>(e.base_seed));
+      set.count, config.episodes, toString(config.world.start), g.density_min, g.density_max,
+      g.max_obstacle_size, static_cast<unsigned long long>(set.base_seed));
   std::cout << reproductionTable(rows);
   const auto [mu_error, sigma_error] = worstErrors(rows);
   const bool all = std::all_of(rows.begin(), rows.end(),
@@ -153,7 +164,7 @@ void calibrateCommand(const CalibrateCli& o) {
   calibration.episodes = o.episodes;
   calibration.base_seed = o.seed;
   calibration.start = parseStart(o.start);
-  const ExperimentConfig config = calibrationConfig(calibration);
+  const ExperimentConfig config = calibrationConfig(calibration, loadDesign(PaperDesign::Params));
   const ResultsFile db(o.db, "scout-reproduce");
   RunOptions options = runOptions(db.path(), o.jobs, o.quiet);
   // A calibration database grows as candidates are added to the grid.
@@ -215,127 +226,14 @@ struct LearnedCli {
   bool quiet = false;
 };
 
-// How one H3 model of a sweep is made: a dataset from `scout dataset` and a
-// model from `scout train` with these settings (the library calls behind them).
-struct ModelRecipe {
-  int d = 40;
-  int horizon = 1;
-  int maps = 240;  ///< training maps (base seed learn::kTrainingBaseSeed)
-  int every = 2;   ///< record every n-th decision
-  int epochs = 12;
-  int patience = 3;
-  std::size_t max_samples = 150000;
-};
-
-// The recipe of models/h3_d40_T1.pt (scripts/make_model.sh) with another d.
-// Every d is trained here, d = 40 included: the shipped model's card may come
-// from maps of older generator defaults, and a sweep must differ only in d.
-ModelRecipe shippedRecipe(int d) {
-  ModelRecipe r;
-  r.d = d;
-  return r;
+// ensureModel's progress on stderr, unless quiet.
+ModelLog modelLog(bool quiet) {
+  if (quiet) return {};
+  return [](const std::string& line) { std::fprintf(stderr, "reproduce: %s\n", line.c_str()); };
 }
 
-// Quick models: a tiny dataset (8 maps, about 4000 labels; 15 s at T = 3)
-// and four epochs, enough to exercise the pipeline, not to learn H3 well.
-ModelRecipe quickRecipe(int d, int horizon) {
-  ModelRecipe r;
-  r.d = d;
-  r.horizon = horizon;
-  r.maps = 8;
-  r.every = 4;
-  r.epochs = 4;
-  r.patience = 2;
-  r.max_samples = 0;
-  return r;
-}
-
-// The look-ahead sweep's datasets: the oracle at T = 3 labels about 157
-// candidates per second, so every T gets the same smaller design (60 maps,
-// every 4th decision, about 35 000 labels, a few minutes at T = 3).
-ModelRecipe horizonRecipe(int horizon) {
-  ModelRecipe r;
-  r.horizon = horizon;
-  r.maps = 60;
-  r.every = 4;
-  r.max_samples = 0;
-  return r;
-}
-
-struct BuiltModel {
-  std::filesystem::path path;
-  double val_mse = kNoValue;
-};
-
-double cardValMse(const std::filesystem::path& model) {
-  std::ifstream in(learn::modelCardPath(model));
-  if (!in) return kNoValue;
-  const nlohmann::json card = nlohmann::json::parse(in, nullptr, false);
-  if (card.is_discarded() || !card.contains("metrics")) return kNoValue;
-  return card["metrics"].value("val_mse", kNoValue);
-}
-
-// Whether the model's card names this dataset and today's default network
-// layout (a model from before a layout change is rebuilt, not reused).
-bool modelIsCurrent(const std::filesystem::path& model, const std::string& data_card_hash) {
-  std::ifstream in(learn::modelCardPath(model));
-  if (!in) return false;
-  const nlohmann::json card = nlohmann::json::parse(in, nullptr, false);
-  if (card.is_discarded() || !card.contains("data") || !card.contains("architecture")) {
-    return false;
-  }
-  return card["data"].value("card_hash", "") == data_card_hash &&
-         card["architecture"].value("name", "") == learn::NetworkArch{}.name;
-}
-
-// Builds (or reuses) the dataset and the model of a recipe under `dir`:
-// the dataset resumes where it stopped, and a model whose card names the
-// dataset's card hash and the default layout is kept.
-BuiltModel ensureModel(const std::filesystem::path& dir, const ModelRecipe& r, int jobs,
-                       bool quiet) {
-  const std::string tag = "d" + std::to_string(r.d) + "_T" + std::to_string(r.horizon);
-  const std::filesystem::path data = dir / ("data_" + tag);
-  const std::filesystem::path model = dir / ("h3_" + tag + ".pt");
-  std::filesystem::create_directories(dir);
-  learn::DatasetParams p;
-  p.maps = r.maps;
-  p.d = r.d;
-  p.oracle.horizon = r.horizon;
-  p.oracle.sensor.radius = 3;
-  p.every = r.every;
-  p.jobs = jobs;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto progress = [&](const learn::DatasetMapReport& m, std::size_t done, std::size_t total) {
-    if (!quiet) {
-      std::fprintf(stderr, "reproduce: dataset %s: map %zu/%zu, %zu samples, %.1f s\n", tag.c_str(),
-                   done, total, m.samples, secondsSince(t0));
-    }
-  };
-  const learn::DatasetSummary made = learn::generateDataset(p, data, progress);
-  const learn::Dataset dataset = learn::loadDataset(data);
-  if (!quiet && !made.already_complete) {
-    std::fprintf(stderr, "reproduce: dataset %s: %zu samples in %.1f s\n", tag.c_str(),
-                 dataset.size(), secondsSince(t0));
-  }
-  if (!std::filesystem::exists(model) || !modelIsCurrent(model, dataset.card_hash)) {
-    learn::TrainParams t;
-    t.epochs = r.epochs;
-    t.patience = r.patience;
-    t.max_samples = r.max_samples;
-    t.seed = 1;
-    t.threads = 1;
-    const auto t1 = std::chrono::steady_clock::now();
-    const learn::TrainResult result = learn::trainModel(dataset, data, t, model);
-    if (!quiet) {
-      std::fprintf(stderr, "reproduce: model %s: val MSE %.4g (predicting the mean %.4g), %.1f s\n",
-                   tag.c_str(), result.val_mse, result.val_mse_of_mean, secondsSince(t1));
-    }
-  }
-  return {model, cardValMse(model)};
-}
-
-ParamsExperiment learnedMaps(const LearnedCli& o) {
-  ParamsExperiment e;
+DesignOverrides learnedMaps(const LearnedCli& o) {
+  DesignOverrides e;
   if (o.quick) {
     // Every map of the full design, one episode each (as `params --quick`).
     e.episodes = 1;
@@ -343,6 +241,13 @@ ParamsExperiment learnedMaps(const LearnedCli& o) {
   if (o.maps > 0) e.maps = o.maps;
   if (o.episodes > 0) e.episodes = o.episodes;
   return e;
+}
+
+// "28 maps of 50 x 50 x 1 episodes" of a design on one square map set.
+std::string squareMaps(const ExperimentConfig& config) {
+  const MapSetSpec& set = config.map_sets.at(0);
+  return std::to_string(set.count) + " maps of 50 x 50 x " + std::to_string(config.episodes) +
+         " episodes";
 }
 
 struct RunAndReport {
@@ -373,14 +278,13 @@ RunAndReport runAndReport(const ExperimentConfig& config, const std::string& db_
 
 // Runs the experiment, prints the table and writes the report when asked.
 void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::string& title,
-                const std::vector<LearnedRow>& rows, const std::string& map_set,
-                const std::string& out, const std::string& note,
-                std::chrono::steady_clock::time_point t0) {
+                const std::vector<LearnedRow>& rows, const std::string& out,
+                const std::string& note, std::chrono::steady_clock::time_point t0) {
   const RunAndReport done = runAndReport(config, o.db, o.jobs, o.quiet);
   const RunSummary& run = done.run;
   const double run_s = done.run_seconds;
   const Report& report = done.report;
-  std::cout << title << "\n\n" << learnedTable(report, map_set, rows);
+  std::cout << title << "\n\n" << learnedTable(report, config.map_sets.at(0).name, rows);
   std::printf(
       "\nS: (mu_baseline - mu) / mu_baseline * 100 against the row's baseline, 95 %% interval "
       "over maps (paired). %zu episodes in %.1f s on %d thread(s) (%zu already in the database); "
@@ -400,117 +304,92 @@ std::string quickNote(const LearnedCli& o, const std::string& what) {
 
 void gammaOneCommand(const LearnedCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ParamsExperiment e = learnedMaps(o);
-  const ExperimentConfig config = gammaOneConfig(e, o.model);
-  std::vector<LearnedRow> rows;
-  for (std::size_t i = 0; i < kPaperParamsGamma1.size(); ++i) {
-    const PaperParamsRow& p0 = kPaperParamsGamma0[i];
-    const PaperParamsRow& p1 = kPaperParamsGamma1[i];
-    const std::string label = weightLabel(p0.alpha, p0.beta);
-    rows.push_back({label + ", gamma 0", label, "50x50", p0.mu, p0.sigma});
-    rows.push_back({label + ", gamma 1", label + ":1", "50x50", p1.mu, p1.sigma,
-                    100 * (p0.mu - p1.mu) / p0.mu});
-  }
+  DesignOverrides e = learnedMaps(o);
+  e.model = o.model;
+  const ExperimentConfig config = loadDesign(PaperDesign::GammaOne, e);
   runLearned(o, config,
              "Paper, table \"parameter variation\", gamma = 1 column (and gamma = 0 beside it): " +
-                 std::to_string(e.maps) + " maps of 50 x 50 x " + std::to_string(e.episodes) +
-                 " episodes, H3 from " + std::filesystem::path(o.model).filename().string() +
+                 squareMaps(config) + ", H3 from " +
+                 std::filesystem::path(o.model).filename().string() +
                  " (d = " + std::to_string(config.planners[1].model.d) +
                  "; the paper used d = 20 here), no H4.",
-             rows, e.map_set, o.out, quickNote(o, "28 maps x 1 episode"), t0);
+             gammaOneRows(), o.out, quickNote(o, "28 maps x 1 episode"), t0);
 }
 
 void stateSizeCommand(const LearnedCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path dir = std::filesystem::path(o.work) / (o.quick ? "quick" : "full");
-  std::vector<SweepModel> models;
-  std::vector<LearnedRow> rows{{"gamma 0", "1:12", "50x50", kPaperParamsGamma0[4].mu}};
+  DesignOverrides e = learnedMaps(o);
+  std::vector<double> val_mse;
   for (const PaperSweepPoint& p : kPaperStateSizes) {
     const BuiltModel m = ensureModel(
-        dir, o.quick ? quickRecipe(p.value, 1) : shippedRecipe(p.value), o.jobs, o.quiet);
-    models.push_back({p.value, m.path});
-    rows.push_back({"d = " + std::to_string(p.value), "d" + std::to_string(p.value), "50x50", p.mu,
-                    kNoValue, 100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu,
-                    m.val_mse});
+        dir, o.quick ? quickRecipe(p.value, 1) : shippedRecipe(p.value), o.jobs, modelLog(o.quiet));
+    e.planner_models["d" + std::to_string(p.value)] = m.path;
+    val_mse.push_back(m.val_mse);
   }
-  const ParamsExperiment e = learnedMaps(o);
-  runLearned(o, stateSizeConfig(e, models),
-             "Paper, state size d (1:12:1, T = 1): " + std::to_string(e.maps) +
-                 " maps of 50 x 50 x " + std::to_string(e.episodes) + " episodes; models in " +
+  const ExperimentConfig config = loadDesign(PaperDesign::StateSize, e);
+  runLearned(o, config,
+             "Paper, state size d (1:12:1, T = 1): " + squareMaps(config) + "; models in " +
                  dir.string() + ".",
-             rows, e.map_set, o.out,
+             stateSizeRows(val_mse), o.out,
              quickNote(o, "models from 8 training maps and 4 epochs, 28 maps x 1 episode"), t0);
 }
 
 void horizonCommand(const LearnedCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path dir = std::filesystem::path(o.work) / (o.quick ? "quick" : "full");
-  std::vector<SweepModel> models;
-  std::vector<LearnedRow> rows{{"gamma 0", "1:12", "50x50", kPaperParamsGamma0[4].mu}};
+  DesignOverrides e = learnedMaps(o);
+  std::vector<double> val_mse;
   for (const PaperSweepPoint& p : kPaperHorizons) {
-    const BuiltModel m =
-        ensureModel(o.quick ? dir : dir / "horizon",
-                    o.quick ? quickRecipe(40, p.value) : horizonRecipe(p.value), o.jobs, o.quiet);
-    models.push_back({p.value, m.path});
-    rows.push_back({"T = " + std::to_string(p.value), "T" + std::to_string(p.value), "50x50", p.mu,
-                    kNoValue, 100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu,
-                    m.val_mse, p.mse});
+    const BuiltModel m = ensureModel(o.quick ? dir : dir / "horizon",
+                                     o.quick ? quickRecipe(40, p.value) : horizonRecipe(p.value),
+                                     o.jobs, modelLog(o.quiet));
+    e.planner_models["T" + std::to_string(p.value)] = m.path;
+    val_mse.push_back(m.val_mse);
   }
-  const ParamsExperiment e = learnedMaps(o);
-  runLearned(o, horizonConfig(e, models),
-             "Paper, look-ahead T (1:12:1, d = 40): " + std::to_string(e.maps) +
-                 " maps of 50 x 50 x " + std::to_string(e.episodes) + " episodes; models in " +
+  const ExperimentConfig config = loadDesign(PaperDesign::Horizon, e);
+  runLearned(o, config,
+             "Paper, look-ahead T (1:12:1, d = 40): " + squareMaps(config) + "; models in " +
                  dir.string() +
                  ". Our MSE is in label units (cells^2); the paper does not say its units.",
-             rows, e.map_set, o.out,
+             horizonRows(val_mse), o.out,
              quickNote(o, "models from 8 training maps and 4 epochs, 28 maps x 1 episode"), t0);
 }
 
 void deltaCommand(const LearnedCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ParamsExperiment e = learnedMaps(o);
-  std::vector<LearnedRow> rows{{"gamma 0, delta 0", "1:12", "50x50", kPaperParamsGamma0[4].mu},
-                               {"delta = 0", "1:12:1", "50x50", kPaperStateSizes[2].mu}};
-  for (const PaperSweepPoint& p : kPaperDeltas) {
-    rows.push_back({"delta = " + std::to_string(p.value), "delta" + std::to_string(p.value),
-                    "50x50", p.mu, kNoValue,
-                    100 * (kPaperParamsGamma0[4].mu - p.mu) / kPaperParamsGamma0[4].mu});
-  }
-  runLearned(o, deltaConfig(e, o.model),
-             "Paper, H4 weight delta (1:12:1:delta, d = 40, T = 1): " + std::to_string(e.maps) +
-                 " maps of 50 x 50 x " + std::to_string(e.episodes) +
-                 " episodes (the delta = 0 paper value is the d = 40 row of the state-size table).",
-             rows, e.map_set, o.out, quickNote(o, "28 maps x 1 episode"), t0);
+  DesignOverrides e = learnedMaps(o);
+  e.model = o.model;
+  const ExperimentConfig config = loadDesign(PaperDesign::Delta, e);
+  runLearned(o, config,
+             "Paper, H4 weight delta (1:12:1:delta, d = 40, T = 1): " + squareMaps(config) +
+                 " (the delta = 0 paper value is the d = 40 row of the state-size table).",
+             deltaRows(), o.out, quickNote(o, "28 maps x 1 episode"), t0);
 }
 
 void mapSizesCommand(const LearnedCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  MapSizesExperiment e;
+  DesignOverrides e;
   if (o.quick) {
     e.maps = 3;
     e.episodes = 1;
   }
   if (o.maps > 0) e.maps = o.maps;
   if (o.episodes > 0) e.episodes = o.episodes;
-  std::vector<LearnedRow> rows;
-  for (const PaperMapSizePoint& p : kPaperMapSizes) {
-    const std::string group = std::to_string(p.side) + "x" + std::to_string(p.side);
-    const std::string side = "L = " + std::to_string(p.side);
-    rows.push_back({side + ", baseline", "baseline-1:15", group});
-    rows.push_back({side + ", H3", "h3-1:12:1", group, kNoValue, kNoValue, p.s_h3});
-    rows.push_back({side + ", H3 + H4", "h3h4-1:12:1:20", group, kNoValue, kNoValue, p.s_h3_h4});
-  }
+  e.model = o.model;
+  const ExperimentConfig config = loadDesign(PaperDesign::MapSizes, e);
   // The figure is the point of this experiment, so the report (with
   // s_vs_size.png) is always written.
   const std::string out =
       !o.out.empty()
           ? o.out
           : (std::filesystem::path(o.work) / (o.quick ? "map-sizes-quick" : "map-sizes")).string();
-  runLearned(o, mapSizesConfig(e, o.model),
+  runLearned(o, config,
              "Paper, map sizes (baseline 1:15, H3 1:12:1, H3 + H4 1:12:1:20): " +
-                 std::to_string(e.maps) + " maps per side x " + std::to_string(e.episodes) +
-                 " episodes, H3 from " + std::filesystem::path(o.model).filename().string() + ".",
-             rows, e.map_set, out, quickNote(o, "3 maps per side x 1 episode"), t0);
+                 std::to_string(config.map_sets.at(0).count) + " maps per side x " +
+                 std::to_string(config.episodes) + " episodes, H3 from " +
+                 std::filesystem::path(o.model).filename().string() + ".",
+             mapSizesRows(), out, quickNote(o, "3 maps per side x 1 episode"), t0);
 }
 
 struct BeyondCli {

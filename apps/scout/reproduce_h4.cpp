@@ -15,14 +15,15 @@
 #include "commands.hpp"
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/h4.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/experiment/store.hpp"
+#include "scout/paper/h4.hpp"
 
 namespace scout::cli {
 namespace {
 
 using namespace scout::experiment;
+using namespace scout::paper;
 
 struct H4Cli {
   bool development = false;
@@ -164,21 +165,23 @@ void finalCommand(const H4Cli& o, int& exit_code) {
   const auto t0 = std::chrono::steady_clock::now();
   const PocketFilterReading reading =
       o.reading.empty() ? chosenReading() : parseReading(o.reading, "--reading");
-  ParamsExperiment maps;
+  DesignOverrides maps;
   if (o.quick) maps.episodes = 1;
   if (o.maps > 0) maps.maps = o.maps;
   if (o.episodes > 0) maps.episodes = o.episodes;
-  const ExperimentConfig config = h4FinalConfig(maps, o.model, reading);
+  maps.model = o.model;
+  const ExperimentConfig config = h4FinalConfig(maps, reading);
+  const MapSetSpec& set = config.map_sets.at(0);
   const Ran ran = runAndCount(o, config);
   std::printf(
       "H4, final table: %d evaluation maps of 50 x 50 x %d episodes (configs/paper_delta.toml, "
       "base seed %llu), %s (d = 40, T = 1); today's reading (%s) and %s, the reading chosen "
       "on the development maps. S: against the same setting without H4 (1:12:1 with H3, 1:12 "
       "without); the paper's S from its own mu (667 for 1:12:1, d = 40).\n\n",
-      maps.maps, maps.episodes, static_cast<unsigned long long>(maps.base_seed),
+      set.count, config.episodes, static_cast<unsigned long long>(set.base_seed),
       std::filesystem::path(o.model).filename().string().c_str(),
       readingName(PocketFilterReading{}).c_str(), readingName(reading).c_str());
-  std::cout << learnedTable(ran.report, maps.map_set, h4FinalRows(reading));
+  std::cout << learnedTable(ran.report, set.name, h4FinalRows(reading));
   std::printf(
       "\nHow often H4 fires (episode 0 of every map):\n\n| planner | fires %% of "
       "candidates | decisions where H4 varies %% | decisions H4 changes %% |\n"

@@ -497,11 +497,10 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   return set;
 }
 
-// A relative model path is looked up beside the config, then among the shipped
-// files (core/data_dir.hpp), so configs in any folder can name the shipped
-// "models/h3_d40_T1.pt".
-std::filesystem::path resolveModel(TableReader& r, const std::string& text,
-                                   const std::filesystem::path& base_dir) {
+}  // namespace
+
+std::filesystem::path ModelFiles::resolve(const std::string& /*planner*/, const std::string& text,
+                                          const std::filesystem::path& base_dir) const {
   const std::filesystem::path path(text);
   std::vector<std::filesystem::path> tried;
   if (path.is_absolute()) {
@@ -515,11 +514,30 @@ std::filesystem::path resolveModel(TableReader& r, const std::string& text,
   }
   std::string list;
   for (const std::filesystem::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
-  r.fail("model", "no such model file (looked for " + list + ")");
+  throw Error("no such model file (looked for " + list + ")");
+}
+
+void ModelFiles::check(PlannerSpec& planner) const { checkModel(planner); }
+
+const ModelFiles& defaultModelFiles() {
+  static const ModelFiles files;
+  return files;
+}
+
+namespace {
+
+std::filesystem::path resolveModel(TableReader& r, const std::string& planner,
+                                   const std::string& text, const std::filesystem::path& base_dir,
+                                   const ModelFiles& models) {
+  try {
+    return models.resolve(planner, text, base_dir);
+  } catch (const Error& e) {
+    r.fail("model", e.what());
+  }
 }
 
 PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
-                        const std::filesystem::path& base_dir) {
+                        const std::filesystem::path& base_dir, const ModelFiles& models) {
   PlannerSpec spec;
   spec.label = r.requiredString("name");
   try {
@@ -540,7 +558,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   if (auto v = r.number("gamma")) w.gamma = *v;
   if (auto v = r.number("delta")) w.delta = *v;
   if (auto model = r.string("model")) {
-    spec.model.path = resolveModel(r, *model, base_dir);
+    spec.model.path = resolveModel(r, spec.label, *model, base_dir, models);
     // The paper's H3 weight; an explicit gamma (also 0) wins.
     if (!r.has("gamma")) w.gamma = 1;
   }
@@ -629,7 +647,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
     const int wanted = spec.model.d;
     try {
       spec.model.d = 0;
-      checkModel(spec);
+      models.check(spec);
     } catch (const Error& e) {
       r.fail("model", e.what());
     }
@@ -644,7 +662,8 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
 }  // namespace
 
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
-                                       const std::filesystem::path& base_dir) {
+                                       const std::filesystem::path& base_dir,
+                                       const ModelFiles& models) {
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -691,7 +710,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   }
   for (std::size_t i = 0; i < planners->size(); ++i) {
     TableReader r(*planners->get(i)->as_table(), indexed("planners", i), source_name);
-    config.planners.push_back(readPlanner(r, config.world.connectivity, base_dir));
+    config.planners.push_back(readPlanner(r, config.world.connectivity, base_dir, models));
     for (std::size_t j = 0; j < i; ++j) {
       if (config.planners[j].label == config.planners[i].label) {
         r.fail("name", "the planner name \"" + config.planners[i].label + "\" is used twice");
@@ -837,13 +856,13 @@ std::string configToToml(const ExperimentConfig& c) {
   return out.str();
 }
 
-ExperimentConfig loadExperimentConfig(const std::filesystem::path& path) {
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& path, const ModelFiles& models) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path.string(), "cannot open the experiment config");
   std::ostringstream text;
   text << in.rdbuf();
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  return parseExperimentConfig(text.str(), path.string(), dir);
+  return parseExperimentConfig(text.str(), path.string(), dir, models);
 }
 
 }  // namespace scout::experiment

@@ -1,15 +1,13 @@
 # The experiment module: configs, jobs, the results store, the runner (with a
 # SIGKILL-and-resume test of the built scout tool), statistics and reports.
-# e2e: the SIGKILL-and-resume test (it runs the built tool) and the tests that run
-# whole experiments (the H4 sweeps, the paper design check).
-scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*:H4Sweep.*:PaperTest.ParamsExperimentIsThePapersDesign"
+# e2e: the SIGKILL-and-resume test (it runs the built tool).
+scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   config_test.cpp
   statistics_test.cpp
   store_test.cpp
   runner_test.cpp
   report_test.cpp
   kill_test.cpp
-  h4_readings_test.cpp
 )
 find_package(SQLite3 REQUIRED)
 target_link_libraries(scout_experiment_tests PRIVATE scout_experiment SQLite::SQLite3
@@ -22,7 +20,7 @@ endif()
 
 # Experiments with H3 models need libtorch for inference.
 if(SCOUT_WITH_TORCH)
-  target_sources(scout_experiment_tests PRIVATE learned_test.cpp beyond_test.cpp h4_test.cpp)
+  target_sources(scout_experiment_tests PRIVATE learned_test.cpp)
 endif()
 
 # The quick variant of every learned `scout reproduce` target (each well under

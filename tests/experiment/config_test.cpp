@@ -5,7 +5,6 @@
 #include "experiment_test_support.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/experiment/paper.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -331,11 +330,10 @@ TEST(ConfigTest, ShippedConfigsParse) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
   const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");
   EXPECT_FALSE(expandJobs(example).empty());
-  // paper_map_sizes.toml and the other learned configs load H3 models, so
-  // learned_test.cpp (built with libtorch only) checks them.
-  // configs/paper_params.toml is the experiment `scout reproduce params` runs.
+  // The paper's configs are the designs of scout::paper, checked in
+  // tests/paper; the learned ones load H3 models (libtorch).
   const ExperimentConfig params = loadExperimentConfig(dir / "paper_params.toml");
-  EXPECT_EQ(fingerprintOf(params), fingerprintOf(paramsExperimentConfig({})));
+  EXPECT_EQ(expandJobs(params).size(), 28u * 10u * 7u);
 }
 
 }  // namespace

@@ -1,8 +1,7 @@
 // Experiments with H3 models: the `model` key of a planner, its checks and
 // errors, the model hash in the job params, per-thread model instances
-// (results independent of --jobs) and the shipped paper_*.toml configs.
-#include "scout/experiment/learned.hpp"
-
+// (results independent of --jobs). The shipped paper_*.toml configs are the
+// designs of scout::paper (tests/paper).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +9,7 @@
 
 #include "experiment_test_support.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/config.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/runner.hpp"
 
@@ -116,45 +116,6 @@ TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(results[0][i].job_key, results[1][i].job_key);
     EXPECT_EQ(results[0][i].steps, results[1][i].steps) << results[0][i].job_key;
     EXPECT_EQ(results[0][i].decisions, results[1][i].decisions) << results[0][i].job_key;
-  }
-}
-
-TEST(LearnedConfigTest, ShippedLearnedConfigsAreTheReproduceJobs) {
-  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
-  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_gamma1.toml")),
-            fingerprintOf(gammaOneConfig({}, kModel)));
-  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_delta.toml")),
-            fingerprintOf(deltaConfig({}, kModel)));
-  const ExperimentConfig sizes = loadExperimentConfig(dir / "paper_map_sizes.toml");
-  EXPECT_EQ(fingerprintOf(sizes), fingerprintOf(mapSizesConfig({}, kModel)));
-  EXPECT_EQ(expandJobs(sizes).size(), 4u * 20u * 3u * 10u);
-}
-
-// The state-size and horizon configs name models that `scout reproduce
-// state-size | horizon` builds; checked where a full run left them.
-TEST(LearnedConfigTest, SweepConfigsAreTheReproduceJobsWhereTheModelsExist) {
-  const fs::path cache = fs::path(SCOUT_SOURCE_DIR) / "build" / "reproduce-cache" / "full";
-  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
-  std::vector<SweepModel> sizes;
-  std::vector<SweepModel> horizons;
-  for (const int d : {20, 30, 40}) {
-    sizes.push_back({d, cache / ("h3_d" + std::to_string(d) + "_T1.pt")});
-  }
-  for (const int t : {1, 2, 3}) {
-    horizons.push_back({t, cache / "horizon" / ("h3_d40_T" + std::to_string(t) + ".pt")});
-  }
-  const auto all_exist = [](const std::vector<SweepModel>& models) {
-    return std::all_of(models.begin(), models.end(),
-                       [](const SweepModel& m) { return fs::exists(m.path); });
-  };
-  if (!all_exist(sizes) && !all_exist(horizons)) GTEST_SKIP() << "no full reproduce cache";
-  if (all_exist(sizes)) {
-    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_state_size.toml")),
-              fingerprintOf(stateSizeConfig({}, sizes)));
-  }
-  if (all_exist(horizons)) {
-    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_horizon.toml")),
-              fingerprintOf(horizonConfig({}, horizons)));
   }
 }
 

@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment_test_support.hpp"
-#include "scout/experiment/paper.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -156,31 +155,6 @@ TEST(ReportTest, WritesTablesAndExplainsMissingMatplotlib) {
   const nlohmann::json j = nlohmann::json::parse(json);
   EXPECT_EQ(j["rows"][1]["comparison"]["baseline"], "b");
   EXPECT_NEAR(j["rows"][1]["comparison"]["s"].get<double>(), 25.0 / 3, 1e-9);
-}
-
-TEST(PaperTest, ParamsExperimentIsThePapersDesign) {
-  const ExperimentConfig c = paramsExperimentConfig({});
-  ASSERT_EQ(c.planners.size(), 7u);
-  EXPECT_EQ(c.planners[0].label, "3:1");
-  EXPECT_EQ(c.planners[6].label, "1:20");
-  EXPECT_EQ(c.map_sets[0].count, 28);
-  EXPECT_EQ(c.episodes, 10);
-  EXPECT_EQ(c.world.sensor.radius, 3);
-  EXPECT_EQ(c.world.connectivity, Connectivity::Four);
-  for (const PlannerSpec& p : c.planners) {
-    EXPECT_EQ(p.config.frontier.sampling.n, 15);
-    EXPECT_EQ(p.config.frontier.sampling.k, 12);
-    EXPECT_EQ(p.config.frontier.evaluator.weights.delta, 0);
-    EXPECT_EQ(p.config.frontier.evaluator.weights.gamma, 0);
-  }
-  EXPECT_EQ(expandJobs(c).size(), 28u * 10u * 7u);
-  ReproductionRow row;
-  row.paper = kPaperParamsGamma0[4];
-  row.mu = 691 * 1.049;
-  row.sigma = 5080 * 0.71;
-  EXPECT_TRUE(row.withinTolerance());
-  row.mu = 691 * 1.051;
-  EXPECT_FALSE(row.withinTolerance());
 }
 
 }  // namespace

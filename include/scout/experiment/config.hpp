@@ -133,15 +133,38 @@ struct ExperimentConfig {
   [[nodiscard]] int plannerIndex(const std::string& label) const noexcept;
 };
 
+/// How the config reader finds and checks the planners' model files. The
+/// reader asks this interface for both, so a caller can put other files in
+/// the place of the ones a config names (`scout reproduce` runs the paper's
+/// configs with the models it built) and the reader itself loads no model.
+class ModelFiles {
+ public:
+  virtual ~ModelFiles() = default;
+  /// The file that `model = "text"` of planner `planner` names. Default: the
+  /// path when absolute, else beside the config (`base_dir`), then among the
+  /// shipped files (core/data_dir.hpp), so configs in any folder can name the
+  /// shipped "models/h3_d40_T1.pt". Throws Error naming the places looked at.
+  [[nodiscard]] virtual std::filesystem::path resolve(const std::string& planner,
+                                                      const std::string& text,
+                                                      const std::filesystem::path& base_dir) const;
+  /// Checks the planner's model and fills model.d and model.hash (default:
+  /// checkModel()). Throws Error.
+  virtual void check(PlannerSpec& planner) const;
+};
+/// The defaults of ModelFiles.
+const ModelFiles& defaultModelFiles();
+
 /// Parses a TOML experiment. `source_name` is used in messages and relative
-/// paths are resolved against `base_dir` (map files; a planner's `model` also
-/// against the source tree, so "models/h3_d40_T1.pt" works from any config
-/// folder). Every model is loaded and checked (checkModel). Throws ParseError.
+/// paths are resolved against `base_dir` (map files; a planner's `model`
+/// through `models`). Every model is checked (ModelFiles::check). Throws
+/// ParseError.
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
-                                       const std::filesystem::path& base_dir);
+                                       const std::filesystem::path& base_dir,
+                                       const ModelFiles& models = defaultModelFiles());
 /// Reads and parses a TOML experiment file; relative paths are resolved against
 /// the file's folder.
-ExperimentConfig loadExperimentConfig(const std::filesystem::path& path);
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& path,
+                                      const ModelFiles& models = defaultModelFiles());
 
 /// The config as TOML that parseExperimentConfig reads back into the same jobs
 /// (map files as absolute paths).

@@ -1,6 +1,6 @@
 // `scout reproduce h4`: the shipped sweep config is the target's job list, and
 // both quick variants run, exit 0 and print the tables they promise.
-#include "scout/experiment/h4.hpp"
+#include "scout/paper/h4.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,8 +12,10 @@
 
 #include "scout/experiment/jobs.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
 namespace {
+
+using namespace experiment;
 
 namespace fs = std::filesystem;
 const fs::path kModel = fs::path(SCOUT_SOURCE_DIR) / "models" / "h3_d40_T1.pt";
@@ -40,7 +42,9 @@ TEST(H4Sweep, ShippedConfigIsTheDevelopmentSweep) {
 TEST(H4Sweep, FinalConfigHoldsThePaperDeltaJobs) {
   const ExperimentConfig paper =
       loadExperimentConfig(fs::path(SCOUT_SOURCE_DIR) / "configs" / "paper_delta.toml");
-  const ExperimentConfig final_config = h4FinalConfig({}, kModel, chosenReading());
+  DesignOverrides maps;
+  maps.model = kModel;
+  const ExperimentConfig final_config = h4FinalConfig(maps, chosenReading());
   std::set<std::string> final_jobs;
   for (const Job& j : expandJobs(final_config)) final_jobs.insert(j.key + "\t" + j.params);
   for (const Job& j : expandJobs(paper)) {
@@ -167,4 +171,4 @@ TEST(H4Sweep, QuickFinalTablePrintsEveryPlanner) {
 #endif
 
 }  // namespace
-}  // namespace scout::experiment
+}  // namespace scout::paper

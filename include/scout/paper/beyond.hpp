@@ -18,11 +18,7 @@
 #include "scout/experiment/config.hpp"
 #include "scout/experiment/report.hpp"
 
-namespace scout::experiment {
-
-/// Published S [%] of the paper's full planner (H3 + H4, 1:12:1:20) against
-/// cost-utility 1:15 on its random maps (SPEC.md, map sizes).
-double paperPublishedS(int side);
+namespace scout::paper {
 
 /// Seed ranges of the learned planner (configs/README.md, "Seed ranges"):
 /// training maps 92000001 + r (DAgger round r), development maps 62000001 ..
@@ -44,7 +40,8 @@ struct BeyondDesign {
 
 /// The experiment of configs/beyond.toml under a design. --quick keeps every
 /// family and size but 1 map, 1 episode and rollouts cut at 30 steps.
-ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDesign& design);
+experiment::ExperimentConfig beyondConfig(const std::filesystem::path& toml,
+                                          const BeyondDesign& design);
 
 /// One Markdown table per family: per side L, mu of cost-utility 1:15, then S
 /// [%] with its 95 % interval, Wilcoxon p and maps for the bound, the rollout
@@ -53,14 +50,16 @@ ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDes
 /// "-" where a planner did not run. `against_nearest` is the same results
 /// reported with the nearest frontier as every planner's baseline
 /// (ReportOptions::baseline). Throws Error when a full-design row is missing.
-std::string beyondTables(const Report& report, const Report& against_nearest,
-                         const ExperimentConfig& config);
+std::string beyondTables(const experiment::Report& report,
+                         const experiment::Report& against_nearest,
+                         const experiment::ExperimentConfig& config);
 
 /// Plot options that add beyond_s_vs_size.png (a panel per family, the
 /// paper's published S on the random maps) to writeReport's plots.
-PlotOptions beyondPlotOptions();
+experiment::PlotOptions beyondPlotOptions();
 
 /// Only the bound's rows of the random maps (`scout reproduce bound`).
-std::string boundTable(const Report& report, const ExperimentConfig& config);
+std::string boundTable(const experiment::Report& report,
+                       const experiment::ExperimentConfig& config);
 
-}  // namespace scout::experiment
+}  // namespace scout::paper

@@ -17,11 +17,12 @@
 
 #include "scout/episode/episode.hpp"
 #include "scout/experiment/config.hpp"
-#include "scout/experiment/learned.hpp"
 #include "scout/experiment/report.hpp"
 #include "scout/heuristic/pocket_filter.hpp"
+#include "scout/paper/comparison.hpp"
+#include "scout/paper/designs.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
 
 /// Base seed of the H4 development maps: used by no other config (training
 /// 91000001, calibration 77001.., evaluation 20240501 / 20240502, an earlier
@@ -72,7 +73,8 @@ std::string h4BaselineLabel(int gamma);
 /// The sweep: "1:12" (cost-utility), "1:12:1" (H3 from `model`, delta 0) and
 /// per reading and delta both g1 and g0, each against its setting without H4.
 /// The same jobs as configs/h4_readings.toml.
-ExperimentConfig h4SweepConfig(const H4Sweep& sweep, const std::filesystem::path& model);
+experiment::ExperimentConfig h4SweepConfig(const H4Sweep& sweep,
+                                           const std::filesystem::path& model);
 
 /// How often H4 fires, summed over decisions.
 struct H4FireStats {
@@ -103,20 +105,20 @@ class H4FireObserver final : public EpisodeObserver {
 /// that `which` accepts (all when empty) -- the same episodes as the results
 /// -- and returns label -> fire statistics.
 std::map<std::string, H4FireStats> measureFireRates(
-    const ExperimentConfig& config, int threads,
-    const std::function<bool(const PlannerSpec&)>& which = {});
+    const experiment::ExperimentConfig& config, int threads,
+    const std::function<bool(const experiment::PlannerSpec&)>& which = {});
 
 /// One row per (setting, reading): fire statistics at delta 20 (or the middle
 /// delta) and per delta mu and S against the setting without H4.
 struct H4SweepRow {
   int gamma = 1;
   PocketFilterReading reading;
-  H4FireStats fires;                   ///< at the fire delta
-  std::vector<double> mu;              ///< per delta [steps]
-  std::vector<Improvement> s;          ///< per delta, vs the setting without H4 [%]
-  [[nodiscard]] double meanS() const;  ///< mean of s over deltas [%]
+  H4FireStats fires;                       ///< at the fire delta
+  std::vector<double> mu;                  ///< per delta [steps]
+  std::vector<experiment::Improvement> s;  ///< per delta, vs the setting without H4 [%]
+  [[nodiscard]] double meanS() const;      ///< mean of s over deltas [%]
 };
-std::vector<H4SweepRow> h4SweepRows(const Report& report, const H4Sweep& sweep,
+std::vector<H4SweepRow> h4SweepRows(const experiment::Report& report, const H4Sweep& sweep,
                                     const std::map<std::string, H4FireStats>& fires);
 /// Markdown table of one setting's rows, best mean S first.
 std::string h4SweepTable(const std::vector<H4SweepRow>& rows, const H4Sweep& sweep, int gamma);
@@ -127,15 +129,16 @@ PocketFilterReading bestReading(const std::vector<H4SweepRow>& rows);
 
 /// The reading the development sweep chose (configs/README.md has the numbers).
 PocketFilterReading chosenReading();
-/// Final comparison on `maps` (the evaluation maps of configs/paper_delta.toml):
-/// the planners of deltaConfig() (today's reading: "1:12", "1:12:1", "delta10"
+/// Final comparison: the delta design (configs/paper_delta.toml, its evaluation
+/// maps and H3 model) with the overrides `maps`; its planners
+/// (today's reading: "1:12", "1:12:1", "delta10"
 /// .. "delta30", the same jobs) with S against "1:12:1"; "best.delta10" .. for
 /// `reading` against "1:12:1"; without H3, "g0.delta10" .. (today's reading)
 /// and "g0.best.delta10" .. (`reading`) against "1:12".
-ExperimentConfig h4FinalConfig(const ParamsExperiment& maps, const std::filesystem::path& model,
-                               const PocketFilterReading& reading);
+experiment::ExperimentConfig h4FinalConfig(const DesignOverrides& maps,
+                                           const PocketFilterReading& reading);
 /// Rows of the final table for learnedTable(): the paper's delta table beside
 /// today's reading and `reading`.
 std::vector<LearnedRow> h4FinalRows(const PocketFilterReading& reading);
 
-}  // namespace scout::experiment
+}  // namespace scout::paper

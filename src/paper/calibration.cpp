@@ -1,132 +1,23 @@
-#include "scout/experiment/paper.hpp"
+#include "scout/paper/calibration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <sstream>
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
 #include "scout/experiment/statistics.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
 
-std::string weightLabel(double alpha, double beta) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g:%g", alpha, beta);
-  return buffer;
-}
-
-PlannerSpec costUtilityPlanner(double alpha, double beta) {
-  PlannerSpec p;
-  p.label = weightLabel(alpha, beta);
-  p.config = defaultPlannerConfig("cost-utility");
-  p.config.frontier.evaluator.weights = {alpha, beta, 0, 0};
-  p.config.frontier.sampling = {15, 12};
-  return p;
-}
-
-MapSetSpec squareMapSet(const std::string& name, RandomRectanglesParams generator, int maps,
-                        std::uint64_t base_seed) {
-  MapSetSpec set;
-  set.name = name;
-  generator.width = generator.height = 50;
-  set.generator.emplace(std::in_place_type<RandomRectanglesParams>, generator);
-  set.sizes = {{50, 50}};
-  set.count = maps;
-  set.base_seed = base_seed;
-  return set;
-}
-
-WorldParams paperWorld(StartPolicy start) {
-  WorldParams w;
-  w.sensor.shape = SensorShape::Square;
-  w.sensor.radius = 3;
-  w.sensor.occlusion = false;
-  w.connectivity = Connectivity::Four;
-  w.mode = ExecutionMode::FollowPath;
-  w.start = start;
-  return w;
-}
-
-namespace {
-
-std::vector<PlannerSpec> paramsPlanners() {
-  std::vector<PlannerSpec> planners;
-  for (const PaperParamsRow& row : kPaperParamsGamma0) {
-    planners.push_back(costUtilityPlanner(row.alpha, row.beta));
-  }
-  return planners;
-}
-
-}  // namespace
-
-ExperimentConfig paramsExperimentConfig(const ParamsExperiment& e) {
-  ExperimentConfig config;
-  config.name = "paper parameter variation (gamma = 0)";
-  config.episodes = e.episodes;
-  config.world = paperWorld(e.start);
-  config.map_sets.push_back(squareMapSet(e.map_set, e.generator, e.maps, e.base_seed));
-  config.planners = paramsPlanners();
-  config.source_name = "scout reproduce params";
-  config.validate();
-  config.source_text = configToToml(config);
-  return config;
-}
-
-bool ReproductionRow::withinTolerance() const noexcept {
-  return std::fabs(muError()) <= kMuTolerance && std::fabs(sigmaError()) <= kSigmaTolerance &&
-         failed == 0;
-}
-
-std::vector<ReproductionRow> compareWithPaper(const Report& report, const std::string& map_set) {
-  std::vector<ReproductionRow> rows;
-  for (const PaperParamsRow& paper : kPaperParamsGamma0) {
-    ReproductionRow row;
-    row.label = weightLabel(paper.alpha, paper.beta);
-    row.paper = paper;
-    const GroupStats* g = findRow(report, map_set, "50x50", row.label);
-    if (g == nullptr) {
-      throw Error("the results have no row for planner " + row.label + " on map set " + map_set);
-    }
-    row.mu = g->mu;
-    row.sigma = g->sigma;
-    row.mu_se = g->mu_interval.se;
-    row.maps = g->maps;
-    row.failed = g->failed;
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-std::pair<double, double> worstErrors(const std::vector<ReproductionRow>& rows) {
-  double mu = 0;
-  double sigma = 0;
-  for (const ReproductionRow& r : rows) {
-    mu = std::max(mu, std::fabs(r.muError()));
-    sigma = std::max(sigma, std::fabs(r.sigmaError()));
-  }
-  return {mu, sigma};
-}
-
-std::string reproductionTable(const std::vector<ReproductionRow>& rows) {
-  std::ostringstream out;
-  out << "| alpha:beta | mu (scout) | mu (paper) | diff | sigma (scout) | sigma (paper) | diff "
-         "| SE(mu) | maps | failed | within 5 % / 30 % |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
-  char line[320];
-  for (const ReproductionRow& r : rows) {
-    std::snprintf(line, sizeof line,
-                  "| %s | %.1f | %.0f | %+.1f %% | %.0f | %.0f | %+.1f %% | %.1f | %zu | %zu | "
-                  "%s |\n",
-                  r.label.c_str(), r.mu, r.paper.mu, 100 * r.muError(), r.sigma, r.paper.sigma,
-                  100 * r.sigmaError(), r.mu_se, r.maps, r.failed,
-                  r.withinTolerance() ? "yes" : "NO");
-    out << line;
-  }
-  return out.str();
-}
+using experiment::ExperimentConfig;
+using experiment::MapSetSpec;
+using experiment::paperMoments;
+using experiment::PaperMoments;
+using experiment::Report;
+using experiment::ResultRow;
 
 std::vector<CalibrationCandidate> calibrationGrid(const std::vector<double>& density_min,
                                                   const std::vector<double>& density_max,
@@ -164,20 +55,30 @@ std::string calibrationBlockName(const Calibration& calibration, const std::stri
   return calibration.blocks == 1 ? candidate : candidate + ".b" + std::to_string(block);
 }
 
-ExperimentConfig calibrationConfig(const Calibration& calibration) {
+ExperimentConfig calibrationConfig(const Calibration& calibration, const ExperimentConfig& params) {
   calibration.validate();
-  ExperimentConfig config;
+  if (params.map_sets.size() != 1) {
+    throw ParameterError("calibration design", std::to_string(params.map_sets.size()) + " map sets",
+                         "the params design (one map set)");
+  }
+  ExperimentConfig config = params;
   config.name = "generator calibration against the paper's parameter variation";
   config.episodes = calibration.episodes;
-  config.world = paperWorld(calibration.start);
+  config.world.start = calibration.start;
+  config.map_sets.clear();
+  const MapSetSpec& design = params.map_sets.front();
   for (const CalibrationCandidate& c : calibration.candidates) {
     for (int b = 1; b <= calibration.blocks; ++b) {
-      config.map_sets.push_back(
-          squareMapSet(calibrationBlockName(calibration, c.name, b), c.generator, calibration.maps,
-                       calibration.base_seed + static_cast<std::uint64_t>(b - 1)));
+      MapSetSpec set = design;
+      set.name = calibrationBlockName(calibration, c.name, b);
+      RandomRectanglesParams generator = c.generator;
+      generator.width = generator.height = design.sizes.front().width;
+      set.generator.emplace(std::in_place_type<RandomRectanglesParams>, generator);
+      set.count = calibration.maps;
+      set.base_seed = calibration.base_seed + static_cast<std::uint64_t>(b - 1);
+      config.map_sets.push_back(set);
     }
   }
-  config.planners = paramsPlanners();
   config.source_name = "scout reproduce calibrate";
   config.validate();
   config.source_text = configToToml(config);
@@ -297,4 +198,4 @@ std::vector<CalibrationResult> evaluateCalibration(const Report& report,
   return out;
 }
 
-}  // namespace scout::experiment
+}  // namespace scout::paper

@@ -1,4 +1,4 @@
-#include "scout/experiment/h4.hpp"
+#include "scout/paper/h4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,11 @@
 #include "scout/core/error.hpp"
 #include "scout/core/worker_pool.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/experiment/paper.hpp"
+#include "scout/paper/published.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
+
+using namespace experiment;
 
 std::vector<PocketFilterReading> allReadings() {
   std::vector<PocketFilterReading> out;
@@ -197,10 +199,20 @@ ExperimentConfig h4SweepConfig(const H4Sweep& sweep, const std::filesystem::path
   ExperimentConfig config;
   config.name = "H4 readings (development maps)";
   config.episodes = sweep.episodes;
-  config.world = paperWorld(StartPolicy::PerMap);
-  config.map_sets.push_back(
-      squareMapSet(sweep.map_set, sweep.generator, sweep.maps, sweep.base_seed));
-  config.planners.push_back(costUtilityPlanner(1, 12));
+  // The world, the map set and the planner 1:12 of the paper's params design,
+  // on development maps.
+  const ExperimentConfig params = loadDesign(PaperDesign::Params);
+  config.world = params.world;
+  MapSetSpec set = params.map_sets.at(0);
+  set.name = sweep.map_set;
+  RandomRectanglesParams generator = sweep.generator;
+  generator.width = generator.height = set.sizes.at(0).width;
+  set.generator.emplace(std::in_place_type<RandomRectanglesParams>, generator);
+  set.count = sweep.maps;
+  set.base_seed = sweep.base_seed;
+  config.map_sets.push_back(set);
+  config.planners.push_back(params.planners.at(
+      static_cast<std::size_t>(std::max(0, params.plannerIndex(h4BaselineLabel(0))))));
   config.planners.push_back(paperPlanner(h4BaselineLabel(1), 1, 0, model));
   config.planners.back().baseline = h4BaselineLabel(0);
   for (const int gamma : {1, 0}) {
@@ -415,9 +427,8 @@ PocketFilterReading chosenReading() {
           PocketFilterCounts::Explored, PocketFilterCompare::AtLeast};
 }
 
-ExperimentConfig h4FinalConfig(const ParamsExperiment& maps, const std::filesystem::path& model,
-                               const PocketFilterReading& reading) {
-  ExperimentConfig config = deltaConfig(maps, model);
+ExperimentConfig h4FinalConfig(const DesignOverrides& maps, const PocketFilterReading& reading) {
+  ExperimentConfig config = loadDesign(PaperDesign::Delta, maps);
   config.name = "H4: today's reading and " + readingName(reading) + " (evaluation maps)";
   for (PlannerSpec& p : config.planners) {
     if (p.label.rfind("delta", 0) == 0) p.baseline = h4BaselineLabel(1);
@@ -444,8 +455,8 @@ ExperimentConfig h4FinalConfig(const ParamsExperiment& maps, const std::filesyst
 }
 
 std::vector<LearnedRow> h4FinalRows(const PocketFilterReading& reading) {
-  const double mu0 = kPaperParamsGamma0[4].mu;  // 1:12, gamma 0
-  const double mu1 = kPaperStateSizes[2].mu;    // 1:12:1, d = 40
+  const double mu0 = kPaperParamsGamma0[kPaperRow1To12].mu;  // 1:12, gamma 0
+  const double mu1 = kPaperStateSizes[2].mu;                 // 1:12:1, d = 40
   const std::string name = readingName(reading);
   std::vector<LearnedRow> rows{
       {"1:12, no H3, no H4", "1:12", "50x50", mu0},
@@ -468,4 +479,4 @@ std::vector<LearnedRow> h4FinalRows(const PocketFilterReading& reading) {
   return rows;
 }
 
-}  // namespace scout::experiment
+}  // namespace scout::paper

@@ -1,11 +1,13 @@
-#include "scout/experiment/beyond.hpp"
+#include "scout/paper/beyond.hpp"
 
 #include <gtest/gtest.h>
 
 #include "scout/core/error.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
 namespace {
+
+using namespace experiment;
 
 TEST(BeyondConfig, QuickKeepsEveryFamilyAndSideWithOneMap) {
   const ExperimentConfig full = beyondConfig(defaultBeyondConfig(), {});
@@ -75,4 +77,4 @@ TEST(BeyondTables, PrintEveryPlannerWhereItRanAndRefuseMissingRows) {
 }
 
 }  // namespace
-}  // namespace scout::experiment
+}  // namespace scout::paper

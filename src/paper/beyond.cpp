@@ -1,4 +1,4 @@
-#include "scout/experiment/beyond.hpp"
+#include "scout/paper/beyond.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,11 @@
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/learned.hpp"
+#include "scout/paper/published.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
+
+using namespace experiment;
 
 namespace {
 
@@ -75,13 +77,6 @@ std::string boundName(const std::string& label) {
 
 std::filesystem::path defaultBeyondConfig() {
   return shippedFile("configs/beyond.toml").value_or("configs/beyond.toml");
-}
-
-double paperPublishedS(int side) {
-  for (const PaperMapSizePoint& p : kPaperMapSizes) {
-    if (p.side == side) return p.s_h3_h4;
-  }
-  return kNoValue;
 }
 
 ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDesign& design) {
@@ -199,4 +194,4 @@ std::string boundTable(const Report& report, const ExperimentConfig& config) {
   return out.str();
 }
 
-}  // namespace scout::experiment
+}  // namespace scout::paper

@@ -7,14 +7,16 @@
 #include <set>
 
 #include "scout/core/error.hpp"
-#include "scout/experiment/h4.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/paper/h4.hpp"
 #include "scout/planner/planner_registry.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
 namespace {
+
+using namespace experiment;
 
 PocketFilterReading named(const std::string& name) { return parseReading(name); }
 
@@ -210,4 +212,4 @@ TEST(H4Readings, ConfigErrorsNameTheKeyAndTheAllowedValues) {
 }
 
 }  // namespace
-}  // namespace scout::experiment
+}  // namespace scout::paper
