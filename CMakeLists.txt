@@ -130,12 +130,15 @@ add_library(scout_viz
 add_library(scout::viz ALIAS scout_viz)
 target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_io GIF::GIF)
 
-# --- scout::experiment: configs, runner, results store, statistics, reports. --------
+# --- scout::experiment: configs, runner, results store, statistics, reports. It
+# loads no model (experiment/model_files.hpp), so it needs no libtorch;
+# scout::experiment_learn (below scout::learn) checks and loads models. --------
 find_package(SQLite3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(scout_experiment
   src/experiment/config.cpp
+  src/experiment/model_files.cpp
   src/experiment/jobs.cpp
   src/experiment/sqlite.cpp
   src/experiment/store.cpp
@@ -148,7 +151,7 @@ add_library(scout_experiment
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io
-                      PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3 scout_learn
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3
                               tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
 
 # --- scout::learn: the learned H3. scout_learn_core (oracle, states, datasets)
@@ -183,6 +186,13 @@ else()
 endif()
 add_library(scout::learn ALIAS scout_learn)
 
+# --- scout::experiment_learn: the model files of scout::learn for experiments
+# (experiment/learn_model_files.hpp). ------------------------------------------------
+add_library(scout_experiment_learn src/experiment/learn_model_files.cpp)
+add_library(scout::experiment_learn ALIAS scout_experiment_learn)
+target_link_libraries(scout_experiment_learn PUBLIC scout_experiment scout_learn
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+
 # --- scout::paper: the paper's reproduction. Its designs (configs/paper_*.toml,
 # read at run time), published numbers, side-by-side tables, the calibration,
 # the H3 models of its sweeps, the readings of H4 and the experiments beyond
@@ -197,7 +207,7 @@ add_library(scout_paper
   src/paper/beyond.cpp
 )
 add_library(scout::paper ALIAS scout_paper)
-target_link_libraries(scout_paper PUBLIC scout_experiment scout_core
+target_link_libraries(scout_paper PUBLIC scout_experiment scout_experiment_learn scout_core
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_learn nlohmann_json::nlohmann_json)
 
 # --- scout::run: what `scout run` does with its parameters (validation, the H3
@@ -214,7 +224,7 @@ target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
 set_target_properties(scout_core scout_io scout_viz scout_experiment scout_learn_core scout_learn
-                      scout_run scout_paper PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      scout_run scout_paper scout_experiment_learn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
@@ -232,7 +242,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

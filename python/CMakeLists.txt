@@ -33,7 +33,7 @@ set_target_properties(scout_python PROPERTIES
   OUTPUT_NAME _scout
   LIBRARY_OUTPUT_DIRECTORY ${SCOUT_PYTHON_PACKAGE_DIR})
 target_link_libraries(scout_python PRIVATE scout_core scout_io scout_viz scout_run scout_learn_core
-                                           scout_learn scout_experiment scout_warnings Threads::Threads)
+                                           scout_learn scout_experiment scout_experiment_learn scout_warnings Threads::Threads)
 
 foreach(file IN LISTS SCOUT_PYTHON_FILES)
   configure_file(scout/${file} ${SCOUT_PYTHON_PACKAGE_DIR}/${file} COPYONLY)

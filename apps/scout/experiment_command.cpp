@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/merge.hpp"
 #include "scout/experiment/report.hpp"
 #include "scout/experiment/runner.hpp"
@@ -40,8 +41,9 @@ struct RunCli {
 };
 
 void runCommand(const RunCli& o) {
-  const ExperimentConfig config = loadExperimentConfig(o.config);
+  const ExperimentConfig config = loadExperimentConfig(o.config, learnModelFiles());
   RunOptions options;
+  options.models = &learnModelFiles();
   options.db = o.db;
   options.jobs = o.jobs;
   std::tie(options.shard_index, options.shard_count) = parseShard(o.shard);

@@ -20,6 +20,7 @@
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/floorplans.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/paper/beyond.hpp"
 #include "scout/paper/calibration.hpp"
@@ -48,6 +49,7 @@ RunOptions runOptions(const std::filesystem::path& db, int jobs, bool quiet) {
   options.progress = quiet ? ProgressStyle::None : ProgressStyle::Auto;
   options.log = quiet ? nullptr : &std::cerr;
   options.log_is_terminal = isatty(STDERR_FILENO) != 0;
+  options.models = &learnModelFiles();
   return options;
 }
 
@@ -445,7 +447,7 @@ void floorplansCommand(const BeyondCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
   FloorplansDesign design;
   design.quick = o.quick;
-  const ExperimentConfig config = floorplansConfig(o.config, design);
+  const ExperimentConfig config = floorplansConfig(o.config, design, learnModelFiles());
   const auto [run, run_s, report, against] = runAndReport(config, o.db, o.jobs, o.quiet);
   const SensorModel& sensor = config.world.sensor;
   std::size_t plans = 0;

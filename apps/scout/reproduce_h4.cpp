@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/paper/h4.hpp"
@@ -60,6 +61,7 @@ Ran runAndCount(const H4Cli& o, const ExperimentConfig& config,
   options.progress = o.quiet ? ProgressStyle::None : ProgressStyle::Auto;
   options.log = o.quiet ? nullptr : &std::cerr;
   options.log_is_terminal = isatty(STDERR_FILENO) != 0;
+  options.models = &learnModelFiles();
   Ran out;
   auto t0 = std::chrono::steady_clock::now();
   out.run = runExperiment(config, options);

@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/config.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/report.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/experiment/statistics.hpp"
@@ -57,8 +58,9 @@ void initExperiments(py::module_& m) {
         std::ostringstream log;
         {
           py::gil_scoped_release release;
-          config = ex::loadExperimentConfig(config_path);
+          config = ex::loadExperimentConfig(config_path, ex::learnModelFiles());
           ex::RunOptions options;
+          options.models = &ex::learnModelFiles();
           options.db = db;
           options.jobs = jobs;
           options.extend = extend;

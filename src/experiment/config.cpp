@@ -9,46 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/learn/cost_to_go_model.hpp"
-#include "scout/learn/model.hpp"
 
 namespace scout::experiment {
-
-void checkModel(PlannerSpec& planner) {
-  if (planner.model.path.empty()) return;
-  const bool cost_to_go = learn::isCostToGoModelFile(planner.model.path);
-  if (cost_to_go != (planner.config.name == "learned")) {
-    throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                (cost_to_go ? " is a cost-to-go model, which only the learned planner takes"
-                            : " is an H3 model; the learned planner takes a cost-to-go model"));
-  }
-  if (cost_to_go) {
-    learn::CostToGoModel::load(planner.model.path);  // throws for a malformed file
-  } else {
-    const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
-    if (planner.model.d != 0 && planner.model.d != model->d()) {
-      throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                  " has d = " + std::to_string(model->d()) +
-                  ", the planner asks for d = " + std::to_string(planner.model.d));
-    }
-    planner.model.d = model->d();
-  }
-  std::ifstream in(planner.model.path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.str())));
-  planner.model.hash = hex;
-}
-
-std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner) {
-  if (planner.model.path.empty()) return nullptr;
-  if (planner.config.name == "learned") return learn::CostToGoModel::load(planner.model.path);
-  return learn::loadModel(planner.model.path, {planner.model.d, 1});
-}
 
 const char* toString(StartPolicy policy) noexcept {
   return policy == StartPolicy::PerMap ? "per-map" : "per-episode";
@@ -143,7 +107,7 @@ void ExperimentConfig::validate() const {
     }
     if (!p.model.path.empty() && p.model.hash.empty()) {
       throw ParameterError("planner " + p.label + " model", p.model.path.string(),
-                           "a model checked with checkModel() (its hash is unknown)");
+                           "a model checked with ModelFiles::check() (its hash is unknown)");
     }
   }
   for (const PlannerSpec& p : planners) {
@@ -496,35 +460,6 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   }
   return set;
 }
-
-}  // namespace
-
-std::filesystem::path ModelFiles::resolve(const std::string& /*planner*/, const std::string& text,
-                                          const std::filesystem::path& base_dir) const {
-  const std::filesystem::path path(text);
-  std::vector<std::filesystem::path> tried;
-  if (path.is_absolute()) {
-    tried.push_back(path);
-  } else {
-    tried.push_back(base_dir / path);
-    if (const auto share = shareDir()) tried.push_back(*share / path);
-  }
-  for (const std::filesystem::path& p : tried) {
-    if (std::filesystem::is_regular_file(p)) return p.lexically_normal();
-  }
-  std::string list;
-  for (const std::filesystem::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
-  throw Error("no such model file (looked for " + list + ")");
-}
-
-void ModelFiles::check(PlannerSpec& planner) const { checkModel(planner); }
-
-const ModelFiles& defaultModelFiles() {
-  static const ModelFiles files;
-  return files;
-}
-
-namespace {
 
 std::filesystem::path resolveModel(TableReader& r, const std::string& planner,
                                    const std::string& text, const std::filesystem::path& base_dir,

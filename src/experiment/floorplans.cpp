@@ -12,10 +12,10 @@ std::filesystem::path defaultFloorplansConfig() {
   return shippedFile("configs/floorplans.toml").value_or("configs/floorplans.toml");
 }
 
-ExperimentConfig floorplansConfig(const std::filesystem::path& toml,
-                                  const FloorplansDesign& design) {
+ExperimentConfig floorplansConfig(const std::filesystem::path& toml, const FloorplansDesign& design,
+                                  const ModelFiles& models) {
   design.validate();
-  ExperimentConfig config = loadExperimentConfig(toml);
+  ExperimentConfig config = loadExperimentConfig(toml, models);
   if (design.quick) {
     for (MapSetSpec& s : config.map_sets) {
       if (s.files.size() > 3) s.files.resize(3);

@@ -42,9 +42,9 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-StoreMeta metaOf(const ExperimentConfig& config) {
+StoreMeta metaOf(const ExperimentConfig& config, const ModelFiles& models) {
   StoreMeta meta;
-  meta.behaviour = plannerBehaviour(config);
+  meta.behaviour = plannerBehaviour(config, models);
   meta.config_name = config.name;
   meta.config_text = config.source_text;
   for (const PlannerSpec& p : config.planners) {
@@ -167,7 +167,8 @@ struct MapCache {
 
 }  // namespace
 
-std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config) {
+std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config,
+                                                    const ModelFiles& models) {
   RandomRectanglesParams probe;
   probe.width = probe.height = 24;
   probe.density_min = probe.density_max = 0.25;
@@ -181,7 +182,7 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   params.seed = 1;
   std::map<std::string, std::string> out;
   for (const PlannerSpec& p : config.planners) {
-    const std::unique_ptr<FutureReturnModel> model = loadPlannerModel(p);
+    const std::unique_ptr<FutureReturnModel> model = models.load(p);
     const auto planner =
         makeExplorationPlanner(p.config, config.world.sensor, PlannerResources{model.get(), &map});
     const EpisodeRecord r = runEpisode(map, *start, *planner, params);
@@ -204,13 +205,14 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
   RunSummary summary;
   summary.jobs_total = jobs.size();
   std::ostream* log = options.log;
+  const ModelFiles& files = options.models != nullptr ? *options.models : noModelFiles();
 
   // A dry run on a database that does not exist yet creates nothing.
   std::optional<ResultStore> store;
   if (!options.dry_run || std::filesystem::exists(options.db)) {
     store.emplace(options.db, ResultStore::Mode::Create);
   }
-  const StoreMeta meta = metaOf(config);
+  const StoreMeta meta = metaOf(config, files);
   if (!store || !store->initialized()) {
     summary.jobs_added = jobs.size();
     if (!options.dry_run) store->initialize(jobs, meta);
@@ -263,7 +265,7 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
   std::vector<std::vector<std::unique_ptr<FutureReturnModel>>> models(
       static_cast<std::size_t>(workers));
   for (auto& own : models) {
-    for (const PlannerSpec& p : config.planners) own.push_back(loadPlannerModel(p));
+    for (const PlannerSpec& p : config.planners) own.push_back(files.load(p));
   }
 
   const auto work = [&](std::size_t worker) {

@@ -6,6 +6,7 @@
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/paper/published.hpp"
 
 namespace scout::paper {
@@ -80,7 +81,7 @@ std::filesystem::path defaultBeyondConfig() {
 }
 
 ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDesign& design) {
-  ExperimentConfig config = loadExperimentConfig(toml);
+  ExperimentConfig config = loadExperimentConfig(toml, learnModelFiles());
   if (design.bound_only) {
     std::vector<MapSetSpec> sets;
     for (const MapSetSpec& s : config.map_sets) {

@@ -2,6 +2,7 @@
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 
 namespace scout::paper {
 
@@ -26,6 +27,10 @@ class OverriddenModels final : public experiment::ModelFiles {
     }
     if (!overrides_.model.empty()) return existing(overrides_.model);
     return ModelFiles::resolve(planner, text, base_dir);
+  }
+  void check(PlannerSpec& planner) const override { experiment::learnModelFiles().check(planner); }
+  [[nodiscard]] std::unique_ptr<FutureReturnModel> load(const PlannerSpec& planner) const override {
+    return experiment::learnModelFiles().load(planner);
   }
 
  private:

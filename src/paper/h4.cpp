@@ -10,6 +10,7 @@
 #include "scout/core/error.hpp"
 #include "scout/core/worker_pool.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/paper/published.hpp"
 
 namespace scout::paper {

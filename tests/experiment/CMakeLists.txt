@@ -10,7 +10,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   kill_test.cpp
 )
 find_package(SQLite3 REQUIRED)
-target_link_libraries(scout_experiment_tests PRIVATE scout_experiment SQLite::SQLite3
+target_link_libraries(scout_experiment_tests PRIVATE scout_experiment scout_experiment_learn SQLite::SQLite3
                                                      nlohmann_json::nlohmann_json)
 target_compile_definitions(scout_experiment_tests PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET scout)

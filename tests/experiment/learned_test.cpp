@@ -11,6 +11,7 @@
 #include "scout/core/error.hpp"
 #include "scout/experiment/config.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
 
 namespace scout::experiment {
@@ -34,7 +35,7 @@ std::string modelConfig(const std::string& planner_keys, int maps = 2) {
 
 std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
   try {
-    parseExperimentConfig(text, "exp.toml", ".");
+    parseExperimentConfig(text, "exp.toml", ".", learnModelFiles());
   } catch (const ParseError& e) {
     return {e.line(), e.what()};
   }
@@ -50,8 +51,8 @@ std::string fingerprintOf(const ExperimentConfig& c) {
 
 TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   // Relative to the source tree (the config's folder has no models/).
-  const ExperimentConfig c =
-      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n"), "exp.toml", "/");
+  const ExperimentConfig c = parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n"),
+                                                   "exp.toml", "/", learnModelFiles());
   const PlannerSpec& p = c.planners[1];
   EXPECT_EQ(p.config.frontier.evaluator.weights.gamma, 1);
   EXPECT_EQ(p.model.d, 40);
@@ -60,10 +61,12 @@ TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   EXPECT_EQ(params["planner"]["h3_model"]["fnv1a64"], p.model.hash);
   EXPECT_EQ(params["planner"]["h3_model"]["d"], 40);
   // An explicit gamma wins; the TOML round trip keeps the jobs.
-  const ExperimentConfig half = parseExperimentConfig(
-      modelConfig("model = \"models/h3_d40_T1.pt\"\ngamma = 0.5\nd = 40\n"), "exp.toml", "/");
+  const ExperimentConfig half =
+      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\ngamma = 0.5\nd = 40\n"),
+                            "exp.toml", "/", learnModelFiles());
   EXPECT_EQ(half.planners[1].config.frontier.evaluator.weights.gamma, 0.5);
-  const ExperimentConfig back = parseExperimentConfig(configToToml(half), "back.toml", "/");
+  const ExperimentConfig back =
+      parseExperimentConfig(configToToml(half), "back.toml", "/", learnModelFiles());
   EXPECT_EQ(fingerprintOf(back), fingerprintOf(half));
 }
 
@@ -98,11 +101,12 @@ TEST(LearnedConfigTest, ModelErrorsNameTheKeyAndLine) {
 
 TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
   TempFolder dir;
-  const ExperimentConfig c =
-      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n", 3), "exp.toml", "/");
+  const ExperimentConfig c = parseExperimentConfig(
+      modelConfig("model = \"models/h3_d40_T1.pt\"\n", 3), "exp.toml", "/", learnModelFiles());
   std::vector<std::vector<ResultRow>> results;
   for (const int jobs : {1, 2}) {
     RunOptions o;
+    o.models = &learnModelFiles();
     o.db = dir / ("j" + std::to_string(jobs) + ".sqlite");
     o.jobs = jobs;
     o.progress = ProgressStyle::None;

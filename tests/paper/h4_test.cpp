@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "scout/experiment/jobs.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 
 namespace scout::paper {
 namespace {
@@ -27,8 +28,8 @@ std::string fingerprintOf(const ExperimentConfig& c) {
 }
 
 TEST(H4Sweep, ShippedConfigIsTheDevelopmentSweep) {
-  const ExperimentConfig shipped =
-      loadExperimentConfig(fs::path(SCOUT_SOURCE_DIR) / "configs" / "h4_readings.toml");
+  const ExperimentConfig shipped = loadExperimentConfig(
+      fs::path(SCOUT_SOURCE_DIR) / "configs" / "h4_readings.toml", learnModelFiles());
   const ExperimentConfig built = h4SweepConfig({}, kModel);
   EXPECT_EQ(built.planners.size(), 2u + 48u * 5u * 2u);
   EXPECT_EQ(fingerprintOf(shipped), fingerprintOf(built));
@@ -40,8 +41,8 @@ TEST(H4Sweep, ShippedConfigIsTheDevelopmentSweep) {
 }
 
 TEST(H4Sweep, FinalConfigHoldsThePaperDeltaJobs) {
-  const ExperimentConfig paper =
-      loadExperimentConfig(fs::path(SCOUT_SOURCE_DIR) / "configs" / "paper_delta.toml");
+  const ExperimentConfig paper = loadExperimentConfig(
+      fs::path(SCOUT_SOURCE_DIR) / "configs" / "paper_delta.toml", learnModelFiles());
   DesignOverrides maps;
   maps.model = kModel;
   const ExperimentConfig final_config = h4FinalConfig(maps, chosenReading());

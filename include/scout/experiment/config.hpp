@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "scout/episode/episode.hpp"
+#include "scout/experiment/model_files.hpp"
 #include "scout/grid/map_generator.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/heuristic/future_return.hpp"
@@ -82,9 +83,9 @@ struct MapSetSpec {
 struct ModelSpec {
   std::filesystem::path path;  ///< the model file; empty = no model (then gamma must be 0)
   /// State size d [cells] the model must have; 0 = whatever its card says.
-  /// checkModel() replaces it by the model's d.
+  /// ModelFiles::check() replaces it by the model's d.
   int d = 0;
-  /// FNV-1a 64 of the model file's bytes, 16 hex digits (set by checkModel()).
+  /// FNV-1a 64 of the model file's bytes, 16 hex digits (set by ModelFiles::check()).
   /// It is in the job params, so a retrained model makes new jobs.
   std::string hash;
 };
@@ -103,15 +104,6 @@ struct PlannerSpec {
            std::find(map_sets.begin(), map_sets.end(), map_set) != map_sets.end();
   }
 };
-
-/// Loads the planner's model once to check it before any job runs (the file
-/// loads, its d equals model.d when that is given, a probe batch works) and
-/// fills model.d and model.hash. No-op without a model. Throws scout::Error
-/// naming the planner and the file.
-void checkModel(PlannerSpec& planner);
-/// A new instance of the planner's model, or null when it has none. Every
-/// thread needs its own: predict() writes into a buffer of the instance.
-std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner);
 
 struct ExperimentConfig {
   std::string name;
@@ -133,38 +125,18 @@ struct ExperimentConfig {
   [[nodiscard]] int plannerIndex(const std::string& label) const noexcept;
 };
 
-/// How the config reader finds and checks the planners' model files. The
-/// reader asks this interface for both, so a caller can put other files in
-/// the place of the ones a config names (`scout reproduce` runs the paper's
-/// configs with the models it built) and the reader itself loads no model.
-class ModelFiles {
- public:
-  virtual ~ModelFiles() = default;
-  /// The file that `model = "text"` of planner `planner` names. Default: the
-  /// path when absolute, else beside the config (`base_dir`), then among the
-  /// shipped files (core/data_dir.hpp), so configs in any folder can name the
-  /// shipped "models/h3_d40_T1.pt". Throws Error naming the places looked at.
-  [[nodiscard]] virtual std::filesystem::path resolve(const std::string& planner,
-                                                      const std::string& text,
-                                                      const std::filesystem::path& base_dir) const;
-  /// Checks the planner's model and fills model.d and model.hash (default:
-  /// checkModel()). Throws Error.
-  virtual void check(PlannerSpec& planner) const;
-};
-/// The defaults of ModelFiles.
-const ModelFiles& defaultModelFiles();
-
 /// Parses a TOML experiment. `source_name` is used in messages and relative
 /// paths are resolved against `base_dir` (map files; a planner's `model`
-/// through `models`). Every model is checked (ModelFiles::check). Throws
+/// through `models`, experiment/model_files.hpp). Every model is checked
+/// (ModelFiles::check; noModelFiles() refuses configs with models). Throws
 /// ParseError.
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
                                        const std::filesystem::path& base_dir,
-                                       const ModelFiles& models = defaultModelFiles());
+                                       const ModelFiles& models = noModelFiles());
 /// Reads and parses a TOML experiment file; relative paths are resolved against
 /// the file's folder.
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& path,
-                                      const ModelFiles& models = defaultModelFiles());
+                                      const ModelFiles& models = noModelFiles());
 
 /// The config as TOML that parseExperimentConfig reads back into the same jobs
 /// (map files as absolute paths).

@@ -21,9 +21,10 @@ struct FloorplansDesign {
   void validate() const {}
 };
 
-/// The experiment of `toml` under a design.
-ExperimentConfig floorplansConfig(const std::filesystem::path& toml,
-                                  const FloorplansDesign& design);
+/// The experiment of `toml` under a design; its models (the learned planner's
+/// cost-to-go model) are checked by `models`.
+ExperimentConfig floorplansConfig(const std::filesystem::path& toml, const FloorplansDesign& design,
+                                  const ModelFiles& models);
 
 /// One Markdown table, a row per planner of the config on every map set of
 /// file maps: mu [steps] with its 95 % interval over plans, S [%] against the

@@ -51,6 +51,9 @@ struct RunOptions {
   /// the workers after their current episode and propagates; the episodes
   /// committed so far stay.
   std::function<void()> poll;
+  /// Loads the planners' models, a copy per worker (experiment/model_files.hpp;
+  /// learnModelFiles() for H3 and cost-to-go models). Null: noModelFiles().
+  const ModelFiles* models = nullptr;
   void validate() const;
 };
 
@@ -77,6 +80,7 @@ struct RunSummary {
 RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& options);
 
 /// label -> hash of the probe episode of each planner of the config.
-std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config);
+std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& config,
+                                                    const ModelFiles& models = noModelFiles());
 
 }  // namespace scout::experiment

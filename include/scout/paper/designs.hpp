@@ -51,7 +51,8 @@ struct DesignOverrides {
 /// in place before the config is checked (so a sweep's file may name models
 /// that only exist under another folder), counts and seeds after. The result
 /// keeps the file's text when nothing is overridden, else its source text is
-/// the changed config (configToToml). Throws ParseError, ParameterError.
+/// the changed config (configToToml). Models are checked with
+/// experiment::learnModelFiles(). Throws ParseError, ParameterError.
 experiment::ExperimentConfig loadDesign(const std::filesystem::path& toml,
                                         const DesignOverrides& overrides = {});
 /// loadDesign(designFile(design), overrides).
