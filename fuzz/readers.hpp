@@ -89,7 +89,8 @@ inline void readModelCard(const fs::path& path) { (void)learn::readModelCard(pat
 
 #ifdef SCOUT_FUZZ_EXPERIMENT
 /// A TOML experiment, parsed as `scout experiment run` does (maps and models
-/// named relative to the file's folder).
+/// named relative to the file's folder), but with noModelFiles(): the
+/// experiment library loads no model, so a config with one is a ParseError.
 inline void readConfig(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

@@ -326,6 +326,27 @@ planner = "cost-utility"
             std::string::npos);
 }
 
+// The library loads no model itself: without model files (the default) a
+// config with a model is refused, and so is running one.
+TEST(ConfigTest, ModelsNeedModelFiles) {
+  const std::string text =
+      "episodes = 1\n[[map_sets]]\nname = \"rect\"\ngenerator = \"rectangles\"\nsize = 24\n"
+      "count = 1\nbase_seed = 7\n[[planners]]\nname = \"h3\"\nplanner = \"paper\"\n"
+      "model = \"models/h3_d40_T1.pt\"\n";
+  try {
+    parseExperimentConfig(text, "exp.toml", fs::path(SCOUT_SOURCE_DIR));
+    ADD_FAILURE() << "no ParseError for a model without model files";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("learnModelFiles"), std::string::npos) << e.what();
+  }
+  PlannerSpec p;
+  p.label = "h3";
+  p.model.path = "models/h3_d40_T1.pt";
+  EXPECT_THROW((void)noModelFiles().load(p), Error);
+  p.model.path.clear();
+  EXPECT_EQ(noModelFiles().load(p), nullptr);
+}
+
 TEST(ConfigTest, ShippedConfigsParse) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
   const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");
