@@ -10,47 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/learn/cost_to_go_model.hpp"
-#include "scout/learn/model.hpp"
 #include "scout/planner/planner_config_json.hpp"
 
 namespace scout::experiment {
-
-void checkModel(PlannerSpec& planner) {
-  if (planner.model.path.empty()) return;
-  const bool cost_to_go = learn::isCostToGoModelFile(planner.model.path);
-  if (cost_to_go != (planner.config.name == "learned")) {
-    throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                (cost_to_go ? " is a cost-to-go model, which only the learned planner takes"
-                            : " is an H3 model; the learned planner takes a cost-to-go model"));
-  }
-  if (cost_to_go) {
-    learn::CostToGoModel::load(planner.model.path);  // throws for a malformed file
-  } else {
-    const std::unique_ptr<learn::LearnedModel> model = learn::loadModel(planner.model.path);
-    if (planner.model.d != 0 && planner.model.d != model->d()) {
-      throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
-                  " has d = " + std::to_string(model->d()) +
-                  ", the planner asks for d = " + std::to_string(planner.model.d));
-    }
-    planner.model.d = model->d();
-  }
-  std::ifstream in(planner.model.path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.str())));
-  planner.model.hash = hex;
-}
-
-std::unique_ptr<FutureReturnModel> loadPlannerModel(const PlannerSpec& planner) {
-  if (planner.model.path.empty()) return nullptr;
-  if (planner.config.name == "learned") return learn::CostToGoModel::load(planner.model.path);
-  return learn::loadModel(planner.model.path, {planner.model.d, 1});
-}
 
 const char* toString(StartPolicy policy) noexcept {
   return policy == StartPolicy::PerMap ? "per-map" : "per-episode";
@@ -145,7 +109,7 @@ void ExperimentConfig::validate() const {
     }
     if (!p.model.path.empty() && p.model.hash.empty()) {
       throw ParameterError("planner " + p.label + " model", p.model.path.string(),
-                           "a model checked with checkModel() (its hash is unknown)");
+                           "a model checked with ModelFiles::check() (its hash is unknown)");
     }
   }
   for (const PlannerSpec& p : planners) {
@@ -499,29 +463,18 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   return set;
 }
 
-// A relative model path is looked up beside the config, then among the shipped
-// files (core/data_dir.hpp), so configs in any folder can name the shipped
-// "models/h3_d40_T1.pt".
-std::filesystem::path resolveModel(TableReader& r, const std::string& text,
-                                   const std::filesystem::path& base_dir) {
-  const std::filesystem::path path(text);
-  std::vector<std::filesystem::path> tried;
-  if (path.is_absolute()) {
-    tried.push_back(path);
-  } else {
-    tried.push_back(base_dir / path);
-    if (const auto share = shareDir()) tried.push_back(*share / path);
+std::filesystem::path resolveModel(TableReader& r, const std::string& planner,
+                                   const std::string& text, const std::filesystem::path& base_dir,
+                                   const ModelFiles& models) {
+  try {
+    return models.resolve(planner, text, base_dir);
+  } catch (const Error& e) {
+    r.fail("model", e.what());
   }
-  for (const std::filesystem::path& p : tried) {
-    if (std::filesystem::is_regular_file(p)) return p.lexically_normal();
-  }
-  std::string list;
-  for (const std::filesystem::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
-  r.fail("model", "no such model file (looked for " + list + ")");
 }
 
 PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
-                        const std::filesystem::path& base_dir) {
+                        const std::filesystem::path& base_dir, const ModelFiles& models) {
   PlannerSpec spec;
   spec.label = r.requiredString("name");
   try {
@@ -544,7 +497,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   if (auto v = r.number("gamma")) w.gamma = *v;
   if (auto v = r.number("delta")) w.delta = *v;
   if (model) {
-    spec.model.path = resolveModel(r, *model, base_dir);
+    spec.model.path = resolveModel(r, spec.label, *model, base_dir, models);
     // An explicit gamma (also 0) wins; a planner that the registry gives no
     // H3 weight for a model would silently ignore it.
     if (!r.has("gamma") && !spec.config.needsModel()) {
@@ -637,7 +590,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
     const int wanted = spec.model.d;
     try {
       spec.model.d = 0;
-      checkModel(spec);
+      models.check(spec);
     } catch (const Error& e) {
       r.fail("model", e.what());
     }
@@ -652,7 +605,8 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
 }  // namespace
 
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
-                                       const std::filesystem::path& base_dir) {
+                                       const std::filesystem::path& base_dir,
+                                       const ModelFiles& models) {
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -699,7 +653,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   }
   for (std::size_t i = 0; i < planners->size(); ++i) {
     TableReader r(*planners->get(i)->as_table(), indexed("planners", i), source_name);
-    config.planners.push_back(readPlanner(r, config.world.connectivity, base_dir));
+    config.planners.push_back(readPlanner(r, config.world.connectivity, base_dir, models));
     for (std::size_t j = 0; j < i; ++j) {
       if (config.planners[j].label == config.planners[i].label) {
         r.fail("name", "the planner name \"" + config.planners[i].label + "\" is used twice");
@@ -855,13 +809,13 @@ std::string configToToml(const ExperimentConfig& c) {
   return out.str();
 }
 
-ExperimentConfig loadExperimentConfig(const std::filesystem::path& path) {
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& path, const ModelFiles& models) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path.string(), "cannot open the experiment config");
   std::ostringstream text;
   text << in.rdbuf();
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  return parseExperimentConfig(text.str(), path.string(), dir);
+  return parseExperimentConfig(text.str(), path.string(), dir, models);
 }
 
 }  // namespace scout::experiment

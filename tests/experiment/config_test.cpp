@@ -5,7 +5,6 @@
 #include "experiment_test_support.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/experiment/paper.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -385,15 +384,35 @@ planner = "cost-utility"
             std::string::npos);
 }
 
+// The library loads no model itself: without model files (the default) a
+// config with a model is refused, and so is running one.
+TEST(ConfigTest, ModelsNeedModelFiles) {
+  const std::string text =
+      "episodes = 1\n[[map_sets]]\nname = \"rect\"\ngenerator = \"rectangles\"\nsize = 24\n"
+      "count = 1\nbase_seed = 7\n[[planners]]\nname = \"h3\"\nplanner = \"paper\"\n"
+      "model = \"models/h3_d40_T1.pt\"\n";
+  try {
+    parseExperimentConfig(text, "exp.toml", fs::path(SCOUT_SOURCE_DIR));
+    ADD_FAILURE() << "no ParseError for a model without model files";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("learnModelFiles"), std::string::npos) << e.what();
+  }
+  PlannerSpec p;
+  p.label = "h3";
+  p.model.path = "models/h3_d40_T1.pt";
+  EXPECT_THROW((void)noModelFiles().load(p), Error);
+  p.model.path.clear();
+  EXPECT_EQ(noModelFiles().load(p), nullptr);
+}
+
 TEST(ConfigTest, ShippedConfigsParse) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
   const ExperimentConfig example = loadExperimentConfig(dir / "example.toml");
   EXPECT_FALSE(expandJobs(example).empty());
-  // paper_map_sizes.toml and the other learned configs load H3 models, so
-  // learned_test.cpp (built with libtorch only) checks them.
-  // configs/paper_params.toml is the experiment `scout reproduce params` runs.
+  // The paper's configs are the designs of scout::paper, checked in
+  // tests/paper; the learned ones load H3 models (libtorch).
   const ExperimentConfig params = loadExperimentConfig(dir / "paper_params.toml");
-  EXPECT_EQ(fingerprintOf(params), fingerprintOf(paramsExperimentConfig({})));
+  EXPECT_EQ(expandJobs(params).size(), 28u * 10u * 7u);
 }
 
 }  // namespace

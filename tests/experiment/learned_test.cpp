@@ -1,8 +1,7 @@
 // Experiments with H3 models: the `model` key of a planner, its checks and
 // errors, the model hash in the job params, per-thread model instances
-// (results independent of --jobs) and the shipped paper_*.toml configs.
-#include "scout/experiment/learned.hpp"
-
+// (results independent of --jobs). The shipped paper_*.toml configs are the
+// designs of scout::paper (tests/paper).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +9,9 @@
 
 #include "experiment_test_support.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/config.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
 
 namespace scout::experiment {
@@ -34,7 +35,7 @@ std::string modelConfig(const std::string& planner_keys, int maps = 2) {
 
 std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
   try {
-    parseExperimentConfig(text, "exp.toml", ".");
+    parseExperimentConfig(text, "exp.toml", ".", learnModelFiles());
   } catch (const ParseError& e) {
     return {e.line(), e.what()};
   }
@@ -50,8 +51,8 @@ std::string fingerprintOf(const ExperimentConfig& c) {
 
 TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   // Relative to the source tree (the config's folder has no models/).
-  const ExperimentConfig c =
-      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n"), "exp.toml", "/");
+  const ExperimentConfig c = parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n"),
+                                                   "exp.toml", "/", learnModelFiles());
   const PlannerSpec& p = c.planners[1];
   EXPECT_EQ(p.config.frontier.evaluator.weights.gamma, 1);
   EXPECT_EQ(p.model.d, 40);
@@ -60,10 +61,12 @@ TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   EXPECT_EQ(params["planner"]["h3_model"]["fnv1a64"], p.model.hash);
   EXPECT_EQ(params["planner"]["h3_model"]["d"], 40);
   // An explicit gamma wins; the TOML round trip keeps the jobs.
-  const ExperimentConfig half = parseExperimentConfig(
-      modelConfig("model = \"models/h3_d40_T1.pt\"\ngamma = 0.5\nd = 40\n"), "exp.toml", "/");
+  const ExperimentConfig half =
+      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\ngamma = 0.5\nd = 40\n"),
+                            "exp.toml", "/", learnModelFiles());
   EXPECT_EQ(half.planners[1].config.frontier.evaluator.weights.gamma, 0.5);
-  const ExperimentConfig back = parseExperimentConfig(configToToml(half), "back.toml", "/");
+  const ExperimentConfig back =
+      parseExperimentConfig(configToToml(half), "back.toml", "/", learnModelFiles());
   EXPECT_EQ(fingerprintOf(back), fingerprintOf(half));
 }
 
@@ -78,8 +81,8 @@ TEST(LearnedConfigTest, AModelThePlannerWouldIgnoreIsRefused) {
             std::string::npos)
       << what;
   // With an explicit gamma it is the user's choice, also gamma = 0.
-  const ExperimentConfig c =
-      parseExperimentConfig(text + "model = \"models/h3_d40_T1.pt\"\ngamma = 0\n", "exp.toml", "/");
+  const ExperimentConfig c = parseExperimentConfig(
+      text + "model = \"models/h3_d40_T1.pt\"\ngamma = 0\n", "exp.toml", "/", learnModelFiles());
   EXPECT_EQ(c.planners[1].config.frontier.evaluator.weights.gamma, 0);
   EXPECT_EQ(c.planners[1].model.d, 40);
 }
@@ -115,11 +118,12 @@ TEST(LearnedConfigTest, ModelErrorsNameTheKeyAndLine) {
 
 TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
   TempFolder dir;
-  const ExperimentConfig c =
-      parseExperimentConfig(modelConfig("model = \"models/h3_d40_T1.pt\"\n", 3), "exp.toml", "/");
+  const ExperimentConfig c = parseExperimentConfig(
+      modelConfig("model = \"models/h3_d40_T1.pt\"\n", 3), "exp.toml", "/", learnModelFiles());
   std::vector<std::vector<ResultRow>> results;
   for (const int jobs : {1, 2}) {
     RunOptions o;
+    o.models = &learnModelFiles();
     o.db = dir / ("j" + std::to_string(jobs) + ".sqlite");
     o.jobs = jobs;
     o.progress = ProgressStyle::None;
@@ -133,45 +137,6 @@ TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(results[0][i].job_key, results[1][i].job_key);
     EXPECT_EQ(results[0][i].steps, results[1][i].steps) << results[0][i].job_key;
     EXPECT_EQ(results[0][i].decisions, results[1][i].decisions) << results[0][i].job_key;
-  }
-}
-
-TEST(LearnedConfigTest, ShippedLearnedConfigsAreTheReproduceJobs) {
-  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
-  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_gamma1.toml")),
-            fingerprintOf(gammaOneConfig({}, kModel)));
-  EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_delta.toml")),
-            fingerprintOf(deltaConfig({}, kModel)));
-  const ExperimentConfig sizes = loadExperimentConfig(dir / "paper_map_sizes.toml");
-  EXPECT_EQ(fingerprintOf(sizes), fingerprintOf(mapSizesConfig({}, kModel)));
-  EXPECT_EQ(expandJobs(sizes).size(), 4u * 20u * 3u * 10u);
-}
-
-// The state-size and horizon configs name models that `scout reproduce
-// state-size | horizon` builds; checked where a full run left them.
-TEST(LearnedConfigTest, SweepConfigsAreTheReproduceJobsWhereTheModelsExist) {
-  const fs::path cache = fs::path(SCOUT_SOURCE_DIR) / "build" / "reproduce-cache" / "full";
-  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
-  std::vector<SweepModel> sizes;
-  std::vector<SweepModel> horizons;
-  for (const int d : {20, 30, 40}) {
-    sizes.push_back({d, cache / ("h3_d" + std::to_string(d) + "_T1.pt")});
-  }
-  for (const int t : {1, 2, 3}) {
-    horizons.push_back({t, cache / "horizon" / ("h3_d40_T" + std::to_string(t) + ".pt")});
-  }
-  const auto all_exist = [](const std::vector<SweepModel>& models) {
-    return std::all_of(models.begin(), models.end(),
-                       [](const SweepModel& m) { return fs::exists(m.path); });
-  };
-  if (!all_exist(sizes) && !all_exist(horizons)) GTEST_SKIP() << "no full reproduce cache";
-  if (all_exist(sizes)) {
-    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_state_size.toml")),
-              fingerprintOf(stateSizeConfig({}, sizes)));
-  }
-  if (all_exist(horizons)) {
-    EXPECT_EQ(fingerprintOf(loadExperimentConfig(dir / "paper_horizon.toml")),
-              fingerprintOf(horizonConfig({}, horizons)));
   }
 }
 

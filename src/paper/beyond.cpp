@@ -1,4 +1,4 @@
-#include "scout/experiment/beyond.hpp"
+#include "scout/paper/beyond.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,12 @@
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/learned.hpp"
+#include "scout/experiment/learn_model_files.hpp"
+#include "scout/paper/published.hpp"
 
-namespace scout::experiment {
+namespace scout::paper {
+
+using namespace experiment;
 
 namespace {
 
@@ -77,15 +80,8 @@ std::filesystem::path defaultBeyondConfig() {
   return shippedFile("configs/beyond.toml").value_or("configs/beyond.toml");
 }
 
-double paperPublishedS(int side) {
-  for (const PaperMapSizePoint& p : kPaperMapSizes) {
-    if (p.side == side) return p.s_h3_h4;
-  }
-  return kNoValue;
-}
-
 ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDesign& design) {
-  ExperimentConfig config = loadExperimentConfig(toml);
+  ExperimentConfig config = loadExperimentConfig(toml, learnModelFiles());
   if (design.bound_only) {
     std::vector<MapSetSpec> sets;
     for (const MapSetSpec& s : config.map_sets) {
@@ -199,4 +195,4 @@ std::string boundTable(const Report& report, const ExperimentConfig& config) {
   return out.str();
 }
 
-}  // namespace scout::experiment
+}  // namespace scout::paper
