@@ -92,7 +92,9 @@ void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathRes
                        const std::uint32_t g = node[current].g - 1;
                        if (node[n].stamp == closed) return node[n].g == g;
                        // Not settled: n's f is at least the length, so n can only
-                       // be at distance g with f exactly the length.
+                       // be at distance g with f exactly the length; when every
+                       // cell of that f is settled, it is not.
+                       if (ties_settled_) return false;
                        return g + manhattan(n, width, goal) == length &&
                               onTiedPath(passable, start, goal, length,
                                          static_cast<std::uint32_t>(n));
@@ -142,8 +144,15 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
     (toward ? bucket_now_ : bucket_next_).push_back(n);
   };
 
+  ties_settled_ = false;
+  std::size_t tie_budget = 0;  // expansions left for f = length after the goal
   for (;;) {
+    if (reached && tie_budget == 0) break;
     if (bucket_now_.empty()) {
+      if (reached) {
+        ties_settled_ = true;  // every cell with f = length is settled
+        break;
+      }
       if (bucket_next_.empty()) break;
       std::swap(bucket_now_, bucket_next_);
       continue;
@@ -153,11 +162,16 @@ bool AStar::searchFour(const PassabilityGrid& passable, Cell start, Cell goal) {
     if (node[i].stamp == closed) continue;  // superseded by a shorter entry
     node[i].stamp = closed;
     ++expanded;
+    if (reached) --tie_budget;
     if (i == goal_index) {
-      // Every cell with f below g(goal) is settled; the walk back decides the
-      // cells with f equal to it that it needs (onTiedPath).
+      // Every cell with f below g(goal) is settled. The cells with f equal to
+      // it that the walk back needs are either settled here, going on through
+      // that f for as many expansions again (where walls make the ties few,
+      // that settles them all), or decided on demand (onTiedPath), which is
+      // cheaper where the ties fill open space.
       reached = true;
-      break;
+      tie_budget = expanded;
+      continue;
     }
     const std::uint32_t y = i / width;
     const std::uint32_t x = i - y * width;

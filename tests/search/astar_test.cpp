@@ -273,6 +273,40 @@ TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
   const test::ReferenceSearch reference(open, Connectivity::Four, start);
   EXPECT_EQ(result.path, reference.path(goal));
   EXPECT_LT(astar.expansions(), std::size_t{4 * 340});
+  EXPECT_FALSE(astar.settledEveryTie());
+}
+
+// Where walls leave few ties, the search settles all of them and the walk back
+// decides nothing on demand; both ways give the reference's paths.
+TEST(AStarTest, TiesSettledInTheSearchOrOnDemandGiveTheSamePaths) {
+  std::mt19937_64 rng(20261218);
+  AStar astar(kFour);
+  PathResult result;
+  int settled = 0;
+  int on_demand = 0;
+  for (int map = 0; map < 16; ++map) {
+    const int width = 40 + test::uniformIndex(rng, 80);
+    const int height = 40 + test::uniformIndex(rng, 80);
+    const double blocked = 0.05 + 0.4 * test::uniform01(rng);
+    const PassabilityGrid grid = test::randomGrid(rng, width, height, blocked);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Cell start = test::randomCell(rng, grid);
+      if (!test::passableAt(grid, start)) continue;
+      const test::ReferenceSearch reference(grid, Connectivity::Four, start);
+      for (int g = 0; g < 6; ++g) {
+        const Cell goal = test::randomCell(rng, grid);
+        if (!test::passableAt(grid, goal) || std::isinf(reference.distance(goal))) continue;
+        astar.find(grid, start, goal, result);
+        SCOPED_TRACE(::testing::Message() << "map " << map << " start " << start << " goal " << goal
+                                          << " blocked " << blocked);
+        ASSERT_EQ(result.status, SearchStatus::Found);
+        EXPECT_EQ(result.path, reference.path(goal));
+        ++(astar.settledEveryTie() ? settled : on_demand);
+      }
+    }
+  }
+  EXPECT_GT(settled, 20);
+  EXPECT_GT(on_demand, 20);
 }
 
 }  // namespace

@@ -10,12 +10,14 @@
 ///
 /// That rule needs the distance of every cell the walk asks about. Octile: the
 /// search settles every cell with f up to the goal's length before the walk.
-/// 4-connected: the search stops once the goal is settled, when every cell with
-/// f below the length D is; a cell the walk asks about whose f would be exactly
-/// D (in open space, every cell of the box between start and goal) is decided
-/// on demand by a search back toward the start over cells of f = D (see
-/// onTiedPath in astar.cpp). The walk is the same; only far fewer cells are
-/// settled where many shortest paths tie.
+/// 4-connected: once the goal is settled, every cell with f below the length D
+/// is. The search then goes on through cells of f = D for as many expansions
+/// again: where walls leave few ties, that settles all of them and the walk
+/// needs nothing else. Otherwise (in open space the ties fill the box between
+/// start and goal) a cell the walk asks about whose f would be exactly D is
+/// decided on demand by a search back toward the start over cells of f = D
+/// (see onTiedPath in astar.cpp). The walk is the same either way; only far
+/// fewer cells are settled where many shortest paths tie.
 ///
 /// Heuristic: Manhattan for Connectivity::Four (unit steps), octile for
 /// Connectivity::Eight (diagonal steps cost sqrt(2), no corner cutting).
@@ -46,6 +48,9 @@ class AStar {
   /// walk back decided on demand).
   [[nodiscard]] std::size_t expansions() const noexcept { return expansions_; }
   [[nodiscard]] const SearchOptions& options() const noexcept { return options_; }
+  /// 4-connected: whether the last find() settled every cell with f equal to
+  /// the length, so that its walk back decided nothing on demand (for tests).
+  [[nodiscard]] bool settledEveryTie() const noexcept { return ties_settled_; }
 
  private:
   /// Sizes the buffers for `cells` cells and starts a new generation of stamps.
@@ -82,6 +87,7 @@ class AStar {
   std::vector<std::uint32_t> bucket_now_;
   std::vector<std::uint32_t> bucket_next_;
   std::vector<std::pair<std::uint32_t, std::uint8_t>> tied_stack_;  // onTiedPath: cell, next k
+  bool ties_settled_ = false;  // searchFour settled every cell with f = length
   // 8-connected: a ring of buckets on f and a stack of cells whose f equals the f
   // being expanded, in place of a heap (see searchEight in astar.cpp).
   struct OpenEntry {
