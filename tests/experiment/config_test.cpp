@@ -5,6 +5,7 @@
 #include "experiment_test_support.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "support/job_fingerprint.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -214,11 +215,7 @@ TEST(ConfigTest, TomlRoundTripKeepsTheJobs) {
   EXPECT_EQ(back.planners[1].baseline, "cu");
 }
 
-std::string fingerprintOf(const ExperimentConfig& c) {
-  std::vector<std::pair<std::string, std::string>> kp;
-  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
-  return jobListFingerprint(kp);
-}
+using scout::testing::fingerprintOf;
 
 // Golden values computed with the code before the laser and HouseExpo maps
 // existed (main at 5bb3ee0): square and circle jobs keep their params and

@@ -13,6 +13,7 @@
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
+#include "support/job_fingerprint.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -43,11 +44,7 @@ std::pair<std::size_t, std::string> parseFailure(const std::string& text) {
   return {0, ""};
 }
 
-std::string fingerprintOf(const ExperimentConfig& c) {
-  std::vector<std::pair<std::string, std::string>> kp;
-  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
-  return jobListFingerprint(kp);
-}
+using scout::testing::fingerprintOf;
 
 TEST(LearnedConfigTest, ModelKeyLoadsTheModelAndDefaultsGammaToOne) {
   // Relative to the source tree (the config's folder has no models/).

@@ -10,6 +10,7 @@
 #include "scout/experiment/jobs.hpp"
 #include "scout/paper/designs.hpp"
 #include "scout/paper/h4.hpp"
+#include "support/job_fingerprint.hpp"
 
 namespace scout::paper {
 namespace {
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 const fs::path kModel = fs::path(SCOUT_SOURCE_DIR) / "models" / "h3_d40_T1.pt";
 
-std::string fingerprintOf(const ExperimentConfig& c) {
-  std::vector<std::pair<std::string, std::string>> kp;
-  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
-  return jobListFingerprint(kp);
-}
+using scout::testing::fingerprintOf;
 
 DesignOverrides withModel(int episodes = 0, int maps = 0) {
   DesignOverrides o;

@@ -11,17 +11,14 @@
 #include "scout/experiment/jobs.hpp"
 #include "scout/paper/calibration.hpp"
 #include "scout/paper/comparison.hpp"
+#include "support/job_fingerprint.hpp"
 
 namespace scout::paper {
 namespace {
 
 using namespace experiment;
 
-std::string fingerprintOf(const ExperimentConfig& c) {
-  std::vector<std::pair<std::string, std::string>> kp;
-  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
-  return jobListFingerprint(kp);
-}
+using scout::testing::fingerprintOf;
 
 TEST(PaperDesigns, ParamsDesignKeepsTheJobsOfTheFormerBuilder) {
   const ExperimentConfig full = loadDesign(PaperDesign::Params);

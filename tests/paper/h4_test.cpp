@@ -12,6 +12,7 @@
 
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/learn_model_files.hpp"
+#include "support/job_fingerprint.hpp"
 
 namespace scout::paper {
 namespace {
@@ -21,11 +22,7 @@ using namespace experiment;
 namespace fs = std::filesystem;
 const fs::path kModel = fs::path(SCOUT_SOURCE_DIR) / "models" / "h3_d40_T1.pt";
 
-std::string fingerprintOf(const ExperimentConfig& c) {
-  std::vector<std::pair<std::string, std::string>> kp;
-  for (const Job& j : expandJobs(c)) kp.emplace_back(j.key, j.params);
-  return jobListFingerprint(kp);
-}
+using scout::testing::fingerprintOf;
 
 TEST(H4Sweep, ShippedConfigIsTheDevelopmentSweep) {
   const ExperimentConfig shipped = loadExperimentConfig(

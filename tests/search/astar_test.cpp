@@ -240,14 +240,19 @@ TEST(AStarTest, MatchesReferenceOnRandomGrids) {
 // back asks (onTiedPath). On large, nearly open grids, where almost every cell
 // of the box between start and goal lies on a shortest path, the paths must
 // still be the reference's, and far fewer cells than the box are expanded.
-TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
-  std::mt19937_64 rng(20261216);
+// Finds paths between random passable cells of `maps` random grids (sides
+// side0 + [0, spread), obstacle fraction from `blocked(map)`) and checks each
+// against the plain Dijkstra; `after` sees the AStar after every find.
+template <typename Blocked, typename After>
+void checkRandomPathsAgainstTheReference(std::uint64_t seed, int maps, int side0, int spread,
+                                         const Blocked& blocked_for, const After& after) {
+  std::mt19937_64 rng(seed);
   AStar astar(kFour);
   PathResult result;
-  for (int map = 0; map < 12; ++map) {
-    const int width = 60 + test::uniformIndex(rng, 140);
-    const int height = 60 + test::uniformIndex(rng, 140);
-    const double blocked = map < 3 ? 0.0 : 0.15 * test::uniform01(rng);
+  for (int map = 0; map < maps; ++map) {
+    const int width = side0 + test::uniformIndex(rng, spread);
+    const int height = side0 + test::uniformIndex(rng, spread);
+    const double blocked = blocked_for(map, rng);
     const PassabilityGrid grid = test::randomGrid(rng, width, height, blocked);
     for (int trial = 0; trial < 3; ++trial) {
       const Cell start = test::randomCell(rng, grid);
@@ -262,10 +267,20 @@ TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
         ASSERT_EQ(result.status, SearchStatus::Found);
         EXPECT_EQ(result.length, reference.distance(goal));
         EXPECT_EQ(result.path, reference.path(goal));
+        after(astar);
       }
     }
   }
+}
+
+TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
+  checkRandomPathsAgainstTheReference(
+      20261216, 12, 60, 140,
+      [](int map, std::mt19937_64& rng) { return map < 3 ? 0.0 : 0.15 * test::uniform01(rng); },
+      [](const AStar&) {});
   // An open grid: the box holds 181 x 161 cells, all on shortest paths.
+  AStar astar(kFour);
+  PathResult result;
   const PassabilityGrid open(200, 200, 1);
   const Cell start{10, 10};
   const Cell goal{190, 170};
@@ -279,32 +294,12 @@ TEST(AStarTest, TiesAreDecidedOnDemandWithTheSamePaths) {
 // Where walls leave few ties, the search settles all of them and the walk back
 // decides nothing on demand; both ways give the reference's paths.
 TEST(AStarTest, TiesSettledInTheSearchOrOnDemandGiveTheSamePaths) {
-  std::mt19937_64 rng(20261218);
-  AStar astar(kFour);
-  PathResult result;
   int settled = 0;
   int on_demand = 0;
-  for (int map = 0; map < 16; ++map) {
-    const int width = 40 + test::uniformIndex(rng, 80);
-    const int height = 40 + test::uniformIndex(rng, 80);
-    const double blocked = 0.05 + 0.4 * test::uniform01(rng);
-    const PassabilityGrid grid = test::randomGrid(rng, width, height, blocked);
-    for (int trial = 0; trial < 3; ++trial) {
-      const Cell start = test::randomCell(rng, grid);
-      if (!test::passableAt(grid, start)) continue;
-      const test::ReferenceSearch reference(grid, Connectivity::Four, start);
-      for (int g = 0; g < 6; ++g) {
-        const Cell goal = test::randomCell(rng, grid);
-        if (!test::passableAt(grid, goal) || std::isinf(reference.distance(goal))) continue;
-        astar.find(grid, start, goal, result);
-        SCOPED_TRACE(::testing::Message() << "map " << map << " start " << start << " goal " << goal
-                                          << " blocked " << blocked);
-        ASSERT_EQ(result.status, SearchStatus::Found);
-        EXPECT_EQ(result.path, reference.path(goal));
-        ++(astar.settledEveryTie() ? settled : on_demand);
-      }
-    }
-  }
+  checkRandomPathsAgainstTheReference(
+      20261218, 16, 40, 80,
+      [](int, std::mt19937_64& rng) { return 0.05 + 0.4 * test::uniform01(rng); },
+      [&](const AStar& astar) { ++(astar.settledEveryTie() ? settled : on_demand); });
   EXPECT_GT(settled, 20);
   EXPECT_GT(on_demand, 20);
 }
