@@ -145,6 +145,18 @@ void OccludedSweep::buildRayTree() {
   row_first_.push_back(static_cast<std::uint32_t>(offsets.size()));
   ray_visible_.assign(offsets.size(), 0);
   ray_stamp_.assign(offsets.size(), 0);
+  // For every cell of the box, the offsets whose line crosses it (before the
+  // offset's own cell): those an obstacle found there hides.
+  std::vector<std::uint32_t> count(static_cast<std::size_t>(rows_) * rows_ + 1, 0);
+  for (const std::vector<Cell>& line : lines) {
+    for (const Cell c : line) ++count[slot(c) + 1];
+  }
+  for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+  shadow_begin_ = count;
+  shadowed_.assign(count.back(), 0);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    for (const Cell c : lines[i]) shadowed_[count[slot(c)]++] = static_cast<std::uint32_t>(i);
+  }
 }
 
 void OccludedSweep::prepareWidth(int width) {
@@ -208,25 +220,36 @@ void OccludedSweep::update(const Belief& belief) {
   }
 }
 
-bool OccludedSweep::current(CachedSet& set, Cell at) const {
+bool OccludedSweep::current(CachedSet& set, Cell at) {
   const int bx0 = std::max(0, at.x - reach_) / kBlock;
   const int by0 = std::max(0, at.y - reach_) / kBlock;
   const int bx1 = std::min(map_width_ - 1, at.x + reach_) / kBlock;
   const int by1 = std::min(map_height_ - 1, at.y + reach_) / kBlock;
-  const std::uint64_t* bits = words_.data() + set.begin;
+  std::uint64_t* bits = words_.data() + set.begin;
   const auto w = static_cast<std::uint32_t>(map_width_);
+  const std::vector<Cell>& offsets = footprint_.offsets();
   for (int by = by0; by <= by1; ++by) {
     const std::size_t row = static_cast<std::size_t>(by) * blocks_x_;
     for (int bx = bx0; bx <= bx1; ++bx) {
       if (blocker_version_[row + bx] <= set.version) continue;
-      if (!laser_) return false;
       const auto& found = block_blockers_[row + bx];
       for (auto it = found.rbegin(); it != found.rend() && it->second > set.version; ++it) {
         const int dx = static_cast<int>(it->first % w) - at.x;
         const int dy = static_cast<int>(it->first / w) - at.y;
         if (std::abs(dx) > reach_ || std::abs(dy) > reach_) continue;
         std::uint64_t bit = 0;
-        if (bits[boxWord({dx, dy}, bit)] & bit) return false;
+        if (laser_) {
+          if (bits[boxWord({dx, dy}, bit)] & bit) return false;
+          continue;
+        }
+        // Lines of sight: the obstacle hides exactly the offsets whose line
+        // crosses it; they leave the set, and the rest of it stays exact.
+        const std::size_t cell =
+            static_cast<std::size_t>(dy + reach_) * rows_ + static_cast<std::size_t>(dx + reach_);
+        for (std::uint32_t k = shadow_begin_[cell]; k < shadow_begin_[cell + 1]; ++k) {
+          const std::size_t word = boxWord(offsets[shadowed_[k]], bit);
+          bits[word] &= ~bit;
+        }
       }
     }
   }

@@ -12,11 +12,12 @@
 /// - The unknown cells visible from a cell are kept as a bitset over the
 ///   footprint's box, across decisions: blockers are only ever added, so the
 ///   set stays a superset of the visible unknown cells (intersected with the
-///   mask when used) until an occupied cell is discovered within the box
-///   (blocks of 8 x 8 cells record when and where). For the laser, only until
-///   one is discovered that the set holds: one it does not hold was reached by
-///   no beam, so its being occupied cuts none. (Not so for lines of sight: the
-///   line to a cell may cross another cell whose own line is blocked.)
+///   mask when used). An occupied cell discovered within the box (blocks of
+///   8 x 8 cells record when and where) hides exactly the offsets whose line
+///   of sight crosses it (listed once per box cell), which leave the set, so a
+///   set is computed once per cache. For the laser, the set is recomputed when one is
+///   discovered that the set holds: one it does not hold was reached by no
+///   beam, so its being occupied cuts none.
 /// - A path's cells are the union of those bitsets, taken word by word, and
 ///   read out in increasing cell order.
 /// - The laser's scan also depends on the heading (the step's direction), so
@@ -85,10 +86,11 @@ class OccludedSweep {
   /// The same through the beam tree of heading slot `slot` (no range noise).
   void castBeamTree(const Belief& belief, Cell at, std::size_t slot, std::uint64_t* bits);
   void buildBeamTrees();
-  /// Whether no obstacle discovered since the set was computed can change it
-  /// (see the file comment); if none can, the set is brought forward to the
-  /// current update().
-  [[nodiscard]] bool current(CachedSet& set, Cell at) const;
+  /// Brings the set forward to the current update() when it can: for lines
+  /// of sight always, taking out the offsets that obstacles discovered since
+  /// hide; for the laser when no such obstacle is in the set (see the file
+  /// comment). Returns false when the set must be computed again.
+  [[nodiscard]] bool current(CachedSet& set, Cell at);
   void resetCache(const Belief& belief);
 
   Footprint footprint_;
@@ -128,6 +130,10 @@ class OccludedSweep {
   // (row_dx_[r] + k, row_dy_[r]) for k = 0, 1, ...
   std::vector<int> row_dx_, row_dy_;
   std::vector<std::uint32_t> row_first_;
+  // Lines of sight: offsets shadowed_[shadow_begin_[c] .. shadow_begin_[c + 1])
+  // cross box cell c ((dy + reach) rows_ + dx + reach) before their own cell.
+  std::vector<std::uint32_t> shadow_begin_;
+  std::vector<std::uint32_t> shadowed_;
   // While one cell's set is computed: its box's unknown offsets, and the
   // nodes' visibility (near the border, only nodes stamped ray_generation_).
   std::vector<std::uint32_t> unknown_;
