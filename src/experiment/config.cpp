@@ -722,21 +722,18 @@ std::string configToToml(const ExperimentConfig& c) {
   if (!c.name.empty()) root.insert("name", c.name);
   root.insert("episodes", c.episodes);
   root.insert("start", toString(c.world.start));
+  // The world's one serializer (its job params); the start policy is a
+  // top-level key in TOML, and a noise seed a TOML integer, not a string.
   toml::table world;
-  world.insert("sensor", toString(c.world.sensor.shape));
-  world.insert("radius", c.world.sensor.radius);
-  world.insert("occlusion", c.world.sensor.occlusion);
-  if (c.world.sensor.shape == SensorShape::Laser) {
-    const LaserParams& l = c.world.sensor.laser;
-    world.insert("range", l.range);
-    world.insert("fov", l.fov);
-    world.insert("beams", l.beams);
-    world.insert("range_noise", l.range_noise);
-    world.insert("noise_seed", static_cast<std::int64_t>(l.noise_seed));
+  const nlohmann::ordered_json world_json = nlohmann::ordered_json::parse(worldParamsJson(c.world));
+  for (const auto& [key, value] : world_json.items()) {
+    if (key == "start") continue;
+    if (key == "noise_seed") {
+      world.insert(key, static_cast<std::int64_t>(c.world.sensor.laser.noise_seed));
+    } else {
+      insertJson(world, key, value);
+    }
   }
-  world.insert("connectivity", c.world.connectivity == Connectivity::Eight ? 8 : 4);
-  world.insert("replan", toString(c.world.mode));
-  world.insert("max_steps", c.world.max_steps);
   root.insert("world", world);
   toml::array sets;
   for (const MapSetSpec& set : c.map_sets) {
