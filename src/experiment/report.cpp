@@ -419,7 +419,9 @@ std::string reportJson(const Report& r) {
     rows.push_back(row);
   }
   j["rows"] = rows;
-  return j.dump(2) + "\n";
+  // Labels come from the database as stored: bytes that are not UTF-8 are
+  // written as U+FFFD rather than refusing the whole report.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 std::string bandsCsv(const Report& r) {
