@@ -60,6 +60,10 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
     j = Json::parse(text.str());
   } catch (const Json::parse_error& e) {
     throw ParseError(file, "byte " + std::to_string(e.byte) + ": not valid JSON");
+  } catch (const Json::exception& e) {
+    // A number beyond a double's range (out_of_range 406) is found while
+    // parsing but is not a parse_error (found by fuzz_cost_to_go_model).
+    throw ParseError(file, std::string("not valid JSON: ") + e.what());
   }
   // A key of the wrong JSON type (a string "format", a number for a layer)
   // makes nlohmann::json throw; it is reported like every other malformed key.

@@ -225,12 +225,13 @@ TEST_F(CostToGoModelTest, MalformedFilesNameTheKey) {
 }
 
 // Inputs from fuzzing (fuzz/regressions/cost_to_go_model/): keys of the wrong
-// JSON type and numbers beyond float's range are ParseErrors naming the file,
-// not nlohmann::json exceptions or undefined float conversions.
+// JSON type, numbers beyond float's range and numbers beyond double's range
+// (nlohmann's out_of_range while parsing) are ParseErrors naming the file, not
+// nlohmann::json exceptions or undefined float conversions.
 TEST_F(CostToGoModelTest, MistypedKeysAndHugeNumbersAreParseErrors) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "fuzz" / "regressions" / "cost_to_go_model";
   for (const char* name : {"format_number.json", "version_string.json", "layer_not_object.json",
-                           "weight_beyond_float.json"}) {
+                           "weight_beyond_float.json", "number_overflow.json"}) {
     try {
       CostToGoModel::load(dir / name);
       ADD_FAILURE() << "no error for " << name;
