@@ -14,7 +14,9 @@
 #          seed 1: regression on the scalars (the shipped recipe), on scalars +
 #          global view and on all 392 inputs; listwise and pairwise on the
 #          scalars; each once on each dataset; and the shipped recipe with
-#          training seeds SCOUT_SPREAD_SEEDS (default "2 3") on each dataset.
+#          training seeds SCOUT_SPREAD_SEEDS (default "2 3") on each dataset;
+#          on the more-decisions arm also with batches larger by its factor
+#          of maps (the same number of gradient steps), seeds 1 2 3.
 #   score: validation regret (every 5th map) on the trainer's own labels and,
 #          for every model and the shipped models/cost_to_go.json, on the
 #          K-seed labels (scripts/ctg_regret.py).
@@ -114,6 +116,20 @@ for d in "${datasets[@]}"; do
     models+=("$name")
   done
 done
+# More data at the same number of gradient steps: the more-decisions arm with
+# batches as many times larger as it has maps (2 epochs at most), seeds 1 2 3.
+if [ "$more" -gt 0 ]; then
+  batch=$(( 256 * more / maps ))
+  for seed in 1 2 3; do
+    name="k1x$more-scalars-regression-batch$batch-seed$seed"
+    model="$work/model_$name.json"
+    [ -f "$model" ] || "$python" scripts/train_cost_to_go.py --data "$work/k1x$more" --out "$model" \
+      --loss regression --inputs scalars --epochs 2 --batch "$batch" --seed "$seed" \
+      > "$work/train_$name.json" 2> "$work/train_$name.log"
+    stamp "trained $name: $(cat "$work/train_$name.json")"
+    models+=("$name")
+  done
+fi
 
 specs=("shipped=models/cost_to_go.json")
 for name in "${models[@]}"; do specs+=("$name=$work/model_$name.json"); done
