@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "avx2_clones.hpp"
 #include "scout/core/error.hpp"
 
 namespace scout::learn {
@@ -146,9 +147,7 @@ template <std::size_t C, std::size_t H>
 // On x86-64 an AVX2 copy is compiled beside the baseline one and picked at
 // load time by the CPU: wider vectors, the same operations in the same order
 // (floating-point contraction stays off), so the same results.
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+SCOUT_AVX2_CLONES
 void PooledCnn::forward(std::span<const float> pooled, std::span<double> out) {
   if (pooled.size() != out.size() * kPooledValues) {
     throw ParameterError(

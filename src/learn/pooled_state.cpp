@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "avx2_clones.hpp"
 #include "scout/core/error.hpp"
 
 namespace scout::learn {
@@ -141,9 +142,7 @@ void PooledStateCutter::update(const Belief& belief) {
 
 // An AVX2 copy beside the baseline one, picked by the CPU at load time
 // (integer sums: the same results either way).
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+SCOUT_AVX2_CLONES
 void PooledStateCutter::cut(const Belief& belief, std::span<const Candidate> candidates,
                             std::span<float> out) {
   requireSize("pooled states", out.size(), candidates.size() * kPooledValues);
