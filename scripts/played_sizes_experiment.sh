@@ -22,11 +22,11 @@
 #
 # Usage: scripts/played_sizes_experiment.sh BUILD_DIR [WORK]
 set -euo pipefail
-build=${1:?usage: scripts/played_sizes_experiment.sh BUILD_DIR [WORK]}
-work=${2:-$build/played-sizes}
+build=$(realpath "${1:?usage: scripts/played_sizes_experiment.sh BUILD_DIR [WORK]}")
+work=$(realpath -m "${2:-$build/played-sizes}")
 scout="$build/scout"
 python=/usr/bin/python3
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.."  # for scripts/train_cost_to_go.py; the paths above are absolute
 mkdir -p "$work"
 t0=$(date +%s)
 
