@@ -71,18 +71,23 @@ void BM_CostToGoLabels(benchmark::State& state) {
 BENCHMARK(BM_CostToGoLabels)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Whole episodes; counters give the mean time per decision. Arg 0: cost-utility
-// 1:15, arg 1: learned (the shipped cost-to-go model), arg 2: the bound.
+// 1:15, arg 1: learned (the shipped cost-to-go model), arg 2: the bound, arg 3:
+// learned with N = 30, k = 24 (as configs/beyond.toml runs it).
 void BM_Decision(benchmark::State& state) {
   const Episode e = paperMap(1);
   std::unique_ptr<learn::CostToGoModel> model;
   PlannerConfig config = defaultPlannerConfig("cost-utility");
-  if (state.range(0) == 1) {
+  if (state.range(0) == 1 || state.range(0) == 3) {
     if (!std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
       state.SkipWithError("no shipped cost-to-go model (make model-learned)");
       return;
     }
     model = learn::CostToGoModel::load(SCOUT_DEFAULT_COST_TO_GO_MODEL);
     config = defaultPlannerConfig("learned");
+    if (state.range(0) == 3) {
+      config.frontier.sampling.n = 30;
+      config.frontier.sampling.k = 24;
+    }
   } else if (state.range(0) == 2) {
     config = defaultPlannerConfig("bound");
   }
@@ -99,7 +104,7 @@ void BM_Decision(benchmark::State& state) {
   }
   state.counters["us/decision"] = decision_time * 1e6 / static_cast<double>(decisions);
 }
-BENCHMARK(BM_Decision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Decision)->Arg(0)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Decision)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

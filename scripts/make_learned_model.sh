@@ -22,8 +22,11 @@ python=/usr/bin/python3
 rounds=${SCOUT_DAGGER_ROUNDS:-2}
 maps0=${SCOUT_MAPS_ROUND0:-48}
 maps=${SCOUT_MAPS_PER_ROUND:-24}
-# The recipe chosen on development maps (configs/README.md, "The learned planner").
-train_args=(--loss regression --inputs scalars --epochs 25 --seed 1)
+# The recipe chosen on development maps (configs/README.md, "How the learned
+# planner was chosen"): regression on the decision features and the unknown
+# share, 5 epochs, the last epoch kept; three training seeds averaged.
+train_args=(--loss regression --inputs decision,6 --epochs 5 --select last)
+seeds=(1 2 3)
 mkdir -p "$work"
 t0=$(date +%s)
 
@@ -58,9 +61,18 @@ for round in $(seq 0 "$rounds"); do
   fi
   data+=("$work/round$round")
   model="$work/model_round$round.json"
-  [ -f "$model" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$model" \
-    "${train_args[@]}" > "$work/train_round$round.json" 2> "$work/train_round$round.log"
-  echo "round $round: $(cat "$work/train_round$round.json")"
+  if [ ! -f "$model" ]; then
+    members=()
+    for seed in "${seeds[@]}"; do
+      member="$work/model_round${round}_seed$seed.json"
+      [ -f "$member" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" \
+        --out "$member" "${train_args[@]}" --seed "$seed" \
+        > "$work/train_round${round}_seed$seed.json" 2> "$work/train_round${round}_seed$seed.log"
+      echo "round $round, seed $seed: $(cat "$work/train_round${round}_seed$seed.json")"
+      members+=("$member")
+    done
+    "$python" scripts/ensemble_cost_to_go.py --out "$model" "${members[@]}" > /dev/null
+  fi
   echo "round $round, development maps (S against cost-utility 1:15):"
   evaluate "$(realpath "$model")" "round$round"
 done

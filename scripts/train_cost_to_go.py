@@ -3,7 +3,8 @@
 folders and writes it as the JSON file that scout's own forward pass reads
 (include/scout/learn/cost_to_go_model.hpp).
 
-The network is a small MLP over the 392 CostToGoFeatures; its output, times
+The network is a small MLP over the 402 CostToGoFeatures (392 for datasets
+made before the decision features); its output, times
 `output_scale`, is the predicted centred cost-to-go [steps] (label minus the
 mean label of the candidate's decision). A planner only ranks the candidates of
 one decision, so every loss here looks at decisions:
@@ -32,7 +33,8 @@ import time
 import numpy as np
 import torch
 
-FEATURES = 392
+FEATURES = 402  # cost_to_go_features.hpp; datasets of the older layout have 392
+OLD_FEATURES = 392
 
 
 def load(dirs):
@@ -48,8 +50,12 @@ def load(dirs):
         if card.get("format") != "scout-ctg-dataset":
             sys.exit(f"{card_path}: format is {card.get('format')!r}, expected 'scout-ctg-dataset'")
         x = np.load(os.path.join(d, "features.npy"))
-        if x.ndim != 2 or x.shape[1] != FEATURES:
-            sys.exit(f"{d}/features.npy: shape {x.shape}, expected [n, {FEATURES}]")
+        if x.ndim != 2 or x.shape[1] not in (FEATURES, OLD_FEATURES):
+            sys.exit(f"{d}/features.npy: shape {x.shape}, expected [n, {FEATURES}] "
+                     f"(or [n, {OLD_FEATURES}], the older layout)")
+        if xs and x.shape[1] != xs[0].shape[1]:
+            sys.exit(f"{d}/features.npy: {x.shape[1]} features, but {dirs[0]} has "
+                     f"{xs[0].shape[1]}: the datasets must share one layout")
         y = np.load(os.path.join(d, "centred.npy"))
         i = np.load(os.path.join(d, "decision_ids.npy")).astype(np.int64)
         m = np.load(os.path.join(d, "map_ids.npy")).astype(np.int64)
@@ -82,8 +88,8 @@ def group(ids):
     return torch.from_numpy(index), torch.from_numpy(mask)
 
 
-def mlp(hidden):
-    layers, inputs = [], FEATURES
+def mlp(hidden, features):
+    layers, inputs = [], features
     for h in hidden:
         layers += [torch.nn.Linear(inputs, h), torch.nn.ReLU()]
         inputs = h
@@ -137,8 +143,12 @@ def main():
     ap.add_argument("--val-every", type=int, default=5, help="every n-th map is validation")
     ap.add_argument("--patience", type=int, default=6)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--select", choices=["regret", "loss", "last"], default="regret",
+                    help="which epoch's weights to keep: the lowest validation regret, the "
+                         "lowest validation loss, or the last epoch run")
     ap.add_argument("--inputs", default="scalars,local,middle,global",
-                    help="feature groups the network sees (the others get zero weights)")
+                    help="feature groups (or single feature indices) the network sees; "
+                         "the others get zero weights")
     args = ap.parse_args()
     for name in ("epochs", "batch", "val_every", "patience"):
         if getattr(args, name) < 1:
@@ -153,19 +163,29 @@ def main():
         sys.exit(f"--hidden {args.hidden}: expected widths in [1, 4096]")
 
     groups = {"scalars": range(0, 8), "local": range(8, 136), "middle": range(136, 264),
-              "global": range(264, 392)}
+              "global": range(264, 392), "decision": range(392, 402),
+              # the decision features' parts (cost_to_go_features.hpp)
+              "relative": range(392, 396), "spread": range(396, 398),
+              "windows": range(398, 400), "pocket": range(400, 402)}
     inputs = [g for g in args.inputs.split(",") if g]
+    for g in inputs:  # a group's name or one feature's index
+        if g not in groups and g.isdigit() and int(g) < FEATURES:
+            groups[g] = range(int(g), int(g) + 1)
     if not inputs or any(g not in groups for g in inputs):
         sys.exit(f"--inputs {args.inputs}: expected a comma-separated subset of "
-                 + ",".join(groups))
-    unused = np.ones(FEATURES, dtype=bool)
-    for g in inputs:
-        unused[list(groups[g])] = False
+                 + ",".join(groups) + f", or feature indices below {FEATURES}")
     t0 = time.time()
     torch.set_num_threads(1)
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
     x, y, ids, maps, cards = load(args.data)
+    features = x.shape[1]
+    unused = np.ones(features, dtype=bool)
+    for g in inputs:
+        if groups[g].stop > features:
+            sys.exit(f"--inputs {args.inputs}: the datasets have the older {features}-feature "
+                     f"layout, without the {g} features")
+        unused[list(groups[g])] = False
     val = (maps % args.val_every) == 0
     if val.all() or not val.any():
         sys.exit("need maps for both training and validation (see --val-every)")
@@ -186,7 +206,7 @@ def main():
     val_index, val_mask = group(ids[va])
     val_index = torch.from_numpy(va)[val_index]
 
-    net = mlp(hidden)
+    net = mlp(hidden, features)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
 
     def evaluate(index, mask):
@@ -216,8 +236,9 @@ def main():
         print(f"epoch {epoch + 1}: val loss {vloss:.4f}, regret {regret * scale:.2f} steps "
               f"(random {regret_random * scale:.2f}, cost-utility {regret_cu * scale:.2f})",
               file=sys.stderr)
-        if regret < best[0]:
-            best = (regret, {k: v.clone() for k, v in net.state_dict().items()}, epoch + 1)
+        criterion = {"regret": regret, "loss": vloss, "last": -epoch}[args.select]
+        if criterion < best[0]:
+            best = (criterion, {k: v.clone() for k, v in net.state_dict().items()}, epoch + 1)
         elif epoch + 1 - best[2] >= args.patience:
             break
     net.load_state_dict(best[1])
@@ -240,7 +261,7 @@ def main():
     model = {
         "format": "scout-ctg",
         "version": 1,
-        "features": FEATURES,
+        "features": features,
         "input_mean": [float(v) for v in mean],
         "input_std": [float(v) for v in std],
         "layers": [{"weight": l.weight.detach().double().tolist(),
@@ -256,6 +277,7 @@ def main():
             "loss": args.loss, "hidden": hidden, "inputs": inputs, "epochs_run": len(history),
             "best_epoch": best[2], "lr": args.lr, "weight_decay": args.weight_decay,
             "tau": args.tau, "margin": args.margin, "batch": args.batch, "seed": args.seed,
+            "select": args.select,
             "label_std_steps": scale,
             "val_loss": vloss,
             "val_regret_steps": regret * scale,

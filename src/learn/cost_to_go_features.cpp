@@ -1,6 +1,7 @@
 #include "scout/learn/cost_to_go_features.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "scout/core/error.hpp"
 
@@ -50,6 +51,54 @@ void writeBlock(float* view, int block_index, int area, int unknown, int occupie
   view[kBlocks + block_index] = area > 0 ? static_cast<float>(occupied / a) : 1.0f;
 }
 
+// Features 392 .. 397: the candidate against the others of its decision.
+// In steps, not shares of the map: a step costs the same on every map size.
+void decisionRelative(std::span<const Candidate> candidates, std::size_t i, float* out) {
+  bool any_reachable = false;
+  for (const Candidate& c : candidates) any_reachable = any_reachable || c.reachable;
+  const auto inR = [&](const Candidate& c) { return c.reachable || !any_reachable; };
+  const auto utility = [](const Candidate& c) { return c.h1 - 15.0 * c.h2; };
+  const auto distance = [](Cell a, Cell b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  const Candidate& me = candidates[i];
+  const Cell from = me.path.empty() ? me.point : me.path.front();
+  double max_h1 = me.h1, min_h2 = me.h2, max_u = utility(me);
+  int others = 0, better = 0;
+  double nearest = 0, sum_from_p = 0, sum_from_a = 0;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const Candidate& c = candidates[j];
+    if (!inR(c)) continue;
+    max_h1 = std::max(max_h1, c.h1);
+    min_h2 = std::min(min_h2, c.h2);
+    max_u = std::max(max_u, utility(c));
+    if (j == i) continue;
+    ++others;
+    better += utility(c) > utility(me);
+    const double d = distance(me.point, c.point);
+    nearest = others == 1 ? d : std::min(nearest, d);
+    sum_from_p += d;
+    sum_from_a += distance(from, c.point);
+  }
+  out[0] = static_cast<float>((me.h1 - max_h1) / 100.0);
+  out[1] = static_cast<float>((me.h2 - min_h2) / 100.0);
+  out[2] = static_cast<float>((utility(me) - max_u) / 100.0);
+  out[3] = others > 0 ? static_cast<float>(static_cast<double>(better) / others) : 0.0f;
+  out[4] = static_cast<float>(nearest / 100.0);
+  out[5] = others > 0 ? static_cast<float>((sum_from_p - sum_from_a) / others / 100.0) : 0.0f;
+}
+
+constexpr int kWindowHalf[2] = {8, 24};  // features 398, 399: windows of 17 and 49 cells
+
+// Features 398 .. 401 from the unknown counts of the two windows after the
+// scan and the size of the unknown regions the scan leaves.
+void writeLeftovers(const int unknown_in_window[2], std::int64_t leftover, float* out) {
+  for (int k = 0; k < 2; ++k) {
+    const double side = 2 * kWindowHalf[k] + 1;
+    out[k] = static_cast<float>(unknown_in_window[k] / (side * side));
+  }
+  out[2] = static_cast<float>(static_cast<double>(leftover) / 1000.0);
+  out[3] = static_cast<float>(std::log1p(static_cast<double>(leftover)) / 10.0);
+}
+
 void requireFeatureSpace(std::size_t candidates, std::size_t values) {
   requireSize("cost-to-go features", values, candidates * kCostToGoFeatures);
 }
@@ -58,9 +107,12 @@ void requireFeatureSpace(std::size_t candidates, std::size_t values) {
 
 CostToGoViews viewsOfInputs(std::span<const int> inputs) {
   CostToGoViews views{{false, false, false}};
+  views.decision = false;
   for (const int k : inputs) {
-    if (k >= kCostToGoScalars && k < kCostToGoFeatures) {
+    if (k >= kCostToGoScalars && k < kCostToGoViewFeatures) {
       views.view[(k - kCostToGoScalars) / (2 * kBlocks)] = true;
+    } else if (k >= kCostToGoViewFeatures && k < kCostToGoFeatures) {
+      views.decision = true;
     }
   }
   return views;
@@ -109,6 +161,36 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
                                    table[y1 * stride + x0] + table[y0 * stride + x0],
                                inside};
   };
+  const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (views.decision) {  // 4-connected regions of unknown cells, labelled once
+    region_.assign(cells, -1);
+    region_size_.clear();
+    for (std::size_t seed = 0; seed < cells; ++seed) {
+      if (mask[seed] != 0 || region_[seed] >= 0) continue;
+      const auto label = static_cast<std::int32_t>(region_size_.size());
+      queue_.assign(1, static_cast<std::uint32_t>(seed));
+      region_[seed] = label;
+      for (std::size_t head = 0; head < queue_.size(); ++head) {
+        const std::uint32_t at = queue_[head];
+        const int x = static_cast<int>(at % static_cast<std::uint32_t>(w));
+        const int y = static_cast<int>(at / static_cast<std::uint32_t>(w));
+        const auto visit = [&](int nx, int ny) {
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) return;
+          const std::size_t n = static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(nx);
+          if (mask[n] != 0 || region_[n] >= 0) return;
+          region_[n] = label;
+          queue_.push_back(static_cast<std::uint32_t>(n));
+        };
+        visit(x - 1, y);
+        visit(x + 1, y);
+        visit(x, y - 1);
+        visit(x, y + 1);
+      }
+      region_size_.push_back(static_cast<std::int32_t>(queue_.size()));
+    }
+    region_seen_.assign(region_size_.size(), -1);
+  }
   // The global view's blocks by column and row.
   std::vector<int> column_block(static_cast<std::size_t>(w)),
       row_block(static_cast<std::size_t>(h));
@@ -156,6 +238,36 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
         }
       }
     }
+    float* decision = f + kCostToGoViewFeatures;
+    if (!views.decision) {
+      std::fill(decision, decision + kCostToGoDecisionFeatures, 0.0f);
+      continue;
+    }
+    decisionRelative(candidates, i, decision);
+    int unknown_in_window[2];
+    std::int64_t touched = 0;
+    int fresh_in_window[2] = {0, 0};
+    for (const std::uint32_t index : c.newly_explored) {
+      const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
+      const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
+      for (int k = 0; k < 2; ++k) {
+        fresh_in_window[k] +=
+            std::abs(x - c.point.x) <= kWindowHalf[k] && std::abs(y - c.point.y) <= kWindowHalf[k];
+      }
+      const std::int32_t r = region_[index];
+      if (region_seen_[static_cast<std::size_t>(r)] != static_cast<std::int32_t>(i)) {
+        region_seen_[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(i);
+        touched += region_size_[static_cast<std::size_t>(r)];
+      }
+    }
+    for (int k = 0; k < 2; ++k) {
+      const int half = kWindowHalf[k];
+      const Rect window{c.point.x - half, c.point.y - half, c.point.x + half + 1,
+                        c.point.y + half + 1};
+      unknown_in_window[k] = sum(unknown_, window).first - fresh_in_window[k];
+    }
+    writeLeftovers(unknown_in_window, touched - static_cast<std::int64_t>(c.newly_explored.size()),
+                   decision + 6);
   }
 }
 
@@ -195,6 +307,42 @@ void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> 
         }
       }
     }
+    float* decision = f + kCostToGoViewFeatures;
+    decisionRelative(candidates, i, decision);
+    int unknown_in_window[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      for (int y = c.point.y - kWindowHalf[k]; y <= c.point.y + kWindowHalf[k]; ++y) {
+        for (int x = c.point.x - kWindowHalf[k]; x <= c.point.x + kWindowHalf[k]; ++x) {
+          unknown_in_window[k] += temp.contains(Cell{x, y}) && temp(Cell{x, y}) == 0;
+        }
+      }
+    }
+    // Flood every unknown region (before the scan) that holds a cell the scan explores.
+    std::vector<char> seen(temp.size(), 0);
+    std::int64_t touched = 0;
+    const Mask& mask = belief.mask();
+    for (const std::uint32_t index : c.newly_explored) {
+      if (seen[index]) continue;
+      std::vector<Cell> stack{Cell{static_cast<int>(index % static_cast<std::uint32_t>(w)),
+                                   static_cast<int>(index / static_cast<std::uint32_t>(w))}};
+      seen[index] = 1;
+      while (!stack.empty()) {
+        const Cell at = stack.back();
+        stack.pop_back();
+        ++touched;
+        for (const Cell n : {Cell{at.x - 1, at.y}, Cell{at.x + 1, at.y}, Cell{at.x, at.y - 1},
+                             Cell{at.x, at.y + 1}}) {
+          if (!mask.contains(n) || mask(n) != 0) continue;
+          const std::size_t k = static_cast<std::size_t>(n.y) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(n.x);
+          if (seen[k]) continue;
+          seen[k] = 1;
+          stack.push_back(n);
+        }
+      }
+    }
+    writeLeftovers(unknown_in_window, touched - static_cast<std::int64_t>(c.newly_explored.size()),
+                   decision + 6);
   }
 }
 

@@ -72,14 +72,26 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
       throw ParseError(file, "format: expected \"" + std::string(kCostToGoFormat) + "\"");
     }
     if (j.value("version", 0) != 1) throw ParseError(file, "version: expected 1");
-    if (j.value("features", 0) != kCostToGoFeatures) {
-      throw ParseError(file, "features: expected " + std::to_string(kCostToGoFeatures));
+    // A model of the layout before the decision features reads the first 392
+    // features; it is widened with zero weights so that one forward pass serves both.
+    const int features = j.value("features", 0);
+    if (features != kCostToGoFeatures && features != kCostToGoViewFeatures) {
+      throw ParseError(file, "features: expected " + std::to_string(kCostToGoFeatures) + " (or " +
+                                 std::to_string(kCostToGoViewFeatures) +
+                                 ", the layout before the decision features)");
     }
+    const auto widen = [](std::vector<float> values, float fill) {
+      values.resize(kCostToGoFeatures, fill);
+      return values;
+    };
     auto model = std::make_unique<CostToGoModel>();
     model->path_ = path;
-    model->mean_ = floats(j.value("input_mean", Json()), file, "input_mean", kCostToGoFeatures);
-    const std::vector<float> std_dev =
-        floats(j.value("input_std", Json()), file, "input_std", kCostToGoFeatures);
+    model->mean_ = widen(floats(j.value("input_mean", Json()), file, "input_mean",
+                                static_cast<std::size_t>(features)),
+                         0.0f);
+    const std::vector<float> std_dev = widen(
+        floats(j.value("input_std", Json()), file, "input_std", static_cast<std::size_t>(features)),
+        1.0f);
     for (const float s : std_dev) {
       if (!(s > 0)) throw ParseError(file, "input_std: expected positive numbers");
       model->inv_std_.push_back(1.0f / s);
@@ -88,7 +100,7 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
     if (!layers.is_array() || layers.empty() || layers.size() > 8) {
       throw ParseError(file, "layers: expected an array of 1 .. 8 layers");
     }
-    int inputs = kCostToGoFeatures;
+    int inputs = features;
     for (std::size_t l = 0; l < layers.size(); ++l) {
       const std::string key = "layers[" + std::to_string(l) + "]";
       const Json& weight = layers[l].value("weight", Json());
@@ -103,7 +115,9 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
             floats(weight[r], file, key + ".weight[" + std::to_string(r) + "]",
                    static_cast<std::size_t>(inputs));
         layer.weight.insert(layer.weight.end(), row.begin(), row.end());
+        if (l == 0) layer.weight.resize(layer.weight.size() + (kCostToGoFeatures - features), 0.0f);
       }
+      if (l == 0) layer.inputs = kCostToGoFeatures;
       layer.bias = floats(layers[l].value("bias", Json()), file, key + ".bias",
                           static_cast<std::size_t>(layer.outputs));
       inputs = layer.outputs;

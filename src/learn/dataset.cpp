@@ -448,11 +448,12 @@ void finalize(const Json& params, const fs::path& dir, const fs::path& shards,
   Json card = params;
   card["status"] = "complete";
   if (cost_to_go) {
-    card["files"] = {{"features", "features.npy: float32 [n, 392]"},
-                     {"labels", "labels.npy: float32 [n], rollout cost [steps]"},
-                     {"centred", "centred.npy: float32 [n], label minus its decision's mean"},
-                     {"decision_ids", "decision_ids.npy: int32 [n], unique per decision"},
-                     {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
+    card["files"] = {
+        {"features", "features.npy: float32 [n, " + std::to_string(kCostToGoFeatures) + "]"},
+        {"labels", "labels.npy: float32 [n], rollout cost [steps]"},
+        {"centred", "centred.npy: float32 [n], label minus its decision's mean"},
+        {"decision_ids", "decision_ids.npy: int32 [n], unique per decision"},
+        {"map_ids", "map_ids.npy: int32 [n], the map index j"}};
   } else {
     card["files"] = {{"states", "states.npy: uint8 [n, 625]"},
                      {"labels", "labels.npy: float32 [n]"},

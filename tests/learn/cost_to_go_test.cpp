@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -72,14 +73,18 @@ TEST(CostToGoFeatures, ViewsLeftOutAreZeroAndTheRestUnchanged) {
   forEachDecision(50, 50, 29, [&](const Belief& b, const Decision& d) {
     std::vector<float> all(d.candidates.size() * kCostToGoFeatures);
     full.compute(b, d.candidates, all);
-    for (int subset = 0; subset < 8; ++subset) {
-      const CostToGoViews views{{(subset & 1) != 0, (subset & 2) != 0, (subset & 4) != 0}};
+    for (int subset = 0; subset < 16; ++subset) {
+      const CostToGoViews views{{(subset & 1) != 0, (subset & 2) != 0, (subset & 4) != 0},
+                                (subset & 8) != 0};
       std::vector<float> some(all.size(), -1.0f);
       part.compute(b, d.candidates, some, views);
       for (std::size_t i = 0; i < d.candidates.size(); ++i) {
         for (int k = 0; k < kCostToGoFeatures; ++k) {
           const std::size_t at = i * kCostToGoFeatures + static_cast<std::size_t>(k);
-          const bool kept = k < kCostToGoScalars || views.view[(k - kCostToGoScalars) / kViewSize];
+          const bool kept =
+              k < kCostToGoScalars ||
+              (k < kCostToGoViewFeatures ? views.view[(k - kCostToGoScalars) / kViewSize]
+                                         : views.decision);
           ASSERT_EQ(some[at], kept ? all[at] : 0.0f) << "subset " << subset << ", feature " << k;
         }
       }
@@ -93,14 +98,84 @@ TEST(CostToGoFeatures, ViewsOfInputsNamesTheViewsHoldingThem) {
   constexpr int kViewSize = 2 * kCostToGoViewSide * kCostToGoViewSide;
   const std::vector<int> scalars_only{0, 3, 7};
   EXPECT_FALSE(viewsOfInputs(scalars_only).any());
-  const std::vector<int> local_and_global{1, kCostToGoScalars, kCostToGoFeatures - 1};
+  const std::vector<int> local_and_global{1, kCostToGoScalars, kCostToGoViewFeatures - 1,
+                                          kCostToGoFeatures - 1};
   const CostToGoViews v = viewsOfInputs(local_and_global);
   EXPECT_TRUE(v.view[0]);
   EXPECT_FALSE(v.view[1]);
   EXPECT_TRUE(v.view[2]);
+  EXPECT_TRUE(v.decision);  // kCostToGoFeatures - 1 is the last decision feature
   const std::vector<int> middle{kCostToGoScalars + kViewSize};
   EXPECT_TRUE(viewsOfInputs(middle).view[1]);
   EXPECT_FALSE(viewsOfInputs(middle).view[0]);
+  EXPECT_FALSE(viewsOfInputs(middle).decision);
+  const std::vector<int> first_decision{kCostToGoViewFeatures};
+  EXPECT_TRUE(viewsOfInputs(first_decision).decision);
+  EXPECT_FALSE(viewsOfInputs(first_decision).view[2]);
+}
+
+// The decision features on a hand-made belief: a 20 x 10 map, explored but
+// for a 3 x 3 pocket in the corner (0..2, 0..2) and the columns x >= 15.
+TEST(CostToGoFeatures, DecisionFeaturesByHand) {
+  const OccupancyGrid truth(20, 10, CellState::Free);
+  Belief belief(20, 10);
+  const Footprint one_cell(SensorModel{SensorShape::Square, 0, false});
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 0; x < 15; ++x) {
+      if (x > 2 || y > 2) belief.scan(truth, Cell{x, y}, one_cell);
+    }
+  }
+  const auto cell = [](int x, int y) { return static_cast<std::uint32_t>(y * 20 + x); };
+  std::vector<Candidate> c(3);
+  // 0: scans the whole pocket, 6 steps away.
+  c[0].point = {3, 3};
+  c[0].reachable = true;
+  c[0].path = {{8, 4}, {3, 3}};
+  c[0].h1 = 9;
+  c[0].h2 = 6;
+  for (int y = 0; y <= 2; ++y)
+    for (int x = 0; x <= 2; ++x) c[0].newly_explored.push_back(cell(x, y));
+  std::sort(c[0].newly_explored.begin(), c[0].newly_explored.end());
+  // 1: two cells of the big region (x >= 15, 50 cells), 2 steps away.
+  c[1].point = {14, 5};
+  c[1].reachable = true;
+  c[1].path = {{10, 5}, {14, 5}};
+  c[1].h1 = 2;
+  c[1].h2 = 2;
+  c[1].newly_explored = {cell(15, 5), cell(15, 6)};
+  // 2: unreachable, left out of the comparisons.
+  c[2].point = {0, 9};
+  c[2].h1 = 100;
+  std::vector<float> fast(3 * kCostToGoFeatures), reference(fast.size());
+  CostToGoFeatures features;
+  features.compute(belief, c, fast);
+  referenceCostToGoFeatures(belief, c, reference);
+  ASSERT_EQ(fast, reference);
+  const float* d0 = fast.data() + kCostToGoViewFeatures;
+  const float* d1 = d0 + kCostToGoFeatures;
+  EXPECT_FLOAT_EQ(d0[0], 0.0f);  // the largest h1 of R
+  EXPECT_FLOAT_EQ(d1[0], static_cast<float>(-7 / 100.0));
+  EXPECT_FLOAT_EQ(d0[1], static_cast<float>(4 / 100.0));  // 6 steps against 2
+  EXPECT_FLOAT_EQ(d1[1], 0.0f);
+  // u = h1 - 15 h2: -81 and -28.
+  EXPECT_FLOAT_EQ(d0[2], static_cast<float>(-53 / 100.0));
+  EXPECT_FLOAT_EQ(d1[2], 0.0f);
+  EXPECT_FLOAT_EQ(d0[3], 1.0f);  // the one other candidate of R is better
+  EXPECT_FLOAT_EQ(d1[3], 0.0f);
+  const double apart = std::hypot(11, 2);
+  EXPECT_FLOAT_EQ(d0[4], static_cast<float>(apart / 100.0));
+  EXPECT_FLOAT_EQ(d0[5], static_cast<float>((apart - std::hypot(6, 1)) / 100.0));
+  EXPECT_FLOAT_EQ(d1[5], static_cast<float>((apart - std::hypot(7, 2)) / 100.0));
+  // Candidate 0 leaves nothing of the pocket; candidate 1 leaves 48 of 50 cells.
+  EXPECT_FLOAT_EQ(d0[8], 0.0f);
+  EXPECT_FLOAT_EQ(d0[9], 0.0f);
+  EXPECT_FLOAT_EQ(d1[8], static_cast<float>(48 / 1000.0));
+  EXPECT_FLOAT_EQ(d1[9], static_cast<float>(std::log1p(48.0) / 10.0));
+  // The 17 x 17 window around (14, 5): columns 6 .. 22 (15 .. 19 inside), rows 0 .. 9
+  // inside: 50 unknown cells, minus the 2 scanned.
+  EXPECT_FLOAT_EQ(d1[6], static_cast<float>(48 / 289.0));
+  // Around (3, 3): the pocket is scanned, columns 15 .. 19 are out of reach (x <= 11).
+  EXPECT_FLOAT_EQ(d0[6], 0.0f);
 }
 
 // A model with seeded random weights, written as scripts/train_cost_to_go.py would.
@@ -166,6 +241,39 @@ TEST_F(CostToGoModelTest, FastInferenceEqualsThePlainReference) {
   });
   EXPECT_GT(decisions, 10U);
   EXPECT_GT(largest, 1.0);  // the outputs are not all near zero
+}
+
+// A model of the 392-feature layout (before the decision features) predicts
+// what the same network widened with zero weights does.
+TEST_F(CostToGoModelTest, OlderLayoutReadsTheFirst392Features) {
+  const fs::path wide = writeRandomModel(dir_, 5);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(wide));
+  for (int k = kCostToGoViewFeatures; k < kCostToGoFeatures; ++k) {
+    for (auto& row : j["layers"][0]["weight"]) row[static_cast<std::size_t>(k)] = 0.0;
+  }
+  std::ofstream(dir_ / "wide.json") << j.dump();
+  j["features"] = kCostToGoViewFeatures;
+  for (const char* key : {"input_mean", "input_std"}) {
+    j[key].erase(j[key].begin() + kCostToGoViewFeatures, j[key].end());
+  }
+  for (auto& row : j["layers"][0]["weight"])
+    row.erase(row.begin() + kCostToGoViewFeatures, row.end());
+  std::ofstream(dir_ / "narrow.json") << j.dump();
+  const auto a = CostToGoModel::load(dir_ / "wide.json");
+  const auto b = CostToGoModel::load(dir_ / "narrow.json");
+  std::size_t decisions = 0;
+  forEachDecision(50, 50, 23, [&](const Belief& belief, const Decision& d) {
+    std::vector<double> pa(d.candidates.size()), pb(d.candidates.size()), plain(pa.size());
+    a->predict(belief, d.candidates, pa);
+    b->predict(belief, d.candidates, pb);
+    b->referencePredict(belief, d.candidates, plain);
+    ASSERT_EQ(pa, pb);
+    for (std::size_t i = 0; i < pb.size(); ++i) {
+      ASSERT_NEAR(pb[i], plain[i], 1e-3 * (1 + std::abs(plain[i])));
+    }
+    ++decisions;
+  });
+  EXPECT_GT(decisions, 10U);
 }
 
 TEST(ShippedCostToGoModel, FastInferenceEqualsThePlainReference) {

@@ -21,6 +21,25 @@
 ///   middle blocks of 12 x 12 cells, the 96 x 96 window whose corner is p - 48
 ///   global the whole map, block (i, j) spanning columns floor(i W / 8) ..
 ///          floor((i + 1) W / 8) - 1 and rows alike
+///   then 10 decision features (from 392 on), which compare the candidate with
+///   the other reachable candidates of its decision (R; all candidates when
+///   none is reachable) and look at what its scan leaves unseen around it.
+///   They are in steps and cells, not shares of the map, because a step costs
+///   the same on every map size:
+///   392  (h1 - max_R h1) / 100
+///   393  (h2 - min_R h2) / 100
+///   394  (u - max_R u) / 100, u = h1 - 15 h2 (cost-utility 1:15's score)
+///   395  the share of the other candidates of R with a higher u, 0 .. 1
+///   396  Euclidean distance from p to the nearest other point of R / 100
+///        (0 when there is none)
+///   397  mean distance from p to the other points of R, minus the same mean
+///        from a, / 100 (> 0: the candidate leads away from the rest)
+///   398  unknown share of the 17 x 17 window centred on p after the scan
+///   399  the same for the 49 x 49 window (cells outside the map are not unknown)
+///   400  (cells of the 4-connected unknown regions the scan touches, minus
+///        those it explores) / 1000: the pocket it leaves behind
+///   401  log(1 + that count) / 10
+///   Models of the older 392-feature layout read only the first 392.
 ///
 /// Two implementations that must agree: CostToGoFeatures (summed-area tables
 /// built once per decision, temp_mask applied by subtracting the newly explored
@@ -38,17 +57,22 @@ namespace scout::learn {
 
 inline constexpr int kCostToGoScalars = 8;
 inline constexpr int kCostToGoViewSide = 8;
-inline constexpr int kCostToGoFeatures =
+/// The layout before the decision features, still read by older models.
+inline constexpr int kCostToGoViewFeatures =
     kCostToGoScalars + 3 * 2 * kCostToGoViewSide * kCostToGoViewSide;  // 392
+inline constexpr int kCostToGoDecisionFeatures = 10;
+inline constexpr int kCostToGoFeatures = kCostToGoViewFeatures + kCostToGoDecisionFeatures;  // 402
 
-/// The views (0 local, 1 middle, 2 global) that compute() fills. A model
-/// whose first layer gives a view zero weight needs none of it, and skipping
-/// it is most of a decision's cost (the 8 scalars are always filled).
+/// The views (0 local, 1 middle, 2 global) and the decision features that
+/// compute() fills. A model whose first layer gives a group zero weight needs
+/// none of it, and skipping a view is most of a decision's cost (the 8
+/// scalars are always filled).
 struct CostToGoViews {
   bool view[3] = {true, true, true};
-  [[nodiscard]] bool any() const noexcept { return view[0] || view[1] || view[2]; }
+  bool decision = true;
+  [[nodiscard]] bool any() const noexcept { return view[0] || view[1] || view[2] || decision; }
 };
-/// The views that hold at least one of these feature indices.
+/// The groups that hold at least one of these feature indices.
 CostToGoViews viewsOfInputs(std::span<const int> inputs);
 
 class CostToGoFeatures {
@@ -62,6 +86,10 @@ class CostToGoFeatures {
  private:
   std::vector<std::int32_t> unknown_;   // summed-area table, (W + 1) x (H + 1)
   std::vector<std::int32_t> occupied_;  // the same for known occupied cells
+  std::vector<std::int32_t> region_;    // unknown region of each cell, -1 for known ones
+  std::vector<std::int32_t> region_size_;
+  std::vector<std::int32_t> region_seen_;  // the last candidate that counted a region
+  std::vector<std::uint32_t> queue_;
 };
 
 /// The plain version (see the file comment), for tests.

@@ -8,7 +8,7 @@
 /// cheapest, and alpha, beta mix in H1 and H2.
 ///
 /// File: JSON (format "scout-ctg", `scripts/train_cost_to_go.py` writes it):
-///   {"format": "scout-ctg", "version": 1, "features": 392,
+///   {"format": "scout-ctg", "version": 1, "features": 402 (or 392),
 ///    "input_mean": [F], "input_std": [F],
 ///    "layers": [{"weight": [[out x in]], "bias": [out]}, ...],  ReLU between
 ///    "output_scale": s, "output_shift": m, "card": {...how it was made}}

@@ -51,7 +51,7 @@ const char* toString(DatasetLabel label) noexcept;
 DatasetLabel parseDatasetLabel(const std::string& name);
 
 /// Cost-to-go datasets (label = CostToGo) hold, instead of states.npy:
-///   features.npy     float32 [n, 392] CostToGoFeatures of each candidate
+///   features.npy     float32 [n, 402] CostToGoFeatures of each candidate
 ///   labels.npy       float32 [n]      the rollout cost on the true map [steps]
 ///   centred.npy      float32 [n]      label minus its decision's mean label
 ///   decision_ids.npy int32 [n]        the decision, unique in the dataset
