@@ -33,7 +33,8 @@ t0=$(date +%s)
 dataset() {  # round, planner, model (or "")
   local round=$1 planner=$2 model=$3
   local extra=()
-  [ -n "$model" ] && extra=(--planner-model "$model")
+  # The learned planner collects as configs/beyond.toml plays it (N = 30, k = 24).
+  [ -n "$model" ] && extra=(--planner-model "$model" --planner-N 30 --planner-k 24)
   local count=$maps
   [ "$round" = 0 ] && count=$maps0
   "$scout" dataset --label cost-to-go --planner "$planner" "${extra[@]}" --size 50 \

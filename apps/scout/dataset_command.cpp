@@ -31,6 +31,8 @@ struct DatasetOptions {
   int oracle_k = 12;
   int oracle_samples = 1;
   std::string planner = "paper";
+  int planner_n = 0;  // 0: the planner's own N and k
+  int planner_k = 0;
   int every = learn::DatasetParams{}.every;
   int jobs = 0;
   int radius = 3;
@@ -80,6 +82,10 @@ void run(const DatasetOptions& o) {
   p.oracle.samples = o.oracle_samples;
   p.oracle.sensor.radius = o.radius;
   p.planner = defaultPlannerConfig(o.planner);
+  requireInRange("--planner-N", o.planner_n, 0, 4096);
+  requireInRange("--planner-k", o.planner_k, 0, 4096);
+  if (o.planner_n > 0) p.planner.frontier.sampling.n = o.planner_n;
+  if (o.planner_k > 0) p.planner.frontier.sampling.k = o.planner_k;
   p.label = learn::parseDatasetLabel(o.label);
   p.rollout_base = defaultPlannerConfig(o.rollout_base);
   p.rollout_horizon = o.rollout_horizon;
@@ -151,6 +157,11 @@ void addDatasetCommand(CLI::App& app, int& exit_code) {
                   "Sampling draws averaged per label (1: SPEC; more: less label noise)")
       ->capture_default_str();
   cmd->add_option("--planner", o->planner, "Planner whose decisions are recorded (gamma = 0)")
+      ->capture_default_str();
+  cmd->add_option("--planner-N", o->planner_n,
+                  "Frontier points per decision of the recording planner (0: its default)")
+      ->capture_default_str();
+  cmd->add_option("--planner-k", o->planner_k, "Of which the nearest k (0: its default)")
       ->capture_default_str();
   cmd->add_option("--every", o->every, "Record every n-th decision")->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Maps in parallel (0: one per core)")

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "avx2_clones.hpp"
 #include "scout/core/error.hpp"
 
 namespace scout::learn {
@@ -132,6 +133,18 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
     model->scale_ = scale.get<double>();
     model->shift_ = shift.get<double>();
     model->card_text_ = j.value("card", Json::object()).dump();
+    for (Layer& layer : model->layers_) {
+      layer.nz_begin.push_back(0);
+      for (int o = 0; o < layer.outputs; ++o) {
+        for (int k = 0; k < layer.inputs; ++k) {
+          const float w = layer.weight[static_cast<std::size_t>(o) * layer.inputs + k];
+          if (w == 0.0f) continue;
+          layer.nz_input.push_back(k);
+          layer.nz_weight.push_back(w);
+        }
+        layer.nz_begin.push_back(layer.nz_input.size());
+      }
+    }
     const Layer& first = model->layers_.front();
     for (int k = 0; k < first.inputs; ++k) {
       for (int o = 0; o < first.outputs; ++o) {
@@ -148,38 +161,56 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
   }
 }
 
+namespace {
+
+// One layer over a batch of n candidates, feature-major (value k of candidate
+// i at k n + i). The inner loop runs over candidates, so it vectorises, while
+// each candidate still sums its inputs in input order (then the bias), the
+// order of a plain per-candidate loop. Zero weights are skipped: they add
+// nothing to a finite sum.
+SCOUT_AVX2_CLONES
+void denseLayer(const CostToGoModel::Layer& layer, const float* in, float* out, std::size_t n,
+                bool relu) {
+  for (int o = 0; o < layer.outputs; ++o) {
+    float* acc = out + static_cast<std::size_t>(o) * n;
+    std::fill(acc, acc + n, 0.0f);
+    for (std::size_t e = layer.nz_begin[static_cast<std::size_t>(o)];
+         e < layer.nz_begin[static_cast<std::size_t>(o) + 1]; ++e) {
+      const float w = layer.nz_weight[e];
+      const float* x = in + static_cast<std::size_t>(layer.nz_input[e]) * n;
+      for (std::size_t i = 0; i < n; ++i) acc[i] += w * x[i];
+    }
+    const float b = layer.bias[static_cast<std::size_t>(o)];
+    for (std::size_t i = 0; i < n; ++i) {
+      const float v = acc[i] + b;
+      acc[i] = relu ? std::max(v, 0.0f) : v;
+    }
+  }
+}
+
+}  // namespace
+
 void CostToGoModel::predictFeatures(std::span<const float> features, std::span<double> out) {
   requireSize("cost-to-go features", features.size(), out.size() * kCostToGoFeatures);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    std::vector<float>& x = activations_[0];
-    x.resize(kCostToGoFeatures);
-    const float* row = features.data() + i * kCostToGoFeatures;
-    for (int k = 0; k < kCostToGoFeatures; ++k) {
-      x[static_cast<std::size_t>(k)] =
-          (row[k] - mean_[static_cast<std::size_t>(k)]) * inv_std_[static_cast<std::size_t>(k)];
+  const std::size_t n = out.size();
+  if (n == 0) return;
+  // Only the inputs the first layer reads are normalised; the rest stay unread.
+  std::vector<float>& x = activations_[0];
+  x.resize(static_cast<std::size_t>(kCostToGoFeatures) * n);
+  for (const int k : used_inputs_) {
+    const auto u = static_cast<std::size_t>(k);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[u * n + i] = (features[i * kCostToGoFeatures + u] - mean_[u]) * inv_std_[u];
     }
-    for (std::size_t l = 0; l < layers_.size(); ++l) {
-      const Layer& layer = layers_[l];
-      const std::vector<float>& in = activations_[l % 2];
-      std::vector<float>& next = activations_[(l + 1) % 2];
-      next.resize(static_cast<std::size_t>(layer.outputs));
-      const bool last = l + 1 == layers_.size();
-      for (int o = 0; o < layer.outputs; ++o) {
-        const float* wrow = layer.weight.data() + static_cast<std::size_t>(o) * layer.inputs;
-        float acc = 0;
-        if (l == 0 && !used_inputs_.empty()) {
-          // Inputs whose first-layer weights are all zero (feature groups the
-          // model was trained without) add nothing; they are skipped.
-          for (const int k : used_inputs_) acc += wrow[k] * in[static_cast<std::size_t>(k)];
-        } else {
-          for (int k = 0; k < layer.inputs; ++k) acc += wrow[k] * in[static_cast<std::size_t>(k)];
-        }
-        acc += layer.bias[static_cast<std::size_t>(o)];
-        next[static_cast<std::size_t>(o)] = last ? acc : std::max(acc, 0.0f);
-      }
-    }
-    out[i] = static_cast<double>(activations_[layers_.size() % 2][0]) * scale_ + shift_;
   }
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const Layer& layer = layers_[l];
+    std::vector<float>& next = activations_[(l + 1) % 2];
+    next.resize(static_cast<std::size_t>(layer.outputs) * n);
+    denseLayer(layer, activations_[l % 2].data(), next.data(), n, l + 1 != layers_.size());
+  }
+  const std::vector<float>& y = activations_[layers_.size() % 2];
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(y[i]) * scale_ + shift_;
 }
 
 void CostToGoModel::predict(const Belief& belief, std::span<const Candidate> candidates,

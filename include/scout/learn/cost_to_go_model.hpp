@@ -40,6 +40,13 @@ class CostToGoModel final : public FutureReturnModel {
     int outputs = 0;
     std::vector<float> weight;  ///< outputs x inputs, row-major
     std::vector<float> bias;    ///< outputs
+    /// The non-zero weights by output (compressed rows): output o reads
+    /// inputs nz_input[nz_begin[o] .. nz_begin[o + 1]) with weights nz_weight.
+    /// An averaged ensemble (scripts/ensemble_cost_to_go.py) is block-diagonal,
+    /// and a model trained on a few feature groups reads few inputs.
+    std::vector<std::size_t> nz_begin;
+    std::vector<int> nz_input;
+    std::vector<float> nz_weight;
   };
 
   /// Reads and checks a model file. Throws ParseError naming the file and the
@@ -73,7 +80,7 @@ class CostToGoModel final : public FutureReturnModel {
   double shift_ = 0;
   CostToGoFeatures features_;
   std::vector<float> buffer_;
-  std::vector<float> activations_[2];
+  std::vector<float> activations_[2];  // feature-major: value k of candidate i at k n + i
 };
 
 }  // namespace scout::learn
