@@ -89,7 +89,7 @@ model: build
 
 # The learned planner's model (models/cost_to_go.json): cost-to-go datasets,
 # two DAgger rounds, training, a development check after each round
-# (scripts/make_learned_model.sh; about 15 minutes on two cores).
+# (scripts/make_learned_model.sh; 211 s on two cores, configs/README.md).
 model-learned: build
 	./scripts/make_learned_model.sh $(BUILD_DIR)
 

@@ -149,7 +149,7 @@ def main():
     put("model_card", "v1.card.json", json.dumps(
         {"format": "scout-cnn", "d": 20, "architecture": {"channels": [8, 16, 16], "hidden": 64}}))
 
-    # Cost-to-go models: a small valid network of our format (392 features).
+    # Cost-to-go models: small valid networks of the older layout (392 features).
     f = 392
     small = {"format": "scout-ctg", "version": 1, "features": f,
              "input_mean": [0.0] * f, "input_std": [1.0] * f,
@@ -162,6 +162,15 @@ def main():
     small["layers"][0]["weight"] = small["layers"][0]["weight"][:1]
     small["layers"][0]["bias"] = [0]
     put("cost_to_go_model", "one_layer.json", json.dumps(small, separators=(",", ":")))
+    # The current layout (402 features, with the decision features), two layers.
+    f = 402
+    wide = {"format": "scout-ctg", "version": 1, "features": f,
+            "input_mean": [0.0] * f, "input_std": [1.0] * f,
+            "layers": [{"weight": [[0.5 if i in (6, 398, 401) else 0 for i in range(f)],
+                                   [0] * (f - 1) + [1]], "bias": [0, 1]},
+                       {"weight": [[1, -1]], "bias": [0.25]}],
+            "output_scale": 2.0, "output_shift": -1.0, "card": {"made_by": "fuzz/make_seeds.py"}}
+    put("cost_to_go_model", "decision_features.json", json.dumps(wide, separators=(",", ":")))
 
     # Results databases: a small finished experiment, vacuumed to small pages.
     db = pathlib.Path(sys.argv[1])
