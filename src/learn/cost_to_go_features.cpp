@@ -56,7 +56,7 @@ void writeBlock(float* view, int block_index, int area, int unknown, int occupie
 void decisionRelative(std::span<const Candidate> candidates, std::size_t i, float* out) {
   bool any_reachable = false;
   for (const Candidate& c : candidates) any_reachable = any_reachable || c.reachable;
-  const auto inR = [&](const Candidate& c) { return c.reachable || !any_reachable; };
+  const auto compared = [&](const Candidate& c) { return c.reachable || !any_reachable; };
   const auto utility = [](const Candidate& c) { return c.h1 - 15.0 * c.h2; };
   const auto distance = [](Cell a, Cell b) { return std::hypot(a.x - b.x, a.y - b.y); };
   const Candidate& me = candidates[i];
@@ -66,7 +66,7 @@ void decisionRelative(std::span<const Candidate> candidates, std::size_t i, floa
   double nearest = 0, sum_from_p = 0, sum_from_a = 0;
   for (std::size_t j = 0; j < candidates.size(); ++j) {
     const Candidate& c = candidates[j];
-    if (!inR(c)) continue;
+    if (!compared(c)) continue;
     max_h1 = std::max(max_h1, c.h1);
     min_h2 = std::min(min_h2, c.h2);
     max_u = std::max(max_u, utility(c));
@@ -106,8 +106,7 @@ void requireFeatureSpace(std::size_t candidates, std::size_t values) {
 }  // namespace
 
 CostToGoViews viewsOfInputs(std::span<const int> inputs) {
-  CostToGoViews views{{false, false, false}};
-  views.decision = false;
+  CostToGoViews views{{false, false, false}, false};
   for (const int k : inputs) {
     if (k >= kCostToGoScalars && k < kCostToGoViewFeatures) {
       views.view[(k - kCostToGoScalars) / (2 * kBlocks)] = true;
