@@ -8,13 +8,19 @@
 /// cheapest, and alpha, beta mix in H1 and H2.
 ///
 /// File: JSON (format "scout-ctg", `scripts/train_cost_to_go.py` writes it):
-///   {"format": "scout-ctg", "version": 1, "features": 402 (or 392),
+///   {"format": "scout-ctg", "version": 1, "features": F,
 ///    "input_mean": [F], "input_std": [F],
 ///    "layers": [{"weight": [[out x in]], "bias": [out]}, ...],  ReLU between
 ///    "output_scale": s, "output_shift": m, "card": {...how it was made}}
-/// The prediction is (network output) * s + m. The forward pass is scout's own
-/// (float accumulation in input order); referencePredict runs the same
-/// network in double precision on features computed by the reference path.
+/// F is 402, or 392 for a model of the layout before the decision features
+/// (it reads the first 392; its weights are widened with zeros on load).
+/// `scripts/ensemble_cost_to_go.py` writes the mean of several such networks
+/// as one (block-diagonal) network of the same format.
+/// The prediction is (network output) * s + m. The forward pass is scout's own:
+/// a decision's candidates go through each layer together, the inner loop over
+/// candidates, each candidate accumulating in float in input order and
+/// skipping zero weights; referencePredict runs the same network in double
+/// precision on features computed by the reference path.
 
 #include <filesystem>
 #include <memory>
