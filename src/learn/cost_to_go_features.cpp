@@ -51,11 +51,16 @@ void writeBlock(float* view, int block_index, int area, int unknown, int occupie
   view[kBlocks + block_index] = area > 0 ? static_cast<float>(occupied / a) : 1.0f;
 }
 
-// Features 392 .. 397: the candidate against the others of its decision.
-// In steps, not shares of the map: a step costs the same on every map size.
-void decisionRelative(std::span<const Candidate> candidates, std::size_t i, float* out) {
-  bool any_reachable = false;
-  for (const Candidate& c : candidates) any_reachable = any_reachable || c.reachable;
+bool anyReachable(std::span<const Candidate> candidates) {
+  return std::any_of(candidates.begin(), candidates.end(),
+                     [](const Candidate& c) { return c.reachable; });
+}
+
+// Features 392 .. 397: the candidate against the others of its decision (the
+// reachable ones, or all when none is). In steps, not shares of the map: a
+// step costs the same on every map size.
+void decisionRelative(std::span<const Candidate> candidates, std::size_t i, bool any_reachable,
+                      float* out) {
   const auto compared = [&](const Candidate& c) { return c.reachable || !any_reachable; };
   const auto utility = [](const Candidate& c) { return c.h1 - 15.0 * c.h2; };
   const auto distance = [](Cell a, Cell b) { return std::hypot(a.x - b.x, a.y - b.y); };
@@ -161,6 +166,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
                                inside};
   };
   const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const bool any_reachable = anyReachable(candidates);
   if (views.decision) {  // 4-connected regions of unknown cells, labelled once
     region_.assign(cells, -1);
     region_size_.clear();
@@ -242,7 +248,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
       std::fill(decision, decision + kCostToGoDecisionFeatures, 0.0f);
       continue;
     }
-    decisionRelative(candidates, i, decision);
+    decisionRelative(candidates, i, any_reachable, decision);
     int unknown_in_window[2];
     std::int64_t touched = 0;
     int fresh_in_window[2] = {0, 0};
@@ -273,6 +279,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
 void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> candidates,
                                std::span<float> out) {
   requireFeatureSpace(candidates.size(), out.size());
+  const bool any_reachable = anyReachable(candidates);
   const int w = belief.width();
   const int h = belief.height();
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -307,7 +314,7 @@ void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> 
       }
     }
     float* decision = f + kCostToGoViewFeatures;
-    decisionRelative(candidates, i, decision);
+    decisionRelative(candidates, i, any_reachable, decision);
     int unknown_in_window[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
       for (int y = c.point.y - kWindowHalf[k]; y <= c.point.y + kWindowHalf[k]; ++y) {
