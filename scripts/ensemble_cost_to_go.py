@@ -74,12 +74,6 @@ def main():
             weight = [[sum(column) / k for column in zip(*weight)]]
             bias = [sum(bias) / k]
         layers.append({"weight": weight, "bias": bias})
-    if depth == 1:
-        sys.exit("the members need at least one hidden layer")
-    # The averaging layer above concatenated rows of k block rows into one.
-    last_width = sum(len(m["layers"][-1]["weight"][0]) for m in models)
-    if len(layers[-1]["weight"][0]) != last_width:
-        sys.exit("internal error: the averaging layer has the wrong width")
     out = dict(first)
     out["layers"] = layers
     out["card"] = {"made_by": "scripts/ensemble_cost_to_go.py",

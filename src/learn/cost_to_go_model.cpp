@@ -145,15 +145,11 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
         layer.nz_begin.push_back(layer.nz_input.size());
       }
     }
-    const Layer& first = model->layers_.front();
-    for (int k = 0; k < first.inputs; ++k) {
-      for (int o = 0; o < first.outputs; ++o) {
-        if (first.weight[static_cast<std::size_t>(o) * first.inputs + k] != 0.0f) {
-          model->used_inputs_.push_back(k);
-          break;
-        }
-      }
-    }
+    // The inputs with a non-zero first-layer weight, from its compressed rows.
+    std::vector<int>& used = model->used_inputs_;
+    used = model->layers_.front().nz_input;
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
     model->used_views_ = viewsOfInputs(model->used_inputs_);
     return model;
   } catch (const nlohmann::json::exception& e) {
