@@ -38,7 +38,7 @@ OLD_FEATURES = 392
 
 
 def load(dirs):
-    xs, ys, ids, maps, cards = [], [], [], [], []
+    xs, ys, ids, maps, sources, cards = [], [], [], [], [], []
     offset = 0
     for k, d in enumerate(dirs):
         card_path = os.path.join(d, "card.json")
@@ -65,12 +65,13 @@ def load(dirs):
         ys.append(y)
         ids.append(i + offset)
         maps.append(m + 1_000_000 * k)
+        sources.append(np.full(len(y), k, dtype=np.int64))
         offset += int(i.max()) + 1 if len(i) else 0
         cards.append({"folder": os.path.basename(os.path.normpath(d)),
                       "card_fnv": hashlib.sha1(raw).hexdigest()[:16],
                       "samples": int(len(y))})
     return (np.concatenate(xs), np.concatenate(ys), np.concatenate(ids), np.concatenate(maps),
-            cards)
+            np.concatenate(sources), cards)
 
 
 def group(ids):
@@ -146,6 +147,10 @@ def main():
     ap.add_argument("--select", choices=["regret", "loss", "last"], default="regret",
                     help="which epoch's weights to keep: the lowest validation regret, the "
                          "lowest validation loss, or the last epoch run")
+    ap.add_argument("--scale", choices=["pooled", "per-dataset"], default="pooled",
+                    help="divide the centred labels by the std of all training labels, or "
+                         "each dataset's by its own (so that a map family with larger label "
+                         "spread does not dominate the loss)")
     ap.add_argument("--inputs", default="scalars,local,middle,global",
                     help="feature groups (or single feature indices) the network sees; "
                          "the others get zero weights")
@@ -178,7 +183,7 @@ def main():
     torch.set_num_threads(1)
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
-    x, y, ids, maps, cards = load(args.data)
+    x, y, ids, maps, sources, cards = load(args.data)
     features = x.shape[1]
     unused = np.ones(features, dtype=bool)
     for g in inputs:
@@ -193,12 +198,21 @@ def main():
     std = x[~val].std(axis=0)
     std = np.where(std < 1e-4, 1.0, std)
     scale = float(y[~val].std()) or 1.0
+    # Per dataset: each one's labels in units of its own spread; the output
+    # scale is then the training samples' mean of those spreads [steps].
+    label_scale = np.full(len(y), scale)
+    if args.scale == "per-dataset":
+        for k in range(len(args.data)):
+            train_k = (sources == k) & ~val
+            label_scale[sources == k] = float(y[train_k].std()) if train_k.any() else 1.0
+        label_scale = np.where(label_scale > 0, label_scale, 1.0)
+        scale = float(label_scale[~val].mean())
     xt = torch.from_numpy(((x - mean) / std).astype(np.float32))
     xt[:, torch.from_numpy(unused)] = 0
     # The cost-utility 1:15 score from the features (h1 = 100 f0, h2 = L f1, L = 100 f7),
     # negated so that lower is better like a cost.
     cu = torch.from_numpy((-(100 * x[:, 0] - 15 * x[:, 1] * 100 * x[:, 7])).astype(np.float32))
-    yt = torch.from_numpy((y / scale).astype(np.float32))
+    yt = torch.from_numpy((y / label_scale).astype(np.float32))
     tr = np.flatnonzero(~val)
     va = np.flatnonzero(val)
     train_index, train_mask = group(ids[tr])
@@ -277,7 +291,7 @@ def main():
             "loss": args.loss, "hidden": hidden, "inputs": inputs, "epochs_run": len(history),
             "best_epoch": best[2], "lr": args.lr, "weight_decay": args.weight_decay,
             "tau": args.tau, "margin": args.margin, "batch": args.batch, "seed": args.seed,
-            "select": args.select,
+            "select": args.select, "scale": args.scale,
             "label_std_steps": scale,
             "val_loss": vloss,
             "val_regret_steps": regret * scale,

@@ -92,3 +92,45 @@ def test_trainer_names_a_bad_input_group(members, source_dir):
                         "--inputs", "decision,nonsense"], capture_output=True, text=True)
     assert r.returncode != 0
     assert "--inputs" in r.stderr and "pocket" in r.stderr
+
+
+def test_per_dataset_scale_gives_each_dataset_unit_spread(members, source_dir):
+    """A copy of the data with its centred labels times 4 (a power of two, so
+    that the scaled targets are equal to the bit): pooled scaling lets it
+    dominate the loss; per-dataset scaling trains on exactly the targets of two
+    plain copies (the same weights), with the output scale the mean spread."""
+    import shutil
+    work, data, _ = members
+    quadrupled = work / "quadrupled"
+    if not quadrupled.exists():
+        shutil.copytree(data, quadrupled)
+        np.save(quadrupled / "centred.npy", 4 * np.load(data / "centred.npy"))
+
+    def train(second, scale, name):
+        out = work / name
+        subprocess.run([PYTHON, str(source_dir / "scripts" / "train_cost_to_go.py"),
+                        "--data", str(data), str(second), "--out", str(out),
+                        "--loss", "regression", "--inputs", "decision,6", "--epochs", "2",
+                        "--select", "last", "--val-every", "3", "--seed", "1",
+                        "--scale", scale], check=True, capture_output=True, text=True)
+        return json.loads(out.read_text())
+
+    copies = train(data, "per-dataset", "copies.json")
+    balanced = train(quadrupled, "per-dataset", "balanced.json")
+    pooled = train(quadrupled, "pooled", "pooled.json")
+    assert balanced["card"]["scale"] == "per-dataset"
+    for a, b in zip(copies["layers"], balanced["layers"]):
+        assert np.array_equal(np.array(a["weight"]), np.array(b["weight"]))
+    # The output scale: the training samples' mean of their dataset's spread
+    # (validation: every 3rd map, dataset k's map ids offset by 10^6 k).
+    y = np.load(data / "centred.npy")
+    maps = np.load(data / "map_ids.npy").astype(np.int64)
+    spreads, counts = [], []
+    for k, factor in ((0, 1), (1, 4)):
+        train_rows = (maps + 1_000_000 * k) % 3 != 0
+        spreads.append(float((factor * y)[train_rows].std()))
+        counts.append(int(train_rows.sum()))
+    expected = np.dot(spreads, counts) / sum(counts)
+    assert balanced["output_scale"] == pytest.approx(expected, rel=1e-6)
+    assert not np.array_equal(np.array(pooled["layers"][0]["weight"]),
+                              np.array(balanced["layers"][0]["weight"]))
