@@ -2,12 +2,14 @@
 # The learned planner's shipped model (models/cost_to_go.json): cost-to-go
 # datasets on training maps, DAgger rounds, training. `make model-learned`.
 #
-#   round 0: cost-utility 1:15 collects states on training maps (base seed
-#            92000001), every candidate labelled by the clairvoyant rollout;
-#            a model is trained on them.
+#   round 0: cost-utility 1:15 collects states on training maps of random
+#            rectangles (base seed 92000001) and of rooms (92000101), every
+#            candidate labelled by the clairvoyant rollout; a model is trained
+#            on them.
 #   round r: the learned planner with the previous model collects states on
-#            fresh training maps (base seed 92000001 + r), labelled the same
-#            way; aggregated with every earlier round; retrained.
+#            fresh training maps of both families (base seeds 92000001 + r and
+#            92000101 + r), labelled the same way; aggregated with every
+#            earlier round; retrained.
 # Each round's model is evaluated on development maps (base seed 62000001,
 # configs/beyond_dev_learned.toml), and S against cost-utility is printed.
 # Every step resumes: datasets keep their finished maps, and a model is
@@ -22,15 +24,16 @@ python=/usr/bin/python3
 rounds=${SCOUT_DAGGER_ROUNDS:-2}
 maps0=${SCOUT_MAPS_ROUND0:-48}
 maps=${SCOUT_MAPS_PER_ROUND:-24}
-# The recipe chosen on development maps (configs/README.md, "How the learned
-# planner was chosen"): regression on the decision features and the unknown
-# share, 5 epochs, the last epoch kept; three training seeds averaged.
-train_args=(--loss regression --inputs decision,6 --epochs 5 --select last)
+# The recipe chosen on development maps (configs/README.md, "Decision
+# features: the shipped recipe"): regression on the decision features and the
+# unknown share, each dataset's labels in units of its own spread, 2 epochs,
+# the last epoch kept; three training seeds averaged.
+train_args=(--loss regression --inputs decision,6 --epochs 2 --select last --scale per-dataset)
 seeds=(1 2 3)
 mkdir -p "$work"
 t0=$(date +%s)
 
-dataset() {  # round, planner, model (or "")
+dataset() {  # round, planner, model (or ""): the round's rectangles and rooms sets
   local round=$1 planner=$2 model=$3
   local extra=()
   # The learned planner collects as configs/beyond.toml plays it (N = 30, k = 24).
@@ -39,9 +42,12 @@ dataset() {  # round, planner, model (or "")
   [ "$round" = 0 ] && count=$maps0
   "$scout" dataset --label cost-to-go --planner "$planner" "${extra[@]}" --size 50 \
     --maps "$count" --every 2 --base-seed $((92000001 + round)) --out "$work/round$round" -q
+  "$scout" dataset --label cost-to-go --planner "$planner" "${extra[@]}" --generator rooms \
+    --size 50 --maps "$count" --every 2 --base-seed $((92000101 + round)) \
+    --out "$work/round${round}_rooms" -q
 }
 
-evaluate() {  # model, label: prints the table, records the mean S of "learned"
+evaluate() {  # model, label: prints the table, records the mean and worst S of "learned"
   sed "s|@MODEL@|$1|" configs/beyond_dev_learned.toml > "$work/dev_$2.toml"
   rm -rf "$work/dev_$2.sqlite" "$work/dev_$2"
   "$scout" experiment run "$work/dev_$2.toml" --db "$work/dev_$2.sqlite" --progress none > /dev/null
@@ -49,7 +55,9 @@ evaluate() {  # model, label: prints the table, records the mean S of "learned"
   "$python" -c 'import json, sys
 rows = json.load(open(sys.argv[1]))["rows"]
 s = [r["comparison"]["s"] for r in rows if r["planner"] == "learned"]
-print(sum(s) / len(s))' "$work/dev_$2/summary.json" > "$work/dev_$2.mean_s"
+open(sys.argv[2], "w").write(f"{sum(s) / len(s)}\n")
+open(sys.argv[3], "w").write(f"{min(s)}\n")' "$work/dev_$2/summary.json" "$work/dev_$2.mean_s" \
+    "$work/dev_$2.min_s"
 }
 
 data=()
@@ -60,7 +68,7 @@ for round in $(seq 0 "$rounds"); do
   else
     dataset "$round" learned "$model"
   fi
-  data+=("$work/round$round")
+  data+=("$work/round$round" "$work/round${round}_rooms")
   model="$work/model_round$round.json"
   if [ ! -f "$model" ]; then
     members=()
@@ -77,9 +85,11 @@ for round in $(seq 0 "$rounds"); do
   echo "round $round, development maps (S against cost-utility 1:15):"
   evaluate "$(realpath "$model")" "round$round"
 done
-# Ship the round with the best mean S on the development maps.
-best=$(for round in $(seq 0 "$rounds"); do echo "$(cat "$work/dev_round$round.mean_s") $round"; done |
+# Ship the round whose worst development row (family and side) is best: the
+# targets hold at every side, so a round is as good as its weakest size.
+best=$(for round in $(seq 0 "$rounds"); do echo "$(cat "$work/dev_round$round.min_s") $round"; done |
   sort -g -r | head -n 1)
-echo "development mean S per round: $(for r in $(seq 0 "$rounds"); do printf '%s: %.2f %%  ' "$r" "$(cat "$work/dev_round$r.mean_s")"; done)"
+echo "development S per round, mean and worst row: $(for r in $(seq 0 "$rounds"); do
+  printf '%s: %.2f / %.2f %%  ' "$r" "$(cat "$work/dev_round$r.mean_s")" "$(cat "$work/dev_round$r.min_s")"; done)"
 cp "$work/model_round${best#* }.json" models/cost_to_go.json
 echo "models/cost_to_go.json <- round ${best#* } ($(( $(date +%s) - t0 )) s in all)"
