@@ -53,6 +53,7 @@ void refuseEvaluationSeeds(std::uint64_t base) {
   };
   if (base == kParamsEvaluationSeed || base == kMapSizesEvaluationSeed ||
       in(kCalibrationSeed, 100) || in(kBeyondEvaluationSeed, kBeyondFamilies) ||
+      in(kBeyondRetiredEvaluationSeed, kBeyondFamilies) ||
       in(kBeyondDevelopmentSeed, kBeyondFamilies)) {
     throw ParameterError(
         "--base-seed", std::to_string(base),
@@ -60,7 +61,9 @@ void refuseEvaluationSeeds(std::uint64_t base) {
             std::to_string(kParamsEvaluationSeed) + ", " + std::to_string(kMapSizesEvaluationSeed) +
             ", " + std::to_string(kCalibrationSeed) + " .. " +
             std::to_string(kCalibrationSeed + 99) + ", " + std::to_string(kBeyondEvaluationSeed) +
-            " .. " + std::to_string(kBeyondEvaluationSeed + kBeyondFamilies - 1) + " and " +
+            " .. " + std::to_string(kBeyondEvaluationSeed + kBeyondFamilies - 1) + ", " +
+            std::to_string(kBeyondRetiredEvaluationSeed) + " .. " +
+            std::to_string(kBeyondRetiredEvaluationSeed + kBeyondFamilies - 1) + " and " +
             std::to_string(kBeyondDevelopmentSeed) + " .. " +
             std::to_string(kBeyondDevelopmentSeed + kBeyondFamilies - 1) + " are taken)");
   }

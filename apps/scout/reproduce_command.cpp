@@ -416,8 +416,9 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
   std::cout << config.name << "\n\n";
   if (bound_only) {
     std::cout << "Clairvoyant one-step rollout over cost-utility 1:15 (random rectangles, "
-                 "evaluation seed 20241201), S against cost-utility 1:15 on the same maps and "
-                 "episodes:\n\n"
+                 "evaluation seed "
+              << kBeyondEvaluationSeed
+              << "), S against cost-utility 1:15 on the same maps and episodes:\n\n"
               << boundTable(report, config);
   } else {
     std::cout << "S % against cost-utility 1:15 (and, last column, against the nearest "

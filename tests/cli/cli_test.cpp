@@ -184,6 +184,24 @@ INSTANTIATE_TEST_SUITE_P(
       return name + "_" + std::to_string(param_info.index);
     });
 
+// Datasets are never drawn from evaluation or development maps, the retired
+// evaluation seeds of the learned planner included; training seeds pass.
+TEST_F(Cli, DatasetRefusesEvaluationAndDevelopmentSeeds) {
+  for (const char* seed : {"20241201", "20241203", "20241211", "20241213", "62000002"}) {
+    const Result r = scout("dataset --label cost-to-go --size 12 --maps 1 --base-seed " +
+                           std::string(seed) + " --out " + path(seed) + " -q");
+    EXPECT_NE(r.exit_code, 0) << seed << ": " << r.output;
+    EXPECT_NE(r.output.find("--base-seed"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path(seed))) << seed;
+  }
+  const Result ok = scout(
+      "dataset --label cost-to-go --size 12 --maps 1 --base-seed 92000101 "
+      "--out " +
+      path("train") + " -q");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(dir_ / "train" / "card.json"));
+}
+
 // The network layout and its channel list are checked before any data is read
 // or anything is written.
 TEST_F(Cli, TrainRefusesAnUnknownLayoutAndAWrongChannelCount) {
