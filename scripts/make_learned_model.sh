@@ -10,8 +10,9 @@
 #            fresh training maps of both families (base seeds 92000001 + r and
 #            92000101 + r), labelled the same way; aggregated with every
 #            earlier round; retrained.
-# Each round's model is evaluated on development maps (base seed 62000001,
-# configs/beyond_dev_learned.toml), and S against cost-utility is printed.
+# Each round's model is evaluated on development maps (base seeds 62000001
+# rectangles and 62000002 rooms, configs/beyond_dev_learned.toml), and S
+# against cost-utility is printed; the round with the best worst row ships.
 # Every step resumes: datasets keep their finished maps, and a model is
 # retrained only when missing. WORK (default build/learned-model) holds it all.
 #

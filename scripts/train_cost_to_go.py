@@ -9,7 +9,8 @@ made before the decision features); its output, times
 mean label of the candidate's decision). A planner only ranks the candidates of
 one decision, so every loss here looks at decisions:
 
-  regression  mean squared error on the centred labels (scaled to unit std)
+  regression  mean squared error on the centred labels (scaled to unit std:
+              of all datasets together, or of each its own, `--scale`)
   listwise    ListNet: cross-entropy between softmax(-label / tau) and
               softmax(-prediction) over each decision's candidates
   pairwise    RankNet: logistic loss on every ordered pair of a decision whose
