@@ -213,7 +213,10 @@ def main():
     # The cost-utility 1:15 score from the features (h1 = 100 f0, h2 = L f1, L = 100 f7),
     # negated so that lower is better like a cost.
     cu = torch.from_numpy((-(100 * x[:, 0] - 15 * x[:, 1] * 100 * x[:, 7])).astype(np.float32))
-    yt = torch.from_numpy((y / label_scale).astype(np.float32))
+    # Pooled: the float32 division the trainer always did, so that earlier
+    # models retrain to the bit.
+    yt = torch.from_numpy((y / scale if args.scale == "pooled" else y / label_scale)
+                          .astype(np.float32))
     tr = np.flatnonzero(~val)
     va = np.flatnonzero(val)
     train_index, train_mask = group(ids[tr])
