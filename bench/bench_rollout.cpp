@@ -104,7 +104,49 @@ void BM_Decision(benchmark::State& state) {
   }
   state.counters["us/decision"] = decision_time * 1e6 / static_cast<double>(decisions);
 }
-BENCHMARK(BM_Decision)->Arg(0)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+// A fixed number of episodes (seeds 1 .. 30): the mean over a number the
+// library picks from the time taken mixes different episodes into different
+// runs, and it varied by a factor of 1.5 between runs of the same binary.
+BENCHMARK(BM_Decision)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(3)
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Decision)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The learned model alone on the recorded decisions of a learned episode at
+// N = 30, k = 24: the features and the forward pass that the learned planner
+// adds to a decision (every fifth decision is recorded).
+void BM_CostToGoPredict(benchmark::State& state) {
+  if (!std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+    state.SkipWithError("no shipped cost-to-go model (make model-learned)");
+    return;
+  }
+  const Episode e = paperMap(1);
+  const auto model = learn::CostToGoModel::load(SCOUT_DEFAULT_COST_TO_GO_MODEL);
+  PlannerConfig config = defaultPlannerConfig("learned");
+  config.frontier.sampling.n = 30;
+  config.frontier.sampling.k = 24;
+  auto planner = makeExplorationPlanner(config, SensorModel{}, {model.get(), &e.truth});
+  Recorder recorder;
+  runEpisode(e.truth, e.start, *planner, EpisodeParams{}, &recorder);
+  std::vector<double> h3;
+  for (auto _ : state) {
+    for (const Recorded& r : recorder.decisions) {
+      h3.resize(r.candidates.size());
+      model->predict(r.belief, r.candidates, h3);
+      benchmark::DoNotOptimize(h3.data());
+    }
+  }
+  // Microseconds per decision: the inverted rate of decisions counted in
+  // millionths (the same counter name as BM_Decision's, which the CSV output needs).
+  state.counters["us/decision"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) *
+                             static_cast<double>(recorder.decisions.size()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CostToGoPredict)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

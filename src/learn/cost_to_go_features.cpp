@@ -58,12 +58,16 @@ bool anyReachable(std::span<const Candidate> candidates) {
 
 // Features 392 .. 397: the candidate against the others of its decision (the
 // reachable ones, or all when none is). In steps, not shares of the map: a
-// step costs the same on every map size.
+// step costs the same on every map size. `hypotOf(dx, dy)` is
+// std::hypot(dx, dy) for dx, dy >= 0 (the fast path looks it up).
+template <class Distance>
 void decisionRelative(std::span<const Candidate> candidates, std::size_t i, bool any_reachable,
-                      float* out) {
+                      Distance&& hypotOf, float* out) {
   const auto compared = [&](const Candidate& c) { return c.reachable || !any_reachable; };
   const auto utility = [](const Candidate& c) { return c.h1 - 15.0 * c.h2; };
-  const auto distance = [](Cell a, Cell b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  const auto distance = [&](Cell a, Cell b) {
+    return hypotOf(std::abs(a.x - b.x), std::abs(a.y - b.y));
+  };
   const Candidate& me = candidates[i];
   const Cell from = me.path.empty() ? me.point : me.path.front();
   double max_h1 = me.h1, min_h2 = me.h2, max_u = utility(me);
@@ -90,6 +94,29 @@ void decisionRelative(std::span<const Candidate> candidates, std::size_t i, bool
   out[4] = static_cast<float>(nearest / 100.0);
   out[5] = others > 0 ? static_cast<float>((sum_from_p - sum_from_a) / others / 100.0) : 0.0f;
 }
+
+// The cells of a candidate's newly_explored indices, which increase: the row
+// is carried from one index to the next, where a division per cell was a
+// tenth of the decision features' time.
+class NewCellRows {
+ public:
+  NewCellRows(std::span<const std::uint32_t> indices, int width)
+      : width_(static_cast<std::uint32_t>(width)),
+        row_(indices.empty() ? 0 : indices.front() / width_),
+        row_start_(row_ * width_) {}
+  Cell cell(std::uint32_t index) {
+    while (index >= row_start_ + width_) {
+      ++row_;
+      row_start_ += width_;
+    }
+    return Cell{static_cast<int>(index - row_start_), static_cast<int>(row_)};
+  }
+
+ private:
+  std::uint32_t width_;
+  std::uint32_t row_;
+  std::uint32_t row_start_;
+};
 
 constexpr int kWindowHalf[2] = {8, 24};  // features 398, 399: windows of 17 and 49 cells
 
@@ -122,6 +149,63 @@ CostToGoViews viewsOfInputs(std::span<const int> inputs) {
   return views;
 }
 
+// The 4-connected regions of unknown cells, labelled once per decision: the
+// runs of unknown cells along each row, joined with the runs of the row above
+// that share a column (union-find). A flood fill did the same with a queue
+// entry and four neighbour tests per cell, a fifth of a decision's features.
+void CostToGoFeatures::labelUnknownRegions(const Mask& mask, int w, int h) {
+  region_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1);
+  run_begin_.clear();
+  run_end_.clear();
+  run_region_.clear();
+  const auto root = [this](std::int32_t r) {
+    while (run_region_[static_cast<std::size_t>(r)] != r) {
+      auto& parent = run_region_[static_cast<std::size_t>(r)];
+      parent = run_region_[static_cast<std::size_t>(parent)];  // path halving
+      r = parent;
+    }
+    return r;
+  };
+  std::size_t above_begin = 0;
+  std::size_t above_end = 0;
+  for (int y = 0; y < h; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    const std::size_t row_begin = run_begin_.size();
+    std::size_t above = above_begin;
+    for (int x = 0; x < w;) {
+      if (mask[row + static_cast<std::size_t>(x)] != 0) {
+        ++x;
+        continue;
+      }
+      const auto run = static_cast<std::int32_t>(run_begin_.size());
+      const int begin = x;
+      for (; x < w && mask[row + static_cast<std::size_t>(x)] == 0; ++x) {
+        region_[row + static_cast<std::size_t>(x)] = run;
+      }
+      run_begin_.push_back(begin);
+      run_end_.push_back(x);
+      run_region_.push_back(run);
+      // Runs above that end before this one begins touch no later run either.
+      while (above < above_end && run_end_[above] <= begin) ++above;
+      for (std::size_t a = above; a < above_end && run_begin_[a] < x; ++a) {
+        const std::int32_t mine = root(run);
+        const std::int32_t theirs = root(static_cast<std::int32_t>(a));
+        if (mine != theirs)
+          run_region_[static_cast<std::size_t>(std::max(mine, theirs))] = std::min(mine, theirs);
+      }
+    }
+    above_begin = row_begin;
+    above_end = run_begin_.size();
+  }
+  // Every run points at its region's root, and the root holds the size.
+  region_size_.assign(run_begin_.size(), 0);
+  for (std::size_t r = 0; r < run_begin_.size(); ++r) {
+    run_region_[r] = root(static_cast<std::int32_t>(r));
+    region_size_[static_cast<std::size_t>(run_region_[r])] += run_end_[r] - run_begin_[r];
+  }
+  region_seen_.assign(run_begin_.size(), -1);
+}
+
 void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> candidates,
                                std::span<float> out, CostToGoViews views) {
   requireFeatureSpace(candidates.size(), out.size());
@@ -138,20 +222,27 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
     }
     return;
   }
+  const bool any_view = views.view[0] || views.view[1] || views.view[2];
   const std::size_t stride = static_cast<std::size_t>(w) + 1;
-  unknown_.assign(stride * (static_cast<std::size_t>(h) + 1), 0);
-  occupied_.assign(unknown_.size(), 0);
   const Mask& mask = belief.mask();
+  // The occupied table only serves the views; the decision features read the
+  // unknown one alone.
+  unknown_.assign(stride * (static_cast<std::size_t>(h) + 1), 0);
+  occupied_.assign(any_view ? unknown_.size() : 0, 0);
   for (int y = 0; y < h; ++y) {
+    const std::uint8_t* mask_row =
+        mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
     std::int32_t row_unknown = 0;
     std::int32_t row_occupied = 0;
     for (int x = 0; x < w; ++x) {
       const Cell c{x, y};
-      row_unknown += mask(c) == 0;
-      row_occupied += belief.knownOccupied(c);
+      row_unknown += mask_row[x] == 0;
       const std::size_t at = (static_cast<std::size_t>(y) + 1) * stride + x + 1;
       unknown_[at] = unknown_[at - stride] + row_unknown;
-      occupied_[at] = occupied_[at - stride] + row_occupied;
+      if (any_view) {
+        row_occupied += belief.knownOccupied(c);
+        occupied_[at] = occupied_[at - stride] + row_occupied;
+      }
     }
   }
   const auto sum = [&](const std::vector<std::int32_t>& table, const Rect& r) {
@@ -167,35 +258,24 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   };
   const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const bool any_reachable = anyReachable(candidates);
-  if (views.decision) {  // 4-connected regions of unknown cells, labelled once
-    region_.assign(cells, -1);
-    region_size_.clear();
-    for (std::size_t seed = 0; seed < cells; ++seed) {
-      if (mask[seed] != 0 || region_[seed] >= 0) continue;
-      const auto label = static_cast<std::int32_t>(region_size_.size());
-      queue_.assign(1, static_cast<std::uint32_t>(seed));
-      region_[seed] = label;
-      for (std::size_t head = 0; head < queue_.size(); ++head) {
-        const std::uint32_t at = queue_[head];
-        const int x = static_cast<int>(at % static_cast<std::uint32_t>(w));
-        const int y = static_cast<int>(at / static_cast<std::uint32_t>(w));
-        const auto visit = [&](int nx, int ny) {
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) return;
-          const std::size_t n = static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(nx);
-          if (mask[n] != 0 || region_[n] >= 0) return;
-          region_[n] = label;
-          queue_.push_back(static_cast<std::uint32_t>(n));
-        };
-        visit(x - 1, y);
-        visit(x + 1, y);
-        visit(x, y - 1);
-        visit(x, y + 1);
-      }
-      region_size_.push_back(static_cast<std::int32_t>(queue_.size()));
-    }
-    region_seen_.assign(region_size_.size(), -1);
+  // std::hypot of the candidates' offsets, looked up: a decision of N
+  // candidates needs 2 N^2 of them, and hypot was a tenth of the learned
+  // planner's decision. The table (offsets up to the map's size, filled on
+  // first use) lives as long as the map keeps its size; maps of over
+  // kMaxDistanceCells cells call hypot directly.
+  const bool memo = cells <= kMaxDistanceCells;
+  if (memo && (distance_width_ != w || distance_.size() != cells)) {
+    distance_.assign(cells, -1.0);
+    distance_width_ = w;
   }
+  const auto distance = [&](int dx, int dy) {
+    if (!memo) return std::hypot(dx, dy);
+    double& d = distance_[static_cast<std::size_t>(dy) * static_cast<std::size_t>(w) +
+                          static_cast<std::size_t>(dx)];
+    if (d < 0) d = std::hypot(dx, dy);
+    return d;
+  };
+  if (views.decision) labelUnknownRegions(mask, w, h);
   // The global view's blocks by column and row.
   std::vector<int> column_block(static_cast<std::size_t>(w)),
       row_block(static_cast<std::size_t>(h));
@@ -210,10 +290,14 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
     const Candidate& c = candidates[i];
     float* f = out.data() + i * kCostToGoFeatures;
     scalars(belief, c, unknown_now - c.newly_explored.size(), f);
-    std::fill(&fresh[0][0], &fresh[0][0] + 3 * kBlocks, 0);
-    for (const std::uint32_t index : c.newly_explored) {
-      const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
-      const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
+    if (any_view) std::fill(&fresh[0][0], &fresh[0][0] + 3 * kBlocks, 0);
+    // Only the views count the newly explored cells by block.
+    const std::span<const std::uint32_t> block_cells =
+        any_view ? std::span<const std::uint32_t>(c.newly_explored)
+                 : std::span<const std::uint32_t>();
+    NewCellRows block_rows(block_cells, w);
+    for (const std::uint32_t index : block_cells) {
+      const auto [x, y] = block_rows.cell(index);
       for (int v = 0; v < 2; ++v) {
         if (!views.view[v]) continue;
         const int size = v == 0 ? 4 : 12;
@@ -248,18 +332,18 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
       std::fill(decision, decision + kCostToGoDecisionFeatures, 0.0f);
       continue;
     }
-    decisionRelative(candidates, i, any_reachable, decision);
+    decisionRelative(candidates, i, any_reachable, distance, decision);
     int unknown_in_window[2];
     std::int64_t touched = 0;
     int fresh_in_window[2] = {0, 0};
+    NewCellRows rows(c.newly_explored, w);
     for (const std::uint32_t index : c.newly_explored) {
-      const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
-      const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
+      const auto [x, y] = rows.cell(index);
       for (int k = 0; k < 2; ++k) {
         fresh_in_window[k] +=
             std::abs(x - c.point.x) <= kWindowHalf[k] && std::abs(y - c.point.y) <= kWindowHalf[k];
       }
-      const std::int32_t r = region_[index];
+      const std::int32_t r = run_region_[static_cast<std::size_t>(region_[index])];
       if (region_seen_[static_cast<std::size_t>(r)] != static_cast<std::int32_t>(i)) {
         region_seen_[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(i);
         touched += region_size_[static_cast<std::size_t>(r)];
@@ -314,7 +398,8 @@ void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> 
       }
     }
     float* decision = f + kCostToGoViewFeatures;
-    decisionRelative(candidates, i, any_reachable, decision);
+    decisionRelative(
+        candidates, i, any_reachable, [](int dx, int dy) { return std::hypot(dx, dy); }, decision);
     int unknown_in_window[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
       for (int y = c.point.y - kWindowHalf[k]; y <= c.point.y + kWindowHalf[k]; ++y) {

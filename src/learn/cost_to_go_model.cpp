@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -159,27 +160,51 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
 
 namespace {
 
-// One layer over a batch of n candidates, feature-major (value k of candidate
-// i at k n + i). The inner loop runs over candidates, so it vectorises, while
-// each candidate still sums its inputs in input order (then the bias), the
-// order of a plain per-candidate loop. Zero weights are skipped: they add
-// nothing to a finite sum.
+// Candidates go through a layer in groups of kLanes: a group's sums stay in
+// vector registers while the output's inputs are read, instead of a load and
+// a store of every sum for every weight. The activation rows are padded to
+// whole groups. GCC did not vectorise the plain loop over a group's lanes,
+// hence the vector type (GCC's and Clang's extension: element-wise
+// operations, a scalar operand broadcast), which leaves each lane's
+// arithmetic, a product then a sum, as it was.
+constexpr std::size_t kLanes = 32;
+// A group is kParts vectors of one AVX2 register each (GCC spilled a vector
+// of a whole group to the stack).
+constexpr std::size_t kParts = 4;
+using Lanes = float __attribute__((vector_size(kLanes / kParts * sizeof(float))));
+
+std::size_t paddedBatch(std::size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
+
+// One layer over a batch of candidates, feature-major (value k of candidate i
+// at k stride + i, stride a multiple of kLanes). Each candidate sums its
+// inputs in input order (then the bias), the order of a plain per-candidate
+// loop. Zero weights are skipped: they add nothing to a finite sum.
 SCOUT_AVX2_CLONES
-void denseLayer(const CostToGoModel::Layer& layer, const float* in, float* out, std::size_t n,
+void denseLayer(const CostToGoModel::Layer& layer, const float* in, float* out, std::size_t stride,
                 bool relu) {
   for (int o = 0; o < layer.outputs; ++o) {
-    float* acc = out + static_cast<std::size_t>(o) * n;
-    std::fill(acc, acc + n, 0.0f);
-    for (std::size_t e = layer.nz_begin[static_cast<std::size_t>(o)];
-         e < layer.nz_begin[static_cast<std::size_t>(o) + 1]; ++e) {
-      const float w = layer.nz_weight[e];
-      const float* x = in + static_cast<std::size_t>(layer.nz_input[e]) * n;
-      for (std::size_t i = 0; i < n; ++i) acc[i] += w * x[i];
-    }
+    const std::size_t begin = layer.nz_begin[static_cast<std::size_t>(o)];
+    const std::size_t end = layer.nz_begin[static_cast<std::size_t>(o) + 1];
     const float b = layer.bias[static_cast<std::size_t>(o)];
-    for (std::size_t i = 0; i < n; ++i) {
-      const float v = acc[i] + b;
-      acc[i] = relu ? std::max(v, 0.0f) : v;
+    for (std::size_t group = 0; group < stride; group += kLanes) {
+      Lanes acc[kParts] = {};
+      for (std::size_t e = begin; e < end; ++e) {
+        const float* x = in + static_cast<std::size_t>(layer.nz_input[e]) * stride + group;
+        const float w = layer.nz_weight[e];
+        for (std::size_t part = 0; part < kParts; ++part) {
+          Lanes xs;
+          std::memcpy(&xs, x + part * (kLanes / kParts), sizeof xs);
+          acc[part] += w * xs;
+        }
+      }
+      float* y = out + static_cast<std::size_t>(o) * stride + group;
+      for (std::size_t part = 0; part < kParts; ++part) {
+        acc[part] += b;
+        std::memcpy(y + part * (kLanes / kParts), &acc[part], sizeof acc[part]);
+      }
+      if (relu) {
+        for (std::size_t i = 0; i < kLanes; ++i) y[i] = std::max(y[i], 0.0f);
+      }
     }
   }
 }
@@ -191,19 +216,23 @@ void CostToGoModel::predictFeatures(std::span<const float> features, std::span<d
   const std::size_t n = out.size();
   if (n == 0) return;
   // Only the inputs the first layer reads are normalised; the rest stay unread.
+  // The padding lanes hold zeros: their outputs are computed and never read.
+  const std::size_t stride = paddedBatch(n);
   std::vector<float>& x = activations_[0];
-  x.resize(static_cast<std::size_t>(kCostToGoFeatures) * n);
+  x.resize(static_cast<std::size_t>(kCostToGoFeatures) * stride);
   for (const int k : used_inputs_) {
     const auto u = static_cast<std::size_t>(k);
     for (std::size_t i = 0; i < n; ++i) {
-      x[u * n + i] = (features[i * kCostToGoFeatures + u] - mean_[u]) * inv_std_[u];
+      x[u * stride + i] = (features[i * kCostToGoFeatures + u] - mean_[u]) * inv_std_[u];
     }
+    std::fill(x.begin() + static_cast<std::ptrdiff_t>(u * stride + n),
+              x.begin() + static_cast<std::ptrdiff_t>((u + 1) * stride), 0.0f);
   }
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& layer = layers_[l];
     std::vector<float>& next = activations_[(l + 1) % 2];
-    next.resize(static_cast<std::size_t>(layer.outputs) * n);
-    denseLayer(layer, activations_[l % 2].data(), next.data(), n, l + 1 != layers_.size());
+    next.resize(static_cast<std::size_t>(layer.outputs) * stride);
+    denseLayer(layer, activations_[l % 2].data(), next.data(), stride, l + 1 != layers_.size());
   }
   const std::vector<float>& y = activations_[layers_.size() % 2];
   for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(y[i]) * scale_ + shift_;

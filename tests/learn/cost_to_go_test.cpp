@@ -66,6 +66,71 @@ TEST(CostToGoFeatures, FastEqualsReferenceOnRecordedDecisions) {
   EXPECT_GT(decisions, 20U);
 }
 
+// Unknown regions of every shape (arms that meet lower down, spirals, single
+// cells) from random beliefs: the run-based labelling of the fast path and the
+// reference's flood fill per candidate give the same pockets (400, 401).
+TEST(CostToGoFeatures, PocketsOfTangledUnknownRegionsMatchTheFloodFill) {
+  const Footprint one_cell(SensorModel{SensorShape::Square, 0, false});
+  CostToGoFeatures fast;
+  std::int64_t pockets = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Rng rng(seed);
+    const int w = static_cast<int>(rng.uniformInt(1, 40));
+    const int h = static_cast<int>(rng.uniformInt(1, 40));
+    const double known = rng.uniformReal(0.2, 0.7);
+    const OccupancyGrid truth(w, h, CellState::Free);
+    Belief belief(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (rng.uniform01() < known) belief.scan(truth, Cell{x, y}, one_cell);
+      }
+    }
+    std::vector<std::uint32_t> unknown;
+    for (std::size_t i = 0; i < belief.mask().size(); ++i) {
+      if (belief.mask()[i] == 0) unknown.push_back(static_cast<std::uint32_t>(i));
+    }
+    std::vector<Candidate> candidates(6);
+    for (Candidate& c : candidates) {
+      c.point = {static_cast<int>(rng.uniformInt(0, w - 1)),
+                 static_cast<int>(rng.uniformInt(0, h - 1))};
+      c.reachable = true;
+      for (const std::uint32_t i : unknown) {
+        if (rng.uniform01() < 0.05) c.newly_explored.push_back(i);
+      }
+    }
+    std::vector<float> a(candidates.size() * kCostToGoFeatures), r(a.size());
+    fast.compute(belief, candidates, a);
+    referenceCostToGoFeatures(belief, candidates, r);
+    ASSERT_EQ(a, r) << "seed " << seed << ", " << w << " x " << h;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      pockets += a[i * kCostToGoFeatures + kCostToGoViewFeatures + 8] > 0;
+    }
+  }
+  EXPECT_GT(pockets, 100);
+}
+
+// A U of unknown cells: its two arms are separate runs until the row where
+// they meet, and a scan of one cell of the left arm leaves the rest of the U.
+TEST(CostToGoFeatures, ArmsThatMeetLowerDownAreOnePocket) {
+  const Footprint one_cell(SensorModel{SensorShape::Square, 0, false});
+  const OccupancyGrid truth(5, 4, CellState::Free);
+  Belief belief(5, 4);
+  // Unknown: columns 0 and 4 of rows 0 .. 2, and all of row 3 (11 cells).
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 1; x < 4; ++x) belief.scan(truth, Cell{x, y}, one_cell);
+  }
+  std::vector<Candidate> c(1);
+  c[0].point = {1, 0};
+  c[0].reachable = true;
+  c[0].newly_explored = {0};  // cell (0, 0)
+  std::vector<float> fast(kCostToGoFeatures), reference(fast.size());
+  CostToGoFeatures features;
+  features.compute(belief, c, fast);
+  referenceCostToGoFeatures(belief, c, reference);
+  ASSERT_EQ(fast, reference);
+  EXPECT_FLOAT_EQ(fast[kCostToGoViewFeatures + 8], static_cast<float>(10 / 1000.0));
+}
+
 TEST(CostToGoFeatures, ViewsLeftOutAreZeroAndTheRestUnchanged) {
   constexpr int kViewSize = 2 * kCostToGoViewSide * kCostToGoViewSide;
   CostToGoFeatures full, part;
@@ -245,6 +310,27 @@ TEST_F(CostToGoModelTest, FastInferenceEqualsThePlainReference) {
 
 // A model of the 392-feature layout (before the decision features) predicts
 // what the same network widened with zero weights does.
+// The forward pass runs candidates in padded groups of lanes: a batch of any
+// size (one, a group less one, several groups) gives each candidate exactly
+// what it gets alone.
+TEST_F(CostToGoModelTest, EveryBatchSizeGivesEachCandidateItsOwnPrediction) {
+  const auto model = CostToGoModel::load(writeRandomModel(dir_, 5));
+  Rng rng(11);
+  for (const std::size_t n : {1U, 2U, 31U, 32U, 33U, 70U}) {
+    std::vector<float> rows(n * kCostToGoFeatures);
+    for (float& v : rows) v = static_cast<float>(rng.uniformReal(-1, 1));
+    std::vector<double> batch(n);
+    model->predictFeatures(rows, batch);
+    for (std::size_t i = 0; i < n; ++i) {
+      double alone = 0;
+      model->predictFeatures(
+          std::span<const float>(rows).subspan(i * kCostToGoFeatures, kCostToGoFeatures),
+          std::span<double>(&alone, 1));
+      ASSERT_EQ(batch[i], alone) << "batch of " << n << ", candidate " << i;
+    }
+  }
+}
+
 TEST_F(CostToGoModelTest, OlderLayoutReadsTheFirst392Features) {
   const fs::path wide = writeRandomModel(dir_, 5);
   nlohmann::json j = nlohmann::json::parse(std::ifstream(wide));

@@ -42,9 +42,10 @@
 ///   Models of the older 392-feature layout read only the first 392.
 ///
 /// Two implementations that must agree: CostToGoFeatures (summed-area tables
-/// built once per decision, temp_mask applied by subtracting the newly explored
-/// cells) and referenceCostToGoFeatures (a temp_mask copy and a count per
-/// block).
+/// and the unknown regions, by runs along rows, built once per decision;
+/// temp_mask applied by subtracting the newly explored cells; distances looked
+/// up) and referenceCostToGoFeatures (a temp_mask copy, a count per block and
+/// a flood fill per candidate).
 
 #include <cstdint>
 #include <span>
@@ -86,10 +87,16 @@ class CostToGoFeatures {
  private:
   std::vector<std::int32_t> unknown_;   // summed-area table, (W + 1) x (H + 1)
   std::vector<std::int32_t> occupied_;  // the same for known occupied cells
-  std::vector<std::int32_t> region_;    // unknown region of each cell, -1 for known ones
-  std::vector<std::int32_t> region_size_;
-  std::vector<std::int32_t> region_seen_;  // the last candidate that counted a region
-  std::vector<std::uint32_t> queue_;
+  void labelUnknownRegions(const Mask& mask, int width, int height);
+
+  std::vector<std::int32_t> region_;  // the run of unknown cells of each cell, -1 for known ones
+  std::vector<std::int32_t> run_begin_, run_end_;  // a run's columns [begin, end)
+  std::vector<std::int32_t> run_region_;           // a run's region: its first run
+  std::vector<std::int32_t> region_size_;          // cells of the region whose first run is r
+  std::vector<std::int32_t> region_seen_;          // the last candidate that counted a region
+  std::vector<double> distance_;  // std::hypot(dx, dy) at dy W + dx, -1 until needed
+  int distance_width_ = 0;
+  static constexpr std::size_t kMaxDistanceCells = std::size_t{1} << 20;
 };
 
 /// The plain version (see the file comment), for tests.

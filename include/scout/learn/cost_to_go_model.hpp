@@ -86,7 +86,7 @@ class CostToGoModel final : public FutureReturnModel {
   double shift_ = 0;
   CostToGoFeatures features_;
   std::vector<float> buffer_;
-  std::vector<float> activations_[2];  // feature-major: value k of candidate i at k n + i
+  std::vector<float> activations_[2];  // feature-major: value k of candidate i at k stride + i
 };
 
 }  // namespace scout::learn
