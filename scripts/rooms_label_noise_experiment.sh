@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Issue 9, training and development seeds only: how noisy the cost-to-go
+# labels of rooms maps are, and whether the shipped recipe gains from rooms
+# labels averaged over four rollouts (configs/README.md, "Rooms labels: four
+# rollouts"). Reproduces the rows of its table:
+#
+#   data    cost-utility 1:15 collects on training maps, every 2nd decision:
+#           48 rectangles maps of 50 x 50 (base seed 92000001, one rollout
+#           seed: the shipped model's set), and 48 rooms maps of 50 x 50
+#           (92000101) labelled with one rollout (rooms_k1, the shipped set)
+#           and with four (rooms_k4; common random numbers, and rollout m does
+#           not depend on the count, so rooms_k1's label is the first of four)
+#   noise   one rollout's noise from the two labellings of the same
+#           candidates: var(c1 - c4) = (3/4) s^2 for the centred labels
+#   models  the shipped recipe (regression on the decision features and the
+#           unknown share, per-dataset scale, 2 epochs, seeds 1 .. 3 averaged)
+#           on rectangles + rooms_k1 (the shipped model again) and on
+#           rectangles + rooms_k4, and the same on rooms_k4 with 5 epochs
+#   play    development maps, one episode per map, N = 30, k = 24, S against
+#           cost-utility 1:15: rooms (base seed 62000002) and rectangles
+#           (62000001) at 50, 100 and 150, 24 and 32 maps per side; and the
+#           k4 model against the nearest frontier on rooms
+#
+# Every step resumes: datasets keep their finished maps, models are trained
+# only when missing, the experiment skips finished episodes.
+#
+# Usage: scripts/rooms_label_noise_experiment.sh BUILD_DIR [WORK]
+set -euo pipefail
+build=$(realpath "${1:?usage: scripts/rooms_label_noise_experiment.sh BUILD_DIR [WORK]}")
+work=$(realpath -m "${2:-$build/rooms-label-noise}")
+scout="$build/scout"
+python=/usr/bin/python3
+cd "$(dirname "$0")/.."  # for scripts/*.py; the paths above are absolute
+mkdir -p "$work"
+t0=$(date +%s)
+
+"$scout" dataset --label cost-to-go --planner cost-utility --size 50 --maps 48 --every 2 \
+  --base-seed 92000001 --out "$work/rect_50" -q
+for seeds in 1 4; do
+  "$scout" dataset --label cost-to-go --planner cost-utility --generator rooms --size 50 \
+    --maps 48 --every 2 --base-seed 92000101 --rollout-seeds "$seeds" \
+    --out "$work/rooms_k$seeds" -q
+done
+echo "datasets: $(($(date +%s) - t0)) s"
+
+# One rollout's noise, and how well the shipped model's prediction (centred
+# per decision, computed here in float64) follows either labelling.
+"$python" - "$work/rooms_k1" "$work/rooms_k4" models/cost_to_go.json << 'EOF'
+import json
+import sys
+import numpy as np
+k1, k4 = (np.load(f"{d}/centred.npy").astype(np.float64) for d in sys.argv[1:3])
+features = np.load(f"{sys.argv[1]}/features.npy")
+assert np.array_equal(features, np.load(f"{sys.argv[2]}/features.npy"))
+noise = np.var(k1 - k4) * 4 / 3
+print(f"rooms labels: centred sd {k1.std():.1f} steps (one rollout), {k4.std():.1f} (four);"
+      f" one rollout's noise sd {np.sqrt(noise):.1f} = {100 * noise / k1.var():.1f} % of the"
+      f" variance; correlation of the two labellings {np.corrcoef(k1, k4)[0, 1]:.3f}")
+model = json.load(open(sys.argv[3]))
+x = (features - np.array(model["input_mean"])) / np.array(model["input_std"])
+for i, layer in enumerate(model["layers"]):
+    x = x @ np.array(layer["weight"]).T + np.array(layer["bias"])
+    if i + 1 < len(model["layers"]):
+        x = np.maximum(x, 0)
+decision = np.load(f"{sys.argv[1]}/map_ids.npy").astype(np.int64) * 2**32 + np.load(
+    f"{sys.argv[1]}/decision_ids.npy")
+_, group = np.unique(decision, return_inverse=True)
+p = x[:, 0]
+p = p - (np.bincount(group, p) / np.bincount(group))[group]
+print(f"shipped model: correlation with the one-rollout labels {np.corrcoef(p, k1)[0, 1]:.3f},"
+      f" with the four-rollout labels {np.corrcoef(p, k4)[0, 1]:.3f}; a prediction of the"
+      f" rollouts' mean would reach {np.sqrt(1 - noise / k1.var()):.3f} with one rollout")
+EOF
+
+train() {  # name, epochs, datasets...
+  local name=$1 epochs=$2
+  shift 2
+  local data=() members=()
+  for d in "$@"; do data+=("$work/$d"); done
+  for seed in 1 2 3; do
+    local out="$work/${name}_s$seed.json"
+    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$out" \
+      --loss regression --inputs decision,6 --epochs "$epochs" --select last --scale per-dataset \
+      --seed "$seed" > /dev/null 2> "$work/train_${name}_s$seed.log"
+    members+=("$out")
+  done
+  [ -f "$work/$name.json" ] ||
+    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
+}
+train rooms_k1 2 rect_50 rooms_k1
+train rooms_k4 2 rect_50 rooms_k4
+train rooms_k4_e5 5 rect_50 rooms_k4
+
+{
+  printf 'name = "issue 9: rooms labels from four rollouts (development maps)"\n'
+  printf 'episodes = 1\nstart = "per-map"\n'
+  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
+  printf 'sizes = [50, 100, 150]\ncount = 24\n'
+  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
+  printf 'sizes = [50, 100, 150]\ncount = 32\n'
+  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
+  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
+  for m in rooms_k1 rooms_k4 rooms_k4_e5; do
+    printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' "$m" "$work/$m.json"
+    printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  done
+} > "$work/play.toml"
+"$scout" experiment run "$work/play.toml" --db "$work/play.sqlite" --progress none > /dev/null
+"$scout" experiment report --db "$work/play.sqlite" --out "$work/play" 2> /dev/null |
+  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
+"$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
+  --out "$work/play-vs-nearest" 2> /dev/null |
+  grep -E '^\| rooms ' | awk -F'|' '$4 ~ /rooms_k/ {print $2 $3 $4 " vs nearest " $16 $17}'
+echo "rooms_label_noise_experiment: $(($(date +%s) - t0)) s in all"
