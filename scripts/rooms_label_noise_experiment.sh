@@ -9,17 +9,20 @@
 #           seed: the shipped model's set), and 48 rooms maps of 50 x 50
 #           (92000101) labelled with one rollout (rooms_k1, the shipped set)
 #           and with four (rooms_k4; common random numbers, and rollout m does
-#           not depend on the count, so rooms_k1's label is the first of four)
+#           not depend on the count, so rooms_k1's label is the first of four);
+#           and 48 maze maps of 50 x 50 (92000201, one rollout seed)
 #   noise   one rollout's noise from the two labellings of the same
 #           candidates: var(c1 - c4) = (3/4) s^2 for the centred labels
 #   models  the shipped recipe (regression on the decision features and the
 #           unknown share, per-dataset scale, 2 epochs, seeds 1 .. 3 averaged)
 #           on rectangles + rooms_k1 (the shipped model again) and on
-#           rectangles + rooms_k4, and the same on rooms_k4 with 5 epochs
+#           rectangles + rooms_k4, the same on rooms_k4 with 5 epochs, and on
+#           rectangles + rooms_k1 + mazes
 #   play    development maps, one episode per map, N = 30, k = 24, S against
 #           cost-utility 1:15: rooms (base seed 62000002) and rectangles
-#           (62000001) at 50, 100 and 150, 24 and 32 maps per side; and the
-#           k4 model against the nearest frontier on rooms
+#           (62000001) at 50, 100 and 150, 24 and 32 maps per side, and mazes
+#           (62000003) at 50 and 100, 24 maps per side; and every model against
+#           the nearest frontier on rooms and mazes
 #
 # Every step resumes: datasets keep their finished maps, models are trained
 # only when missing, the experiment skips finished episodes.
@@ -41,6 +44,8 @@ for seeds in 1 4; do
     --maps 48 --every 2 --base-seed 92000101 --rollout-seeds "$seeds" \
     --out "$work/rooms_k$seeds" -q
 done
+"$scout" dataset --label cost-to-go --planner cost-utility --generator maze --size 50 \
+  --maps 48 --every 2 --base-seed 92000201 --out "$work/maze_50" -q
 echo "datasets: $(($(date +%s) - t0)) s"
 
 # One rollout's noise, and how well the shipped model's prediction (centred
@@ -90,6 +95,7 @@ train() {  # name, epochs, datasets...
 train rooms_k1 2 rect_50 rooms_k1
 train rooms_k4 2 rect_50 rooms_k4
 train rooms_k4_e5 5 rect_50 rooms_k4
+train maze_mix 2 rect_50 rooms_k1 maze_50
 
 {
   printf 'name = "issue 9: rooms labels from four rollouts (development maps)"\n'
@@ -98,17 +104,19 @@ train rooms_k4_e5 5 rect_50 rooms_k4
   printf 'sizes = [50, 100, 150]\ncount = 24\n'
   printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
   printf 'sizes = [50, 100, 150]\ncount = 32\n'
+  printf '\n[[map_sets]]\nname = "maze"\nbase_seed = 62000003\ngenerator = "maze"\n'
+  printf 'sizes = [50, 100]\ncount = 24\n'
   printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
   printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
-  for m in rooms_k1 rooms_k4 rooms_k4_e5; do
+  for m in rooms_k1 rooms_k4 rooms_k4_e5 maze_mix; do
     printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' "$m" "$work/$m.json"
     printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
   done
 } > "$work/play.toml"
 "$scout" experiment run "$work/play.toml" --db "$work/play.sqlite" --progress none > /dev/null
 "$scout" experiment report --db "$work/play.sqlite" --out "$work/play" 2> /dev/null |
-  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
+  grep -E '^\| (rooms|rect|maze) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
 "$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
   --out "$work/play-vs-nearest" 2> /dev/null |
-  grep -E '^\| rooms ' | awk -F'|' '$4 ~ /rooms_k/ {print $2 $3 $4 " vs nearest " $16 $17}'
+  grep -E '^\| (rooms|maze) ' | awk -F'|' '$4 ~ /rooms_k|maze_mix/ {print $2 $3 $4 " vs nearest " $16 $17}'
 echo "rooms_label_noise_experiment: $(($(date +%s) - t0)) s in all"
