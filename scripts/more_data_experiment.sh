@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Issue 9, training and development seeds only: does the learned planner gain
+# from five times the training data, with the shipped inputs or with the map
+# views that overfit on 48 maps per family? (configs/README.md, "Five times
+# the training data"). Reproduces the rows of its table:
+#
+#   data    cost-utility 1:15 collects on training maps, every 2nd decision,
+#           one rollout seed: 240 rectangles maps of 50 x 50 (base seed
+#           92000001) and 240 rooms maps of 50 x 50 (92000101); the first 48 of
+#           each are the shipped model's maps
+#   models  regression, per-dataset scale, 2 epochs, the last epoch kept,
+#           seeds 1 .. 3 averaged: the shipped inputs (decision features and
+#           the unknown share) in batches of 1280 decisions (as many gradient
+#           steps as the shipped model's) and of 256 (five times as many); and
+#           the shipped inputs plus the three map views (local, middle,
+#           global: 384 more inputs), batches of 256
+#   play    development maps, one episode per map, N = 30, k = 24, S against
+#           cost-utility 1:15: rooms (base seed 62000002) and rectangles
+#           (62000001) at 50, 100 and 150, 24 and 32 maps per side; and every
+#           model against the nearest frontier on rooms
+#
+# Every step resumes: datasets keep their finished maps, models are trained
+# only when missing, the experiment skips finished episodes.
+#
+# Usage: scripts/more_data_experiment.sh BUILD_DIR [WORK]
+set -euo pipefail
+build=$(realpath "${1:?usage: scripts/more_data_experiment.sh BUILD_DIR [WORK]}")
+work=$(realpath -m "${2:-$build/more-data}")
+scout="$build/scout"
+python=/usr/bin/python3
+cd "$(dirname "$0")/.."  # for scripts/*.py; the paths above are absolute
+mkdir -p "$work"
+t0=$(date +%s)
+
+"$scout" dataset --label cost-to-go --planner cost-utility --size 50 --maps 240 --every 2 \
+  --base-seed 92000001 --out "$work/rect_240" -q
+echo "rectangles: $(($(date +%s) - t0)) s"
+"$scout" dataset --label cost-to-go --planner cost-utility --generator rooms --size 50 \
+  --maps 240 --every 2 --base-seed 92000101 --out "$work/rooms_240" -q
+echo "datasets: $(($(date +%s) - t0)) s"
+
+train() {  # name, inputs, batch
+  local name=$1 inputs=$2 batch=$3 members=()
+  for seed in 1 2 3; do
+    local out="$work/${name}_s$seed.json"
+    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "$work/rect_240" \
+      "$work/rooms_240" --out "$out" --loss regression --inputs "$inputs" --epochs 2 \
+      --batch "$batch" --select last --scale per-dataset --seed "$seed" > /dev/null \
+      2> "$work/train_${name}_s$seed.log"
+    members+=("$out")
+  done
+  [ -f "$work/$name.json" ] ||
+    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
+}
+t1=$(date +%s)
+train shipped_inputs_b1280 decision,6 1280
+train shipped_inputs_b256 decision,6 256
+train views_b256 decision,6,local,middle,global 256
+echo "training: $(($(date +%s) - t1)) s"
+
+{
+  printf 'name = "issue 9: five times the training data (development maps)"\n'
+  printf 'episodes = 1\nstart = "per-map"\n'
+  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
+  printf 'sizes = [50, 100, 150]\ncount = 24\n'
+  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
+  printf 'sizes = [50, 100, 150]\ncount = 32\n'
+  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
+  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
+  printf '\n[[planners]]\nname = "shipped"\nplanner = "learned"\nmodel = "%s"\n' \
+    "$(realpath models/cost_to_go.json)"
+  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  for m in shipped_inputs_b1280 shipped_inputs_b256 views_b256; do
+    printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' "$m" "$work/$m.json"
+    printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  done
+} > "$work/play.toml"
+"$scout" experiment run "$work/play.toml" --db "$work/play.sqlite" --progress none > /dev/null
+"$scout" experiment report --db "$work/play.sqlite" --out "$work/play" 2> /dev/null |
+  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
+"$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
+  --out "$work/play-vs-nearest" 2> /dev/null |
+  grep -E '^\| rooms ' | awk -F'|' '$4 !~ /cu-1:15|nearest/ {print $2 $3 $4 " vs nearest " $16 $17}'
+echo "more_data_experiment: $(($(date +%s) - t0)) s in all"
