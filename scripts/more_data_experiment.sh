@@ -17,7 +17,9 @@
 #   play    development maps, one episode per map, N = 30, k = 24, S against
 #           cost-utility 1:15: rooms (base seed 62000002) and rectangles
 #           (62000001) at 50, 100 and 150, 24 and 32 maps per side; and every
-#           model against the nearest frontier on rooms
+#           model against the nearest frontier on rooms; then 96 maps per side
+#           (rooms at 150, rectangles at 50, 100 and 150) for the shipped model
+#           and the five-fold data at its number of steps, paired with each other
 #
 # Every step resumes: datasets keep their finished maps, models are trained
 # only when missing, the experiment skips finished episodes.
@@ -81,4 +83,32 @@ echo "training: $(($(date +%s) - t1)) s"
 "$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
   --out "$work/play-vs-nearest" 2> /dev/null |
   grep -E '^\| rooms ' | awk -F'|' '$4 !~ /cu-1:15|nearest/ {print $2 $3 $4 " vs nearest " $16 $17}'
+
+# The larger development set: 96 maps per side (the first 24 / 32 are the
+# maps above), the shipped model against the five-fold data at its steps.
+{
+  printf 'name = "issue 9: five times the training data, 96 development maps per side"\n'
+  printf 'episodes = 1\nstart = "per-map"\n'
+  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
+  printf 'sizes = [150]\ncount = 96\n'
+  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
+  printf 'sizes = [50, 100, 150]\ncount = 96\n'
+  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
+  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
+  printf '\n[[planners]]\nname = "shipped"\nplanner = "learned"\nmodel = "%s"\n' \
+    "$(realpath models/cost_to_go.json)"
+  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' \
+    shipped_inputs_b1280 "$work/shipped_inputs_b1280.json"
+  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+} > "$work/play96.toml"
+"$scout" experiment run "$work/play96.toml" --db "$work/play96.sqlite" --progress none > /dev/null
+"$scout" experiment report --db "$work/play96.sqlite" --out "$work/play96" 2> /dev/null |
+  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
+"$scout" experiment report --db "$work/play96.sqlite" --baseline nearest \
+  --out "$work/play96-vs-nearest" 2> /dev/null |
+  grep -E '^\| rooms ' | awk -F'|' '$4 !~ /cu-1:15|nearest/ {print $2 $3 $4 " vs nearest " $16 $17}'
+"$scout" experiment report --db "$work/play96.sqlite" --baseline shipped \
+  --out "$work/play96-vs-shipped" 2> /dev/null |
+  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 ~ /b1280/ {print $2 $3 $4 " vs shipped " $16 $17}'
 echo "more_data_experiment: $(($(date +%s) - t0)) s in all"
