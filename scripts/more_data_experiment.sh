@@ -31,6 +31,7 @@ work=$(realpath -m "${2:-$build/more-data}")
 scout="$build/scout"
 python=/usr/bin/python3
 cd "$(dirname "$0")/.."  # for scripts/*.py; the paths above are absolute
+source scripts/dev_play.sh
 mkdir -p "$work"
 t0=$(date +%s)
 
@@ -61,54 +62,33 @@ train views_b256 decision,6,local,middle,global 256
 echo "training: $(($(date +%s) - t1)) s"
 
 {
-  printf 'name = "issue 9: five times the training data (development maps)"\n'
-  printf 'episodes = 1\nstart = "per-map"\n'
-  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
-  printf 'sizes = [50, 100, 150]\ncount = 24\n'
-  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
-  printf 'sizes = [50, 100, 150]\ncount = 32\n'
-  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
-  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
-  printf '\n[[planners]]\nname = "shipped"\nplanner = "learned"\nmodel = "%s"\n' \
-    "$(realpath models/cost_to_go.json)"
-  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  play_header "issue 9: five times the training data (development maps)"
+  play_map_set rooms 62000002 rooms "50, 100, 150" 24
+  play_map_set rect 62000001 rectangles "50, 100, 150" 32
+  play_classic_planners
+  play_learned shipped "$(realpath models/cost_to_go.json)"
   for m in shipped_inputs_b1280 shipped_inputs_b256 views_b256; do
-    printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' "$m" "$work/$m.json"
-    printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+    play_learned "$m" "$work/$m.json"
   done
 } > "$work/play.toml"
-"$scout" experiment run "$work/play.toml" --db "$work/play.sqlite" --progress none > /dev/null
-"$scout" experiment report --db "$work/play.sqlite" --out "$work/play" 2> /dev/null |
-  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
-"$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
-  --out "$work/play-vs-nearest" 2> /dev/null |
-  grep -E '^\| rooms ' | awk -F'|' '$4 !~ /cu-1:15|nearest/ {print $2 $3 $4 " vs nearest " $16 $17}'
+play_rows "$work/play.toml" "$work/play.sqlite" "$work/play" "" "rooms|rect" '^ (nearest|shipped|views)' S
+play_rows "$work/play.toml" "$work/play.sqlite" "$work/play-vs-nearest" nearest rooms \
+  '^ (shipped|views)' "vs nearest"
 
 # The larger development set: 96 maps per side (the first 24 / 32 are the
 # maps above), the shipped model against the five-fold data at its steps.
 {
-  printf 'name = "issue 9: five times the training data, 96 development maps per side"\n'
-  printf 'episodes = 1\nstart = "per-map"\n'
-  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
-  printf 'sizes = [150]\ncount = 96\n'
-  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
-  printf 'sizes = [50, 100, 150]\ncount = 96\n'
-  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
-  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
-  printf '\n[[planners]]\nname = "shipped"\nplanner = "learned"\nmodel = "%s"\n' \
-    "$(realpath models/cost_to_go.json)"
-  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
-  printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' \
-    shipped_inputs_b1280 "$work/shipped_inputs_b1280.json"
-  printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
+  play_header "issue 9: five times the training data, 96 development maps per side"
+  play_map_set rooms 62000002 rooms "150" 96
+  play_map_set rect 62000001 rectangles "50, 100, 150" 96
+  play_classic_planners
+  play_learned shipped "$(realpath models/cost_to_go.json)"
+  play_learned shipped_inputs_b1280 "$work/shipped_inputs_b1280.json"
 } > "$work/play96.toml"
-"$scout" experiment run "$work/play96.toml" --db "$work/play96.sqlite" --progress none > /dev/null
-"$scout" experiment report --db "$work/play96.sqlite" --out "$work/play96" 2> /dev/null |
-  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
-"$scout" experiment report --db "$work/play96.sqlite" --baseline nearest \
-  --out "$work/play96-vs-nearest" 2> /dev/null |
-  grep -E '^\| rooms ' | awk -F'|' '$4 !~ /cu-1:15|nearest/ {print $2 $3 $4 " vs nearest " $16 $17}'
-"$scout" experiment report --db "$work/play96.sqlite" --baseline shipped \
-  --out "$work/play96-vs-shipped" 2> /dev/null |
-  grep -E '^\| (rooms|rect) ' | awk -F'|' '$4 ~ /b1280/ {print $2 $3 $4 " vs shipped " $16 $17}'
+play_rows "$work/play96.toml" "$work/play96.sqlite" "$work/play96" "" "rooms|rect" \
+  '^ (nearest|shipped)' S
+play_rows "$work/play96.toml" "$work/play96.sqlite" "$work/play96-vs-nearest" nearest rooms \
+  '^ shipped' "vs nearest"
+play_rows "$work/play96.toml" "$work/play96.sqlite" "$work/play96-vs-shipped" shipped "rooms|rect" \
+  b1280 "vs shipped"
 echo "more_data_experiment: $(($(date +%s) - t0)) s in all"

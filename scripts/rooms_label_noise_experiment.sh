@@ -34,6 +34,7 @@ work=$(realpath -m "${2:-$build/rooms-label-noise}")
 scout="$build/scout"
 python=/usr/bin/python3
 cd "$(dirname "$0")/.."  # for scripts/*.py; the paths above are absolute
+source scripts/dev_play.sh
 mkdir -p "$work"
 t0=$(date +%s)
 
@@ -98,25 +99,15 @@ train rooms_k4_e5 5 rect_50 rooms_k4
 train maze_mix 2 rect_50 rooms_k1 maze_50
 
 {
-  printf 'name = "issue 9: rooms labels from four rollouts (development maps)"\n'
-  printf 'episodes = 1\nstart = "per-map"\n'
-  printf '\n[[map_sets]]\nname = "rooms"\nbase_seed = 62000002\ngenerator = "rooms"\n'
-  printf 'sizes = [50, 100, 150]\ncount = 24\n'
-  printf '\n[[map_sets]]\nname = "rect"\nbase_seed = 62000001\ngenerator = "rectangles"\n'
-  printf 'sizes = [50, 100, 150]\ncount = 32\n'
-  printf '\n[[map_sets]]\nname = "maze"\nbase_seed = 62000003\ngenerator = "maze"\n'
-  printf 'sizes = [50, 100]\ncount = 24\n'
-  printf '\n[[planners]]\nname = "cu-1:15"\nplanner = "cost-utility"\n'
-  printf '\n[[planners]]\nname = "nearest"\nplanner = "nearest"\nbaseline = "cu-1:15"\n'
-  for m in rooms_k1 rooms_k4 rooms_k4_e5 maze_mix; do
-    printf '\n[[planners]]\nname = "%s"\nplanner = "learned"\nmodel = "%s"\n' "$m" "$work/$m.json"
-    printf 'N = 30\nk = 24\nbaseline = "cu-1:15"\n'
-  done
+  play_header "issue 9: rooms labels from four rollouts (development maps)"
+  play_map_set rooms 62000002 rooms "50, 100, 150" 24
+  play_map_set rect 62000001 rectangles "50, 100, 150" 32
+  play_map_set maze 62000003 maze "50, 100" 24
+  play_classic_planners
+  for m in rooms_k1 rooms_k4 rooms_k4_e5 maze_mix; do play_learned "$m" "$work/$m.json"; done
 } > "$work/play.toml"
-"$scout" experiment run "$work/play.toml" --db "$work/play.sqlite" --progress none > /dev/null
-"$scout" experiment report --db "$work/play.sqlite" --out "$work/play" 2> /dev/null |
-  grep -E '^\| (rooms|rect|maze) ' | awk -F'|' '$4 !~ /cu-1:15/ {print $2 $3 $4 " S " $16 $17}'
-"$scout" experiment report --db "$work/play.sqlite" --baseline nearest \
-  --out "$work/play-vs-nearest" 2> /dev/null |
-  grep -E '^\| (rooms|maze) ' | awk -F'|' '$4 ~ /rooms_k|maze_mix/ {print $2 $3 $4 " vs nearest " $16 $17}'
+play_rows "$work/play.toml" "$work/play.sqlite" "$work/play" "" "rooms|rect|maze" \
+  '^ (nearest|rooms_k|maze_mix)' S
+play_rows "$work/play.toml" "$work/play.sqlite" "$work/play-vs-nearest" nearest "rooms|maze" \
+  'rooms_k|maze_mix' "vs nearest"
 echo "rooms_label_noise_experiment: $(($(date +%s) - t0)) s in all"
