@@ -262,8 +262,9 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   // candidates needs 2 N^2 of them, and hypot was a tenth of the learned
   // planner's decision. The table (offsets up to the map's size, filled on
   // first use) lives as long as the map keeps its size; maps of over
-  // kMaxDistanceCells cells call hypot directly.
-  const bool memo = cells <= kMaxDistanceCells;
+  // kMaxDistanceCells cells call hypot directly, and only the decision
+  // features need it.
+  const bool memo = views.decision && cells <= kMaxDistanceCells;
   if (memo && (distance_width_ != w || distance_.size() != cells)) {
     distance_.assign(cells, -1.0);
     distance_width_ = w;

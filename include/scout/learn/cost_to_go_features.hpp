@@ -85,11 +85,11 @@ class CostToGoFeatures {
                CostToGoViews views = {});
 
  private:
-  std::vector<std::int32_t> unknown_;   // summed-area table, (W + 1) x (H + 1)
-  std::vector<std::int32_t> occupied_;  // the same for known occupied cells
   void labelUnknownRegions(const Mask& mask, int width, int height);
 
-  std::vector<std::int32_t> region_;  // the run of unknown cells of each cell, -1 for known ones
+  std::vector<std::int32_t> unknown_;   // summed-area table, (W + 1) x (H + 1)
+  std::vector<std::int32_t> occupied_;  // the same for known occupied cells
+  std::vector<std::int32_t> region_;    // the run of unknown cells of each cell, -1 for known ones
   std::vector<std::int32_t> run_begin_, run_end_;  // a run's columns [begin, end)
   std::vector<std::int32_t> run_region_;           // a run's region: its first run
   std::vector<std::int32_t> region_size_;          // cells of the region whose first run is r
