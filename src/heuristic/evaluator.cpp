@@ -84,6 +84,7 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
   params_.validate();
   checkModel(params_, h3_);
   active_filters_ = filtersInUse(params_, footprint_);
+  reach_ = footprintSide(footprint_) / 2;
   if (!footprint_.model().castsRays()) {
     const auto& offsets = footprint_.offsets();
     const auto inFootprint = [&offsets](Cell o) {
@@ -137,11 +138,30 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& 
   const Mask& mask = belief.mask();
   const int w = mask.width();
   const int h = mask.height();
+  if (c.path.empty()) return;
+  // The rows the footprint can reach along the path: a path moves one row at
+  // most per step, so they are one range.
+  int y_begin = c.path.front().y;
+  int y_end = y_begin;
+  for (const Cell step : c.path) {
+    y_begin = std::min(y_begin, step.y);
+    y_end = std::max(y_end, step.y);
+  }
+  y_begin = std::max(y_begin - reach_, 0);
+  y_end = std::min(y_end + reach_ + 1, h);
+  row_first_.resize(static_cast<std::size_t>(h));
+  row_last_.resize(static_cast<std::size_t>(h));
+  std::fill(row_first_.begin() + y_begin, row_first_.begin() + y_end, w);
+  std::fill(row_last_.begin() + y_begin, row_last_.begin() + y_end, -1);
   const auto visit = [&](Cell v) {
     const std::size_t j = mask.index(v);
     if (mask[j] || stamp_[j] == gen) return;
     stamp_[j] = gen;
     c.newly_explored.push_back(static_cast<std::uint32_t>(j));
+    auto& first = row_first_[static_cast<std::size_t>(v.y)];
+    auto& last = row_last_[static_cast<std::size_t>(v.y)];
+    first = std::min(first, v.x);
+    last = std::max(last, v.x);
   };
   const auto never_blocked = [](Cell) { return false; };  // no rays here
   std::size_t last_begin = 0;
@@ -163,7 +183,23 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& 
       point_stamp_[c.newly_explored[k]] = gen;
     }
   }
-  std::sort(c.newly_explored.begin(), c.newly_explored.end());
+  // The cells in index order: each row's stamped cells between its first and
+  // last one, read without a branch. This replaced a std::sort of the list,
+  // which was a tenth of a learned decision, most of it mispredicted branches.
+  const std::size_t count = c.newly_explored.size();
+  c.newly_explored.resize(count + 1);  // the slot a last non-match writes
+  std::uint32_t* out = c.newly_explored.data();
+  std::size_t k = 0;
+  for (int y = y_begin; y < y_end; ++y) {
+    const auto row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    const std::uint32_t* stamps = stamp_.data() + row;
+    for (int x = row_first_[static_cast<std::size_t>(y)];
+         x <= row_last_[static_cast<std::size_t>(y)]; ++x) {
+      out[k] = static_cast<std::uint32_t>(row + static_cast<std::size_t>(x));
+      k += stamps[x] == gen;
+    }
+  }
+  c.newly_explored.resize(count);
 }
 
 int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<const Cell> points,

@@ -148,10 +148,15 @@ std::unique_ptr<CostToGoModel> CostToGoModel::load(const fs::path& path) {
     }
     // The inputs with a non-zero first-layer weight, from its compressed rows.
     std::vector<int>& used = model->used_inputs_;
-    used = model->layers_.front().nz_input;
+    std::vector<int>& first_inputs = model->layers_.front().nz_input;
+    used = first_inputs;
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
     model->used_views_ = viewsOfInputs(model->used_inputs_);
+    // The first layer reads the compact input block, one row per used input.
+    for (int& k : first_inputs) {
+      k = static_cast<int>(std::lower_bound(used.begin(), used.end(), k) - used.begin());
+    }
     return model;
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(file, std::string("malformed cost-to-go model: ") + e.what());
@@ -215,26 +220,33 @@ void CostToGoModel::predictFeatures(std::span<const float> features, std::span<d
   requireSize("cost-to-go features", features.size(), out.size() * kCostToGoFeatures);
   const std::size_t n = out.size();
   if (n == 0) return;
-  // Only the inputs the first layer reads are normalised; the rest stay unread.
-  // The padding lanes hold zeros: their outputs are computed and never read.
+  // Only the inputs the first layer reads are normalised, each into its row of
+  // the compact block. The padding lanes hold zeros: their outputs are
+  // computed and never read.
   const std::size_t stride = paddedBatch(n);
-  std::vector<float>& x = activations_[0];
-  x.resize(static_cast<std::size_t>(kCostToGoFeatures) * stride);
-  for (const int k : used_inputs_) {
-    const auto u = static_cast<std::size_t>(k);
+  // Buffers only grow: a resize down and up again would zero-fill them at
+  // every decision, and every value read is written first.
+  const auto reserve = [](std::vector<float>& v, std::size_t size) {
+    if (v.size() < size) v.resize(size);
+  };
+  reserve(inputs_, used_inputs_.size() * stride);
+  for (std::size_t row = 0; row < used_inputs_.size(); ++row) {
+    const auto u = static_cast<std::size_t>(used_inputs_[row]);
+    float* x = inputs_.data() + row * stride;
     for (std::size_t i = 0; i < n; ++i) {
-      x[u * stride + i] = (features[i * kCostToGoFeatures + u] - mean_[u]) * inv_std_[u];
+      x[i] = (features[i * kCostToGoFeatures + u] - mean_[u]) * inv_std_[u];
     }
-    std::fill(x.begin() + static_cast<std::ptrdiff_t>(u * stride + n),
-              x.begin() + static_cast<std::ptrdiff_t>((u + 1) * stride), 0.0f);
+    std::fill(x + n, x + stride, 0.0f);
   }
+  const float* in = inputs_.data();
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& layer = layers_[l];
-    std::vector<float>& next = activations_[(l + 1) % 2];
-    next.resize(static_cast<std::size_t>(layer.outputs) * stride);
-    denseLayer(layer, activations_[l % 2].data(), next.data(), stride, l + 1 != layers_.size());
+    std::vector<float>& next = activations_[l % 2];
+    reserve(next, static_cast<std::size_t>(layer.outputs) * stride);
+    denseLayer(layer, in, next.data(), stride, l + 1 != layers_.size());
+    in = next.data();
   }
-  const std::vector<float>& y = activations_[layers_.size() % 2];
+  const float* y = in;
   for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(y[i]) * scale_ + shift_;
 }
 

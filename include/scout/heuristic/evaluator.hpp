@@ -84,6 +84,11 @@ class CandidateEvaluator {
   /// edges above).
   std::optional<OccludedSweep> occluded_;
   std::vector<std::uint32_t> last_only_;
+  /// Reach of the footprint from its centre [cells], and per row the columns
+  /// of the first and last cell a sweep explores (without occlusion).
+  int reach_ = 0;
+  std::vector<int> row_first_;
+  std::vector<int> row_last_;
 };
 
 /// The reference evaluation (see the file comment); same contract as

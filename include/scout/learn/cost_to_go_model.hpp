@@ -49,7 +49,9 @@ class CostToGoModel final : public FutureReturnModel {
     /// The non-zero weights by output (compressed rows): output o reads
     /// inputs nz_input[nz_begin[o] .. nz_begin[o + 1]) with weights nz_weight.
     /// An averaged ensemble (scripts/ensemble_cost_to_go.py) is block-diagonal,
-    /// and a model trained on a few feature groups reads few inputs.
+    /// and a model trained on a few feature groups reads few inputs. The
+    /// first layer's nz_input are rows of the compact input block (the
+    /// position of the feature in used_inputs_), not feature numbers.
     std::vector<std::size_t> nz_begin;
     std::vector<int> nz_input;
     std::vector<float> nz_weight;
@@ -86,7 +88,10 @@ class CostToGoModel final : public FutureReturnModel {
   double shift_ = 0;
   CostToGoFeatures features_;
   std::vector<float> buffer_;
-  std::vector<float> activations_[2];  // feature-major: value k of candidate i at k stride + i
+  // Feature-major: value k of candidate i at k stride + i. The inputs hold
+  // one row per used input, apart from the layers' ping-pong pair.
+  std::vector<float> inputs_;
+  std::vector<float> activations_[2];
 };
 
 }  // namespace scout::learn
