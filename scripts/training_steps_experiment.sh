@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Issue 9, training and development seeds only: the five-fold data of
+# scripts/more_data_experiment.sh at other numbers of gradient steps, and the
+# shipped rectangles data with five times the rooms data (configs/README.md,
+# "Gradient steps and data mixes"). Reproduces the rows of its table:
+#
+#   data    the datasets of more_data_experiment.sh (240 rectangles maps of
+#           50 x 50, base seed 92000001, and 240 rooms maps, 92000101; made
+#           here when WORK lacks them) and the shipped model's 48 rectangles
+#           maps (the first 48 of the 240)
+#   models  regression on the shipped inputs (decision features and the
+#           unknown share), per-dataset scale, 2 epochs, the last epoch kept,
+#           seeds 1 .. 3 averaged: all 480 maps in batches of 2560 and of 640
+#           decisions (half and twice the shipped model's gradient steps; 1280
+#           is more_data_experiment.sh's arm at the same steps); 48 rectangles
+#           + 240 rooms maps in batches of 256 (the shipped batch) and of 768
+#           (the shipped steps)
+#   play    96 development maps per side, one episode per map, N = 30, k =
+#           24: rooms at 150 (base seed 62000002) and rectangles at 50, 100
+#           and 150 (62000001); S against cost-utility 1:15, against the
+#           nearest frontier on rooms, and paired against the shipped model
+#
+# Every step resumes: datasets keep their finished maps, models are trained
+# only when missing, the experiment skips finished episodes. WORK defaults to
+# more_data_experiment.sh's, to share its datasets.
+#
+# Usage: scripts/training_steps_experiment.sh BUILD_DIR [WORK]
+set -euo pipefail
+build=$(realpath "${1:?usage: scripts/training_steps_experiment.sh BUILD_DIR [WORK]}")
+work=$(realpath -m "${2:-$build/more-data}")
+scout="$build/scout"
+python=/usr/bin/python3
+cd "$(dirname "$0")/.."  # for scripts/*.py; the paths above are absolute
+source scripts/dev_play.sh
+mkdir -p "$work"
+t0=$(date +%s)
+
+collect() {  # generator, maps, base seed, folder
+  "$scout" dataset --label cost-to-go --planner cost-utility --generator "$1" --size 50 \
+    --maps "$2" --every 2 --base-seed "$3" --out "$work/$4" -q
+}
+collect rectangles 240 92000001 rect_240
+collect rooms 240 92000101 rooms_240
+collect rectangles 48 92000001 rect_48
+echo "datasets: $(($(date +%s) - t0)) s"
+
+train() {  # name, batch, dataset folders...
+  local name=$1 batch=$2 members=()
+  shift 2
+  local data=()
+  for d in "$@"; do data+=("$work/$d"); done
+  for seed in 1 2 3; do
+    local out="$work/${name}_s$seed.json"
+    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$out" \
+      --loss regression --inputs decision,6 --epochs 2 --batch "$batch" --select last \
+      --scale per-dataset --seed "$seed" > /dev/null 2> "$work/train_${name}_s$seed.log"
+    members+=("$out")
+  done
+  [ -f "$work/$name.json" ] ||
+    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
+}
+t1=$(date +%s)
+train all_b2560 2560 rect_240 rooms_240
+train all_b640 640 rect_240 rooms_240
+train rect48_rooms240_b256 256 rect_48 rooms_240
+train rect48_rooms240_b768 768 rect_48 rooms_240
+echo "training: $(($(date +%s) - t1)) s"
+
+{
+  play_header "issue 9: gradient steps and data mixes, 96 development maps per side"
+  play_map_set rooms 62000002 rooms "150" 96
+  play_map_set rect 62000001 rectangles "50, 100, 150" 96
+  play_classic_planners
+  play_learned shipped "$(realpath models/cost_to_go.json)"
+  for m in all_b2560 all_b640 rect48_rooms240_b256 rect48_rooms240_b768; do
+    play_learned "$m" "$work/$m.json"
+  done
+} > "$work/steps96.toml"
+play_rows "$work/steps96.toml" "$work/steps96.sqlite" "$work/steps96" "" "rooms|rect" \
+  '^ (nearest|shipped|all|rect48)' S
+play_rows "$work/steps96.toml" "$work/steps96.sqlite" "$work/steps96-vs-nearest" nearest rooms \
+  '^ (shipped|all|rect48)' "vs nearest"
+play_rows "$work/steps96.toml" "$work/steps96.sqlite" "$work/steps96-vs-shipped" shipped \
+  "rooms|rect" '^ (all|rect48)' "vs shipped"
+echo "training_steps_experiment: $(($(date +%s) - t0)) s in all"
