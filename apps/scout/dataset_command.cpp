@@ -52,7 +52,8 @@ void refuseEvaluationSeeds(std::uint64_t base) {
     return base >= first && base < first + static_cast<std::uint64_t>(count);
   };
   if (base == kParamsEvaluationSeed || base == kMapSizesEvaluationSeed ||
-      in(kCalibrationSeed, 100) || in(kBeyondEvaluationSeed, kBeyondFamilies) ||
+      base == kBeyondConfirmationSeed || in(kCalibrationSeed, 100) ||
+      in(kBeyondEvaluationSeed, kBeyondFamilies) ||
       in(kBeyondRetiredEvaluationSeed, kBeyondFamilies) ||
       in(kBeyondDevelopmentSeed, kBeyondFamilies)) {
     throw ParameterError(
@@ -62,6 +63,7 @@ void refuseEvaluationSeeds(std::uint64_t base) {
             ", " + std::to_string(kCalibrationSeed) + " .. " +
             std::to_string(kCalibrationSeed + 99) + ", " + std::to_string(kBeyondEvaluationSeed) +
             " .. " + std::to_string(kBeyondEvaluationSeed + kBeyondFamilies - 1) + ", " +
+            std::to_string(kBeyondConfirmationSeed) + ", " +
             std::to_string(kBeyondRetiredEvaluationSeed) + " .. " +
             std::to_string(kBeyondRetiredEvaluationSeed + kBeyondFamilies - 1) + " and " +
             std::to_string(kBeyondDevelopmentSeed) + " .. " +

@@ -187,7 +187,8 @@ INSTANTIATE_TEST_SUITE_P(
 // Datasets are never drawn from evaluation or development maps, the retired
 // evaluation seeds of the learned planner included; training seeds pass.
 TEST_F(Cli, DatasetRefusesEvaluationAndDevelopmentSeeds) {
-  for (const char* seed : {"20241201", "20241203", "20241211", "20241213", "62000002"}) {
+  for (const char* seed :
+       {"20241201", "20241203", "20241211", "20241213", "20241222", "62000002"}) {
     const Result r = scout("dataset --label cost-to-go --size 12 --maps 1 --base-seed " +
                            std::string(seed) + " --out " + path(seed) + " -q");
     EXPECT_NE(r.exit_code, 0) << seed << ": " << r.output;

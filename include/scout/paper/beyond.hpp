@@ -23,12 +23,15 @@ namespace scout::paper {
 /// Seed ranges of the learned planner (configs/README.md, "Seed ranges"):
 /// training maps 92000001 + r and 92000101 + r (rectangles and rooms, DAgger
 /// round r), development maps 62000001 .. 62000003 (rectangles, rooms, maze),
-/// evaluation maps 20241211 .. 20241213. The first evaluation maps, 20241201
-/// .. 20241203, were looked at by two evaluations and are retired: no choice
-/// is made on them and no dataset is drawn from them either.
+/// evaluation maps 20241211 .. 20241213, and 20241222 (the rooms maps of the
+/// confirmatory run, configs/beyond_rooms_confirmation.toml). The first
+/// evaluation maps, 20241201 .. 20241203, were looked at by two evaluations
+/// and are retired: no choice is made on them and no dataset is drawn from
+/// them either.
 inline constexpr std::uint64_t kBeyondTrainingSeed = 92000001;
 inline constexpr std::uint64_t kBeyondDevelopmentSeed = 62000001;
 inline constexpr std::uint64_t kBeyondEvaluationSeed = 20241211;
+inline constexpr std::uint64_t kBeyondConfirmationSeed = 20241222;
 inline constexpr std::uint64_t kBeyondRetiredEvaluationSeed = 20241201;
 inline constexpr int kBeyondFamilies = 3;
 
