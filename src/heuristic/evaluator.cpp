@@ -184,8 +184,8 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& 
     }
   }
   // The cells in index order: each row's stamped cells between its first and
-  // last one, read without a branch. This replaced a std::sort of the list,
-  // which was a tenth of a learned decision, most of it mispredicted branches.
+  // last one, read without a branch. This replaced a std::sort of the list:
+  // 9 % of a learned decision's time for 4 % of its instructions.
   const std::size_t count = c.newly_explored.size();
   c.newly_explored.resize(count + 1);  // the slot a last non-match writes
   std::uint32_t* out = c.newly_explored.data();
