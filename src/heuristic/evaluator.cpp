@@ -120,8 +120,9 @@ void CandidateEvaluator::updatePassability(const Belief& belief) {
   }
 }
 
-// Stamps and lists the cells the path explores for the first time, and with
-// `mark_last` stamps in point_stamp_ those first seen from its last cell.
+// Stamps and lists, in index order, the cells the path explores for the first
+// time, and with `mark_last` stamps in point_stamp_ those first seen from its
+// last cell.
 // Without rays the first step scans the whole footprint and later ones only
 // the leading edge, since the rest was seen from the previous cell; with
 // occlusion or the laser, OccludedSweep takes the union of the steps' cached
