@@ -443,6 +443,34 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
   }
 }
 
+// `reproduce rooms-confirmation`: configs/beyond_rooms_confirmation.toml, run,
+// the table against cost-utility 1:15 and against the nearest frontier.
+void roomsConfirmationCommand(const BeyondCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BeyondDesign design;
+  design.quick = o.quick;
+  const ExperimentConfig config = roomsConfirmationConfig(o.config, design);
+  const auto [run, run_s, report, against_nearest] =
+      runAndReport(config, o.db, o.jobs, o.quiet, "nearest");
+  std::cout << config.name << "\n\n"
+            << "S % against cost-utility 1:15 and against the nearest frontier, 95 % interval "
+               "over maps (paired), Wilcoxon p, (maps):\n\n"
+            << roomsConfirmationTable(report, against_nearest, config);
+  std::printf(
+      "\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
+      "all%s\n",
+      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+      o.quick ? ". --quick: 1 map, 1 episode; NOT the design of the README's figures" : "");
+  const std::string out = !o.out.empty()
+                              ? o.out
+                              : (std::filesystem::path(o.work) /
+                                 (o.quick ? "rooms-confirmation-quick" : "rooms-confirmation"))
+                                    .string();
+  const WrittenReport written = writeReport(report, out);
+  std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
+              written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+}
+
 // `reproduce floorplans`: configs/floorplans.toml, run, the table.
 void floorplansCommand(const BeyondCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -577,6 +605,18 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
     addBeyondOptions(*sub, *o);
     sub->callback([o, bound_only, &exit_code] {
       beyondCommand(*o, bound_only);
+      exit_code = 0;
+    });
+  }
+  {
+    auto o = std::make_shared<BeyondCli>();
+    o->config = defaultRoomsConfirmationConfig().string();
+    CLI::App* sub = cmd->add_subcommand(
+        "rooms-confirmation",
+        "The confirmatory run: learned against the nearest frontier on 400 rooms maps of 150");
+    addBeyondOptions(*sub, *o);
+    sub->callback([o, &exit_code] {
+      roomsConfirmationCommand(*o);
       exit_code = 0;
     });
   }

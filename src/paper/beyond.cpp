@@ -195,4 +195,52 @@ std::string boundTable(const Report& report, const ExperimentConfig& config) {
   return out.str();
 }
 
+std::filesystem::path defaultRoomsConfirmationConfig() {
+  return shippedFile("configs/beyond_rooms_confirmation.toml")
+      .value_or("configs/beyond_rooms_confirmation.toml");
+}
+
+ExperimentConfig roomsConfirmationConfig(const std::filesystem::path& toml,
+                                         const BeyondDesign& design) {
+  if (design.bound_only) {
+    throw ParameterError("bound_only", "true", "false: the confirmatory run has no bound");
+  }
+  ExperimentConfig config = loadExperimentConfig(toml, learnModelFiles());
+  if (design.quick) {
+    for (MapSetSpec& s : config.map_sets) {
+      s.count = 1;
+      s.episodes = 1;
+    }
+    config.episodes = 1;
+    config.name += " (--quick)";
+  }
+  config.validate();
+  config.source_text = configToToml(config);
+  return config;
+}
+
+std::string roomsConfirmationTable(const Report& report, const Report& against_nearest,
+                                   const ExperimentConfig& config) {
+  std::ostringstream out;
+  out << "| map set | L | planner | maps | mu | S vs cu-1:15 | S vs nearest |\n"
+         "|---|---:|---|---:|---:|---|---|\n";
+  for (const MapSetSpec& set : config.map_sets) {
+    for (const MapSize size : set.sizes) {
+      const std::string group = sideGroup(size.width);
+      for (const PlannerSpec& p : config.planners) {
+        const GroupStats& g = requireRow(report, set.name, group, p.label);
+        char head[192];
+        std::snprintf(head, sizeof head, "| %s | %d | %s | %zu | %.1f | ", set.name.c_str(),
+                      size.width, p.label.c_str(), g.maps, g.mu);
+        out << head << (p.label == kBaseline ? "(baseline)" : comparison(&g)) << " | "
+            << (p.label == "nearest"
+                    ? "(baseline)"
+                    : comparison(findRow(against_nearest, set.name, group, p.label)))
+            << " |\n";
+      }
+    }
+  }
+  return out.str();
+}
+
 }  // namespace scout::paper

@@ -62,6 +62,12 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
     set_tests_properties(scout_reproduce_quick_${target} PROPERTIES
                          TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
   endforeach()
+  # The confirmatory rooms run (issue 9): the same.
+  add_test(NAME scout_reproduce_quick_rooms-confirmation
+           COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rooms_confirmation_quick.cmake)
+  set_tests_properties(scout_reproduce_quick_rooms-confirmation PROPERTIES
+                       TIMEOUT 200 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
   # Floor plans (issue 13): the table is parsed, and the exit status counts.
   add_test(NAME scout_reproduce_quick_floorplans
            COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout> -DCACHE=${cache}

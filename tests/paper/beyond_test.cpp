@@ -76,5 +76,52 @@ TEST(BeyondTables, PrintEveryPlannerWhereItRanAndRefuseMissingRows) {
   EXPECT_THROW(beyondTables(r, nearest, c), Error);
 }
 
+TEST(RoomsConfirmation, TheDesignIsFourHundredRoomsMapsOfOneFiftyAndQuickKeepsOne) {
+  const ExperimentConfig full = roomsConfirmationConfig(defaultRoomsConfirmationConfig(), {});
+  ASSERT_EQ(full.map_sets.size(), 1U);
+  EXPECT_EQ(full.map_sets[0].base_seed, kBeyondConfirmationSeed);
+  EXPECT_EQ(full.map_sets[0].count, 400);
+  EXPECT_EQ(full.episodesFor(full.map_sets[0]), 1);
+  ASSERT_EQ(full.map_sets[0].sizes.size(), 1U);
+  EXPECT_EQ(full.map_sets[0].sizes[0].width, 150);
+  EXPECT_GE(full.plannerIndex("learned"), 0);
+  EXPECT_GE(full.plannerIndex("nearest"), 0);
+  const ExperimentConfig quick =
+      roomsConfirmationConfig(defaultRoomsConfirmationConfig(), {true, false});
+  EXPECT_EQ(quick.map_sets[0].count, 1);
+  EXPECT_EQ(quick.map_sets[0].sizes, full.map_sets[0].sizes);
+  EXPECT_THROW(roomsConfirmationConfig(defaultRoomsConfirmationConfig(), {false, true}),
+               ParameterError);
+}
+
+TEST(RoomsConfirmation, TablePrintsBothComparisonsAndRefusesMissingRows) {
+  ExperimentConfig c = roomsConfirmationConfig(defaultRoomsConfirmationConfig(), {true, false});
+  Report r;
+  r.rows = {row("rooms", 150, "cu-1:15", 9300, 0), row("rooms", 150, "nearest", 7980, 14.2),
+            row("rooms", 150, "learned", 7840, 15.7)};
+  Report nearest;
+  nearest.rows = {row("rooms", 150, "learned", 7840, 1.7),
+                  row("rooms", 150, "cu-1:15", 9300, -16.6)};
+  // row() leaves cu-1:15 without a comparison (its own baseline); here it has one.
+  nearest.rows[1] = row("rooms", 150, "learned", 9300, -16.6);
+  nearest.rows[1].planner = "cu-1:15";
+  for (GroupStats& g : nearest.rows) g.baseline = "nearest";
+  const std::string table = roomsConfirmationTable(r, nearest, c);
+  EXPECT_NE(table.find("| rooms | 150 | learned | 5 | 7840.0 | +15.70 [+14.70, +16.70], p 0.062 "
+                       "(5) | +1.70 [+0.70, +2.70], p 0.062 (5) |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| rooms | 150 | nearest | 5 | 7980.0 | +14.20 [+13.20, +15.20], p 0.062 "
+                       "(5) | (baseline) |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| rooms | 150 | cu-1:15 | 5 | 9300.0 | (baseline) | -16.60 [-17.60, "
+                       "-15.60], p 0.062 (5) |"),
+            std::string::npos)
+      << table;
+  r.rows.pop_back();  // no learned row
+  EXPECT_THROW(roomsConfirmationTable(r, nearest, c), Error);
+}
+
 }  // namespace
 }  // namespace scout::paper

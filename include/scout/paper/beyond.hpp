@@ -69,4 +69,20 @@ experiment::PlotOptions beyondPlotOptions();
 std::string boundTable(const experiment::Report& report,
                        const experiment::ExperimentConfig& config);
 
+/// configs/beyond_rooms_confirmation.toml of the source tree: the
+/// confirmatory run of the learned planner against the nearest frontier on
+/// rooms maps of 150 x 150 (`scout reproduce rooms-confirmation`).
+std::filesystem::path defaultRoomsConfirmationConfig();
+
+/// Its experiment; `quick` keeps 1 map of each set (BeyondDesign::quick).
+experiment::ExperimentConfig roomsConfirmationConfig(const std::filesystem::path& toml,
+                                                     const BeyondDesign& design);
+
+/// Per map set and side: a row per planner of the config with maps, mu, S
+/// [%] against cost-utility 1:15 and against the nearest frontier (95 %
+/// interval paired over maps, Wilcoxon p). Throws Error when a row is missing.
+std::string roomsConfirmationTable(const experiment::Report& report,
+                                   const experiment::Report& against_nearest,
+                                   const experiment::ExperimentConfig& config);
+
 }  // namespace scout::paper
