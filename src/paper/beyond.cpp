@@ -74,6 +74,22 @@ std::string boundName(const std::string& label) {
   return "H = " + label.substr(std::string("bound-h").size());
 }
 
+// With `quick`, 1 map per set and 1 episode; then the checks, and the TOML
+// that the results database records.
+ExperimentConfig finishDesign(ExperimentConfig config, bool quick) {
+  if (quick) {
+    for (MapSetSpec& s : config.map_sets) {
+      s.count = 1;
+      s.episodes = 1;
+    }
+    config.episodes = 1;
+    config.name += " (--quick)";
+  }
+  config.validate();
+  config.source_text = configToToml(config);
+  return config;
+}
+
 }  // namespace
 
 std::filesystem::path defaultBeyondConfig() {
@@ -103,21 +119,13 @@ ExperimentConfig beyondConfig(const std::filesystem::path& toml, const BeyondDes
     config.name += " (bound only)";
   }
   if (design.quick) {
-    for (MapSetSpec& s : config.map_sets) {
-      s.count = 1;
-      s.episodes = 1;
-    }
-    config.episodes = 1;
     for (PlannerSpec& p : config.planners) {
       if (!p.config.isLookahead()) continue;
       p.config.lookahead.horizon = 30;
       p.config.lookahead.samples = 1;
     }
-    config.name += " (--quick)";
   }
-  config.validate();
-  config.source_text = configToToml(config);
-  return config;
+  return finishDesign(config, design.quick);
 }
 
 std::string beyondTables(const Report& report, const Report& against_nearest,
@@ -205,18 +213,7 @@ ExperimentConfig roomsConfirmationConfig(const std::filesystem::path& toml,
   if (design.bound_only) {
     throw ParameterError("bound_only", "true", "false: the confirmatory run has no bound");
   }
-  ExperimentConfig config = loadExperimentConfig(toml, learnModelFiles());
-  if (design.quick) {
-    for (MapSetSpec& s : config.map_sets) {
-      s.count = 1;
-      s.episodes = 1;
-    }
-    config.episodes = 1;
-    config.name += " (--quick)";
-  }
-  config.validate();
-  config.source_text = configToToml(config);
-  return config;
+  return finishDesign(loadExperimentConfig(toml, learnModelFiles()), design.quick);
 }
 
 std::string roomsConfirmationTable(const Report& report, const Report& against_nearest,
