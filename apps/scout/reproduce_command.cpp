@@ -608,30 +608,25 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
       exit_code = 0;
     });
   }
-  {
+  // A config-driven target with the beyond options: its default config and command.
+  const auto withConfig = [&](const char* name, const char* help,
+                              const std::filesystem::path& config,
+                              void (*command)(const BeyondCli&)) {
     auto o = std::make_shared<BeyondCli>();
-    o->config = defaultRoomsConfirmationConfig().string();
-    CLI::App* sub = cmd->add_subcommand(
-        "rooms-confirmation",
-        "The confirmatory run: learned against the nearest frontier on 400 rooms maps of 150");
+    o->config = config.string();
+    CLI::App* sub = cmd->add_subcommand(name, help);
     addBeyondOptions(*sub, *o);
-    sub->callback([o, &exit_code] {
-      roomsConfirmationCommand(*o);
+    sub->callback([o, command, &exit_code] {
+      command(*o);
       exit_code = 0;
     });
-  }
-  {
-    auto o = std::make_shared<BeyondCli>();
-    o->config = defaultFloorplansConfig().string();
-    CLI::App* sub = cmd->add_subcommand(
-        "floorplans",
-        "HouseExpo floor plans with a 4 m laser: every planner against cost-utility 1:15");
-    addBeyondOptions(*sub, *o);
-    sub->callback([o, &exit_code] {
-      floorplansCommand(*o);
-      exit_code = 0;
-    });
-  }
+  };
+  withConfig("rooms-confirmation",
+             "The confirmatory run: learned against the nearest frontier on 400 rooms maps of 150",
+             defaultRoomsConfirmationConfig(), roomsConfirmationCommand);
+  withConfig("floorplans",
+             "HouseExpo floor plans with a 4 m laser: every planner against cost-utility 1:15",
+             defaultFloorplansConfig(), floorplansCommand);
   addReproduceH4Command(*cmd, exit_code);
 }
 
