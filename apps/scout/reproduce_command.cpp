@@ -34,6 +34,14 @@ namespace {
 using namespace scout::experiment;
 using namespace scout::paper;
 
+// Writes the full report into `dir` and says so.
+void writeReportAndSay(const Report& report, const std::string& dir,
+                       const PlotOptions& plots = {}) {
+  const WrittenReport written = writeReport(report, dir, plots);
+  std::printf("Report: %zu files in %s%s\n", written.files.size(), dir.c_str(),
+              written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+}
+
 int defaultJobs() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
 
 StartPolicy parseStart(const std::string& text) {
@@ -132,9 +140,7 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
       o.jobs, run.already_done,
       o.quick ? "; --quick: 1 episode per map, not the paper's design" : "");
   if (!o.out.empty()) {
-    const WrittenReport written = writeReport(report, o.out);
-    std::printf("Report: %zu files in %s%s\n", written.files.size(), o.out.c_str(),
-                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+    writeReportAndSay(report, o.out);
   }
   exit_code = o.check && !all ? 1 : 0;
 }
@@ -278,6 +284,15 @@ RunAndReport runAndReport(const ExperimentConfig& config, const std::string& db_
   return out;
 }
 
+// "N episodes in X s on J thread(s) (M already in the database); T s in all",
+// then `note`.
+void printRunLine(const RunSummary& run, double run_s, int jobs,
+                  std::chrono::steady_clock::time_point t0, const char* note) {
+  std::printf(
+      "%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in all%s\n",
+      run.ran, run_s, jobs, run.already_done, secondsSince(t0), note);
+}
+
 // Runs the experiment, prints the table and writes the report when asked.
 void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::string& title,
                 const std::vector<LearnedRow>& rows, const std::string& out,
@@ -294,9 +309,7 @@ void runLearned(const LearnedCli& o, const ExperimentConfig& config, const std::
       run.ran, run_s, o.jobs, run.already_done, secondsSince(t0), note.empty() ? "" : ". ",
       note.c_str());
   if (!out.empty()) {
-    const WrittenReport written = writeReport(report, out);
-    std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
-                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+    writeReportAndSay(report, out);
   }
 }
 
@@ -425,21 +438,17 @@ void beyondCommand(const BeyondCli& o, bool bound_only) {
                  "frontier), 95 % interval over maps (paired), Wilcoxon p, maps:\n\n"
               << beyondTables(report, against_nearest, config);
   }
-  std::printf(
-      "\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
-      "all%s\n",
-      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
-      o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
-                "NOT the design of the README's table"
-              : "");
+  std::cout << "\n";
+  printRunLine(run, run_s, o.jobs, t0,
+               o.quick ? ". --quick: 1 map per set and size, 1 episode, rollouts cut at 30 steps; "
+                         "NOT the design of the README's table"
+                       : "");
   if (!bound_only) {
     const std::string out =
         !o.out.empty()
             ? o.out
             : (std::filesystem::path(o.work) / (o.quick ? "beyond-quick" : "beyond")).string();
-    const WrittenReport written = writeReport(report, out, beyondPlotOptions());
-    std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
-                written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+    writeReportAndSay(report, out, beyondPlotOptions());
   }
 }
 
@@ -456,19 +465,16 @@ void roomsConfirmationCommand(const BeyondCli& o) {
             << "S % against cost-utility 1:15 and against the nearest frontier, 95 % interval "
                "over maps (paired), Wilcoxon p, (maps):\n\n"
             << roomsConfirmationTable(report, against_nearest, config);
-  std::printf(
-      "\n%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
-      "all%s\n",
-      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+  std::cout << "\n";
+  printRunLine(
+      run, run_s, o.jobs, t0,
       o.quick ? ". --quick: 1 map, 1 episode; NOT the design of the README's figures" : "");
   const std::string out = !o.out.empty()
                               ? o.out
                               : (std::filesystem::path(o.work) /
                                  (o.quick ? "rooms-confirmation-quick" : "rooms-confirmation"))
                                     .string();
-  const WrittenReport written = writeReport(report, out);
-  std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
-              written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+  writeReportAndSay(report, out);
 }
 
 // `reproduce floorplans`: configs/floorplans.toml, run, the table.
@@ -489,19 +495,15 @@ void floorplansCommand(const BeyondCli& o) {
             << formatNumber(sensor.laser.fov) << " degrees, " << sensor.laser.beams
             << " beams. mu and S: 95 % intervals over plans (S paired per plan).\n\n"
             << floorplansTable(report, config);
-  std::printf(
-      "%zu episodes in %.1f s on %d thread(s) (%zu already in the database); %.1f s in "
-      "all%s\n",
-      run.ran, run_s, o.jobs, run.already_done, secondsSince(t0),
+  printRunLine(
+      run, run_s, o.jobs, t0,
       o.quick ? ". --quick: 3 plans, 1 episode each; NOT the design of the README's table" : "");
   const std::string out =
       !o.out.empty()
           ? o.out
           : (std::filesystem::path(o.work) / (o.quick ? "floorplans-quick" : "floorplans"))
                 .string();
-  const WrittenReport written = writeReport(report, out);
-  std::printf("Report: %zu files in %s%s\n", written.files.size(), out.c_str(),
-              written.plotted ? "" : (" (" + written.plot_message + ")").c_str());
+  writeReportAndSay(report, out);
 }
 
 void addBeyondOptions(CLI::App& cmd, BeyondCli& o) {
