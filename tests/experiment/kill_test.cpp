@@ -81,14 +81,22 @@ std::int64_t rowCount(const fs::path& db) {
   return value;
 }
 
+// PRAGMA integrity_check's first line, or the error. Read-write, as the
+// resumed run opens it: a kill inside the first transaction (before the file
+// is in WAL mode) leaves a hot rollback journal, which the next read-write
+// opener rolls back (SQLite's recovery) and a read-only one cannot ("attempt
+// to write a readonly database", 1 kill in about 25 at the file's creation).
 std::string integrity(const fs::path& db) {
   sqlite3* handle = nullptr;
-  sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READWRITE, nullptr);
   sqlite3_stmt* stmt = nullptr;
   sqlite3_prepare_v2(handle, "PRAGMA integrity_check", -1, &stmt, nullptr);
   std::string out;
-  if (sqlite3_step(stmt) == SQLITE_ROW) {
+  const int rc = sqlite3_step(stmt);
+  if (rc == SQLITE_ROW) {
     out = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+  } else {
+    out = "error " + std::to_string(rc) + ": " + sqlite3_errmsg(handle);
   }
   sqlite3_finalize(stmt);
   sqlite3_close(handle);
