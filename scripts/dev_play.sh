@@ -1,8 +1,28 @@
 # Sourced by the issue-9 experiment scripts (rooms_label_noise_experiment.sh,
-# more_data_experiment.sh): the pieces of a development play config, every
-# planner with one episode per map and S against cost-utility 1:15, and the
-# report rows they print. Each function writes TOML (or rows) to stdout.
-# Needs $scout (the scout binary).
+# more_data_experiment.sh, training_steps_experiment.sh): the models they
+# train, the pieces of a development play config, every planner with one
+# episode per map and S against cost-utility 1:15, and the report rows they
+# print. The play functions write TOML (or rows) to stdout. Needs $scout (the
+# scout binary), and for training $python and $work.
+
+# Trains a regression model on the datasets (folders in $work) with three
+# seeds, per-dataset scale, the last epoch kept, and averages them into
+# $work/NAME.json; members and the average are made only when missing.
+train_ensemble() {  # name, inputs, epochs, batch, datasets...
+  local name=$1 inputs=$2 epochs=$3 batch=$4
+  shift 4
+  local data=() members=()
+  for d in "$@"; do data+=("$work/$d"); done
+  for seed in 1 2 3; do
+    local out="$work/${name}_s$seed.json"
+    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$out" \
+      --loss regression --inputs "$inputs" --epochs "$epochs" --batch "$batch" --select last \
+      --scale per-dataset --seed "$seed" > /dev/null 2> "$work/train_${name}_s$seed.log"
+    members+=("$out")
+  done
+  [ -f "$work/$name.json" ] ||
+    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
+}
 
 # The config's head: its name.
 play_header() {  # name

@@ -42,23 +42,10 @@ echo "rectangles: $(($(date +%s) - t0)) s"
   --maps 240 --every 2 --base-seed 92000101 --out "$work/rooms_240" -q
 echo "datasets: $(($(date +%s) - t0)) s"
 
-train() {  # name, inputs, batch
-  local name=$1 inputs=$2 batch=$3 members=()
-  for seed in 1 2 3; do
-    local out="$work/${name}_s$seed.json"
-    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "$work/rect_240" \
-      "$work/rooms_240" --out "$out" --loss regression --inputs "$inputs" --epochs 2 \
-      --batch "$batch" --select last --scale per-dataset --seed "$seed" > /dev/null \
-      2> "$work/train_${name}_s$seed.log"
-    members+=("$out")
-  done
-  [ -f "$work/$name.json" ] ||
-    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
-}
 t1=$(date +%s)
-train shipped_inputs_b1280 decision,6 1280
-train shipped_inputs_b256 decision,6 256
-train views_b256 decision,6,local,middle,global 256
+train_ensemble shipped_inputs_b1280 decision,6 2 1280 rect_240 rooms_240
+train_ensemble shipped_inputs_b256 decision,6 2 256 rect_240 rooms_240
+train_ensemble views_b256 decision,6,local,middle,global 2 256 rect_240 rooms_240
 echo "training: $(($(date +%s) - t1)) s"
 
 {

@@ -78,25 +78,10 @@ print(f"shipped model: correlation with the one-rollout labels {np.corrcoef(p, k
       f" rollouts' mean would reach {np.sqrt(1 - noise / k1.var()):.3f} with one rollout")
 EOF
 
-train() {  # name, epochs, datasets...
-  local name=$1 epochs=$2
-  shift 2
-  local data=() members=()
-  for d in "$@"; do data+=("$work/$d"); done
-  for seed in 1 2 3; do
-    local out="$work/${name}_s$seed.json"
-    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$out" \
-      --loss regression --inputs decision,6 --epochs "$epochs" --select last --scale per-dataset \
-      --seed "$seed" > /dev/null 2> "$work/train_${name}_s$seed.log"
-    members+=("$out")
-  done
-  [ -f "$work/$name.json" ] ||
-    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
-}
-train rooms_k1 2 rect_50 rooms_k1
-train rooms_k4 2 rect_50 rooms_k4
-train rooms_k4_e5 5 rect_50 rooms_k4
-train maze_mix 2 rect_50 rooms_k1 maze_50
+train_ensemble rooms_k1 decision,6 2 256 rect_50 rooms_k1
+train_ensemble rooms_k4 decision,6 2 256 rect_50 rooms_k4
+train_ensemble rooms_k4_e5 decision,6 5 256 rect_50 rooms_k4
+train_ensemble maze_mix decision,6 2 256 rect_50 rooms_k1 maze_50
 
 {
   play_header "issue 9: rooms labels from four rollouts (development maps)"

@@ -44,26 +44,11 @@ collect rooms 240 92000101 rooms_240
 collect rectangles 48 92000001 rect_48
 echo "datasets: $(($(date +%s) - t0)) s"
 
-train() {  # name, batch, dataset folders...
-  local name=$1 batch=$2 members=()
-  shift 2
-  local data=()
-  for d in "$@"; do data+=("$work/$d"); done
-  for seed in 1 2 3; do
-    local out="$work/${name}_s$seed.json"
-    [ -f "$out" ] || "$python" scripts/train_cost_to_go.py --data "${data[@]}" --out "$out" \
-      --loss regression --inputs decision,6 --epochs 2 --batch "$batch" --select last \
-      --scale per-dataset --seed "$seed" > /dev/null 2> "$work/train_${name}_s$seed.log"
-    members+=("$out")
-  done
-  [ -f "$work/$name.json" ] ||
-    "$python" scripts/ensemble_cost_to_go.py --out "$work/$name.json" "${members[@]}" > /dev/null
-}
 t1=$(date +%s)
-train all_b2560 2560 rect_240 rooms_240
-train all_b640 640 rect_240 rooms_240
-train rect48_rooms240_b256 256 rect_48 rooms_240
-train rect48_rooms240_b768 768 rect_48 rooms_240
+train_ensemble all_b2560 decision,6 2 2560 rect_240 rooms_240
+train_ensemble all_b640 decision,6 2 640 rect_240 rooms_240
+train_ensemble rect48_rooms240_b256 decision,6 2 256 rect_48 rooms_240
+train_ensemble rect48_rooms240_b768 decision,6 2 768 rect_48 rooms_240
 echo "training: $(($(date +%s) - t1)) s"
 
 {
