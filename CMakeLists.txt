@@ -57,12 +57,14 @@ add_library(scout_core
   src/core/random.cpp
   src/core/worker_pool.cpp
   src/core/seed_rules.cpp
+  src/core/data_split.cpp
   src/core/data_dir.cpp
   src/grid/components.cpp
   src/grid/start_cell.cpp
   src/grid/random_rectangles.cpp
   src/grid/rooms_generator.cpp
   src/grid/maze_generator.cpp
+  src/grid/floorplan_generator.cpp
   src/grid/map_generator.cpp
   src/grid/resample.cpp
   src/world/sensor.cpp
@@ -76,11 +78,13 @@ add_library(scout_core
   src/frontier/frontier.cpp
   src/frontier/sampling.cpp
   src/frontier/frontier_tracker.cpp
+  src/frontier/frontier_clusters.cpp
   src/heuristic/evaluator.cpp
   src/heuristic/occluded_sweep.cpp
   src/heuristic/pocket_filter.cpp
   src/planner/frontier_planner.cpp
   src/planner/nearest_frontier.cpp
+  src/planner/explore_lite.cpp
   src/planner/planner_registry.cpp
   src/episode/episode.cpp
   src/episode/replay.cpp
@@ -110,6 +114,7 @@ add_library(scout_io
   src/io/map_file.cpp
   src/io/movingai_map.cpp
   src/io/ros_map.cpp
+  src/io/dungeon_map.cpp
   src/io/grey_image.cpp
   src/io/png_codec.cpp
   src/io/houseexpo_map.cpp

@@ -51,7 +51,8 @@ void addInfo(CLI::App& map, int& exit_code) {
   cmd->add_option("file", options->file, "Map file (.png, .pgm, .map, .yaml, .json)")->required();
   addReadOptions(*cmd, options->read);
   cmd->add_option("--start", options->start,
-                  "Start cell X,Y (default: the start-cell rule drawn from --seed)");
+                  "Start cell X,Y (default: the file's start marker, else the start-cell rule "
+                  "drawn from --seed)");
   cmd->add_option("--seed", options->seed, "Seed of the default start cell")->capture_default_str();
   cmd->add_option("--connectivity", options->connectivity, "Motion model: 4 or 8")
       ->check(CLI::IsMember({4, 8}))
@@ -76,6 +77,8 @@ void addInfo(CLI::App& map, int& exit_code) {
                 << components.sizes[static_cast<std::size_t>(components.largest())] << '\n';
     }
     std::optional<Cell> start = parseCellOption("--start", options->start);
+    const bool marked = !start && file.start;
+    if (marked) start = file.start;
     if (!start) start = drawStartCell(truth, options->seed);
     if (!start) {
       std::cout << "start: none (no free cell)\n";
@@ -88,7 +91,8 @@ void addInfo(CLI::App& map, int& exit_code) {
       throw ParameterError("--start", cell.str(), "a free cell inside the map");
     }
     const CoverageTarget target = coverageTarget(truth, *start, connectivity);
-    std::cout << "start: " << start->x << ',' << start->y << '\n'
+    std::cout << "start: " << start->x << ',' << start->y << (marked ? " (marked in the file)" : "")
+              << '\n'
               << "R (reachable): " << target.reachable_count << '\n'
               << "C (coverable): " << target.coverable_count << '\n';
     exit_code = 0;

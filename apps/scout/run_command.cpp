@@ -86,7 +86,7 @@ class RunObserver final : public run::TraceObserver {
 
 void printSummary(const std::string& name, const EpisodeRecord& r) {
   std::cout << name << ": " << (r.success() ? "coverage complete" : "FAILED: " + r.failure) << '\n'
-            << "  steps " << r.steps << ", decisions " << r.decisions << ", replans " << r.replans
+            << "  steps " << r.steps << ", travel " << r.travel() << ", decisions " << r.decisions << ", replans " << r.replans
             << ", fallbacks " << r.fallbacks << '\n'
             << "  coverage " << 100.0 * r.coverage() << " % of C = " << r.coverable
             << " cells; steps to 90/95/99/100 %: " << r.steps_to[0] << " / " << r.steps_to[1]
@@ -154,20 +154,26 @@ void run(const RunOptions& o, int& exit_code) {
   OccupancyGrid truth;
   nlohmann::ordered_json map_json;
   double map_resolution = 0;  // [m / cell], 0 when the map has none
+  std::optional<Cell> marked;
   if (!o.map_file.empty()) {
     const io::MapFile file = io::readMap(o.map_file, o.read);
     truth = io::toTruth(file.cells);
+    marked = file.start;
     const std::string ext = std::filesystem::path(o.map_file).extension().string();
     if (ext == ".yaml" || ext == ".yml" || ext == ".json") map_resolution = file.ros.resolution;
     map_json["file"] = o.map_file;
     if (map_resolution != 0) map_json["resolution"] = map_resolution;
+    if (o.read.image_rule != io::ImageRule::Automatic) {
+      map_json["image_rule"] = io::toString(o.read.image_rule);
+    }
+    if (o.read.downsample != 1) map_json["downsample"] = o.read.downsample;
   } else {
     const MapGeneratorParams generator = toGeneratorParams(o.map);
     truth = generateMap(generator, params.seed);
     map_json = mapGeneratorJson(generator);
   }
   const std::optional<Cell> given = parseCellOption("--start", o.start);
-  const Cell start = run::runStart(truth, given, params.seed);
+  const Cell start = run::runStart(truth, given, params.seed, marked);
 
   const EpisodeParams ep = run::episodeParams(params, map_resolution);
   const PictureOptions pictures =
@@ -197,7 +203,8 @@ void run(const RunOptions& o, int& exit_code) {
       const nlohmann::ordered_json planner_json =
           run::plannerJson(r.config, model.model ? model.path : "", model.d);
       const nlohmann::ordered_json parameters = run::runParametersJson(
-          map_json, params, truth, start, given.has_value(), ep, planner_json);
+          map_json, params, truth, start, run::startRule(given.has_value(), marked.has_value()), ep,
+          planner_json);
       const std::filesystem::path dir = runs.size() == 1
                                             ? std::filesystem::path(o.out)
                                             : std::filesystem::path(o.out) / r.config.name;
@@ -232,9 +239,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--episode-seed", o->episode_seed, "Seed of the episode's frontier sampling")
       ->each([o](const std::string&) { o->episode_seed_given = true; });
-  cmd->add_option("--start", o->start, "Start cell X,Y (default: drawn by the start-cell rule)");
+  cmd->add_option("--start", o->start,
+                  "Start cell X,Y (default: the map file's start marker, else drawn by the "
+                  "start-cell rule)");
   cmd->add_option("--planner", o->params.planner,
-                  "paper, cost-utility, max-gain, nearest, bound, rollout or learned")
+                  "paper, cost-utility, max-gain, nearest, explore-lite, bound, rollout or learned")
       ->capture_default_str();
   cmd->add_option("--compare", o->compare, "Run these planners on the same map and start")
       ->expected(2, 8);
@@ -254,6 +263,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("-N,--N", o->params.n, "Frontier points per decision")->capture_default_str();
   cmd->add_option("-k,--k", o->params.k, "Of which the nearest k")->capture_default_str();
+  cmd->add_flag("--with-nearest", o->params.with_nearest,
+                "Also evaluate the nearest frontier's own choice beside the sampled points");
   CLI::Option* reading =
       cmd->add_option("--filter-reading", o->params.filter_reading,
                       "All five H4 options at once, MASK.COMBINE.SET.COUNTS.COMPARE; the best on "
@@ -296,6 +307,18 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--rollout-threads", l.threads, "bound, rollout: threads over candidates")
       ->capture_default_str();
+  ExploreLiteParams& el = o->params.explore_lite;
+  cmd->add_option("--potential-scale", el.potential_scale,
+                  "explore-lite: weight of the distance to a frontier")
+      ->capture_default_str();
+  cmd->add_option("--gain-scale", el.gain_scale, "explore-lite: weight of a frontier's size")
+      ->capture_default_str();
+  cmd->add_option("--min-frontier-size", el.min_frontier_size,
+                  "explore-lite: smaller frontiers are dropped [m]")
+      ->capture_default_str();
+  cmd->add_option("--explore-resolution", el.resolution,
+                  "explore-lite: the cell size its metres refer to [m / cell]")
+      ->capture_default_str();
   cmd->add_option("-r,--radius", o->params.radius, "Sensor radius r [cells]")
       ->capture_default_str();
   cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square, circle or laser")
@@ -317,6 +340,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--replan", o->params.replan,
                   "follow (whole path) or receding (replan every step)")
+      ->capture_default_str();
+  cmd->add_option("--done-unexplored", o->params.done_unexplored,
+                  "End rule: stop when at most this many free cells of C are unexplored "
+                  "(0: when all of C is explored; the DungeonMaps literature uses 250 at 640 x 480)")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->params.max_steps, "Step cap (0: 20 W H)")
       ->capture_default_str();

@@ -69,8 +69,8 @@ def run_episode(grid, start=None, planner="paper", seed=1, **params):
 
     grid: uint8 array (height, width), 1 free, 2 occupied (0 reads as occupied).
     start: (x, y) [cells]; default: the start-cell rule drawn from ``seed``.
-    planner: "paper", "cost-utility", "max-gain", "nearest", "bound", "rollout"
-        or "learned".
+    planner: "paper", "cost-utility", "max-gain", "nearest", "explore-lite",
+        "bound", "rollout" or "learned".
     seed: the map seed of ``scout run``: it picks the start cell and, unless
         ``episode_seed`` is given, seeds the frontier sampling.
 
@@ -84,7 +84,8 @@ def run_episode(grid, start=None, planner="paper", seed=1, **params):
     connectivity (4 | 8), replan ("follow" | "receding"), max_steps [steps]
     (0: 20 W H), model, no_model, state_size [cells], the look-ahead planners'
     base, horizon [steps], rollout_seeds, samples, prior, budget_ms [ms],
-    rollout_threads, and the outputs: out
+    rollout_threads, explore-lite's potential_scale, gain_scale,
+    min_frontier_size [m] and explore_resolution [m / cell], and the outputs: out
     (a folder for summary.json, trajectory.csv, PNG snapshots and the GIF),
     snapshots, overlay, scale [pixels per cell], gif, gif_every [steps].
 

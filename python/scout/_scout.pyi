@@ -39,6 +39,13 @@ def generate(
     corridor: int = 2,
     wall: int = 1,
     loops: float = 0.0,
+    fp_corridor: int = 2,
+    fp_min_room: int = 4,
+    fp_max_room: int = 12,
+    fp_door: int = 2,
+    fp_notches: int = 2,
+    fp_notch_size: float = 0.35,
+    furniture: float = 0.05,
 ) -> Grid: ...
 def read_map(path: PathLike) -> Grid: ...
 def write_map(path: PathLike, grid: Grid) -> None: ...

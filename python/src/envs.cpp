@@ -279,6 +279,13 @@ run::MapRequest takeMapRequest(py::dict& kwargs) {
   takeInt("corridor", r.maze.corridor_width);
   takeInt("wall", r.maze.wall_thickness);
   takeDouble("loops", r.maze.loop_fraction);
+  takeInt("fp_corridor", r.floorplan.corridor_width);
+  takeInt("fp_min_room", r.floorplan.min_room_size);
+  takeInt("fp_max_room", r.floorplan.max_room_size);
+  takeInt("fp_door", r.floorplan.door_width);
+  takeInt("fp_notches", r.floorplan.notches);
+  takeDouble("fp_notch_size", r.floorplan.notch_size);
+  takeDouble("furniture", r.floorplan.furniture);
   // Validate now rather than at the first reset.
   const MapGeneratorParams params = run::toGeneratorParams(r);
   std::visit([](const auto& p) { p.validate(); }, params);
@@ -287,7 +294,8 @@ run::MapRequest takeMapRequest(py::dict& kwargs) {
 
 constexpr const char* kEnvParameters =
     "grid, start, planner, generator, size, width, height, density, density_min, density_max, "
-    "max_obstacle, min_room, max_room, door, corridor, wall, loops, action, reward, step_cost, "
+    "max_obstacle, min_room, max_room, door, corridor, wall, loops, fp_corridor, fp_min_room, "
+    "fp_max_room, fp_door, fp_notches, fp_notch_size, furniture, action, reward, step_cost, "
     "max_candidates, and run_episode's planner keywords";
 
 std::unique_ptr<EnvCore> makeEnv(const py::object& grid, const py::object& start,

@@ -90,6 +90,8 @@ std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::
   take(kwargs, "connectivity", p.connectivity);
   take(kwargs, "replan", p.replan);
   take(kwargs, "max_steps", p.max_steps);
+  take(kwargs, "with_nearest", p.with_nearest);
+  take(kwargs, "done_unexplored", p.done_unexplored);
   take(kwargs, "no_model", p.no_model);
   take(kwargs, "state_size", p.state_size);
   take(kwargs, "base", p.lookahead.base);
@@ -99,6 +101,10 @@ std::shared_ptr<PlannerSetup> takePlannerSetup(const std::string& planner, std::
   take(kwargs, "prior", p.lookahead.prior);
   take(kwargs, "budget_ms", p.lookahead.budget_ms);
   take(kwargs, "rollout_threads", p.lookahead.threads);
+  take(kwargs, "potential_scale", p.explore_lite.potential_scale);
+  take(kwargs, "gain_scale", p.explore_lite.gain_scale);
+  take(kwargs, "min_frontier_size", p.explore_lite.min_frontier_size);
+  take(kwargs, "explore_resolution", p.explore_lite.resolution);
   py::object model = py::none();
   if (kwargs.contains("model")) {
     model = kwargs["model"];
@@ -167,8 +173,9 @@ constexpr const char* kRunParameters =
     "episode_seed, alpha, beta, gamma, delta, N, k, filter_mask, filter_combine, filter_set, "
     "filter_counts, filter_compare, filter_reading, reference, radius, sensor, "
     "occlusion, range, fov, beams, range_noise, noise_seed, connectivity, replan, max_steps, "
-    "model, no_model, state_size, base, horizon, "
-    "rollout_seeds, samples, prior, budget_ms, rollout_threads, out, snapshots, overlay, scale, "
+    "done_unexplored, with_nearest, model, no_model, state_size, base, horizon, "
+    "rollout_seeds, samples, prior, budget_ms, rollout_threads, potential_scale, gain_scale, "
+    "min_frontier_size, explore_resolution, out, snapshots, overlay, scale, "
     "gif, gif_every";
 
 }  // namespace
@@ -184,6 +191,12 @@ void initEpisodes(py::module_& m) {
           "Why the episode failed ('' on success).")
       .def_property_readonly(
           "steps", [](const EpisodeResult& r) { return r.record.steps; }, "Steps taken [steps].")
+      .def_property_readonly(
+          "diagonal_steps", [](const EpisodeResult& r) { return r.record.diagonal_steps; },
+          "Of the steps, the diagonal ones (8-connected motion).")
+      .def_property_readonly(
+          "travel", [](const EpisodeResult& r) { return r.record.travel(); },
+          "Travel distance [cells]: 1 per straight step, sqrt(2) per diagonal one.")
       .def_property_readonly("decisions", [](const EpisodeResult& r) { return r.record.decisions; })
       .def_property_readonly(
           "replans", [](const EpisodeResult& r) { return r.record.replans; },
@@ -283,7 +296,7 @@ void initEpisodes(py::module_& m) {
         nlohmann::ordered_json map_json;
         map_json["source"] = "numpy array";
         result->parameters = run::runParametersJson(
-            map_json, setup->params, result->truth, start_cell, given.has_value(), setup->episode,
+            map_json, setup->params, result->truth, start_cell, run::startRule(given.has_value(), false), setup->episode,
             run::plannerJson(setup->config, setup->modelPath(), setup->modelD()));
         auto planner_object = setup->makePlanner(result->truth);
         {
@@ -300,7 +313,7 @@ void initEpisodes(py::module_& m) {
       "Runs one episode, as `scout run` does, on a (height, width) uint8 map (1 free,\n"
       "2 occupied; 0 unknown reads as occupied).\n\n"
       "start: (x, y) [cells], default the start-cell rule with `seed`.\n"
-      "planner: paper, cost-utility, max-gain, nearest, bound, rollout or learned.\n"
+      "planner: paper, cost-utility, max-gain, nearest, explore-lite, bound, rollout or learned.\n"
       "seed: the map seed: start cell and, unless episode_seed, frontier sampling.\n"
       "Keywords (scout run's options): episode_seed, alpha, beta, gamma, delta (weights),\n"
       "N, k (frontier points per decision, of which the nearest k), the H4 reading\n"
@@ -314,7 +327,8 @@ void initEpisodes(py::module_& m) {
       "card's; 40 for a callable), out (folder for summary.json, trajectory.csv, PNGs\n"
       "and the GIF), snapshots, overlay, scale, gif, gif_every; for bound / rollout:\n"
       "base, horizon [steps], rollout_seeds, samples, prior, budget_ms [ms],\n"
-      "rollout_threads.\n"
+      "rollout_threads; for explore-lite: potential_scale, gain_scale,\n"
+      "min_frontier_size [m], explore_resolution [m / cell].\n"
       "Releases the GIL while it runs; Ctrl-C raises KeyboardInterrupt within 50 ms\n"
       "of a step. Raises ValueError with the CLI's message for a bad parameter.");
 }

@@ -120,6 +120,7 @@ void initExperiments(py::module_& m) {
         c["success"] = column<bool>(rows, [](const R& r) { return r.success(); });
         c["failure"] = strings(rows, [](const R& r) { return r.failure; });
         c["steps"] = column<std::int64_t>(rows, [](const R& r) { return r.steps; });
+        c["travel"] = column<double>(rows, [](const R& r) { return r.travel; });
         c["decisions"] = column<std::int64_t>(rows, [](const R& r) { return r.decisions; });
         c["replans"] = column<std::int64_t>(rows, [](const R& r) { return r.replans; });
         c["fallbacks"] = column<std::int64_t>(rows, [](const R& r) { return r.fallbacks; });

@@ -110,7 +110,9 @@ void initMaps(py::module_& m) {
       "generate",
       [](const std::string& generator, int size, std::uint64_t seed, int width, int height,
          double density, double density_min, double density_max, int max_obstacle, int min_room,
-         int max_room, int door, int corridor, int wall, double loops) {
+         int max_room, int door, int corridor, int wall, double loops, int fp_corridor,
+         int fp_min_room, int fp_max_room, int fp_door, int fp_notches, double fp_notch_size,
+         double furniture) {
         run::MapRequest r;
         r.generator = generator;
         r.size = size;
@@ -126,6 +128,13 @@ void initMaps(py::module_& m) {
         r.maze.corridor_width = corridor;
         r.maze.wall_thickness = wall;
         r.maze.loop_fraction = loops;
+        r.floorplan.corridor_width = fp_corridor;
+        r.floorplan.min_room_size = fp_min_room;
+        r.floorplan.max_room_size = fp_max_room;
+        r.floorplan.door_width = fp_door;
+        r.floorplan.notches = fp_notches;
+        r.floorplan.notch_size = fp_notch_size;
+        r.floorplan.furniture = furniture;
         OccupancyGrid grid;
         {
           py::gil_scoped_release release;
@@ -141,12 +150,21 @@ void initMaps(py::module_& m) {
       py::arg("max_room") = RoomsParams{}.max_room_size, py::arg("door") = RoomsParams{}.door_width,
       py::arg("corridor") = MazeParams{}.corridor_width,
       py::arg("wall") = MazeParams{}.wall_thickness, py::arg("loops") = MazeParams{}.loop_fraction,
+      py::arg("fp_corridor") = FloorplanParams{}.corridor_width,
+      py::arg("fp_min_room") = FloorplanParams{}.min_room_size,
+      py::arg("fp_max_room") = FloorplanParams{}.max_room_size,
+      py::arg("fp_door") = FloorplanParams{}.door_width,
+      py::arg("fp_notches") = FloorplanParams{}.notches,
+      py::arg("fp_notch_size") = FloorplanParams{}.notch_size,
+      py::arg("furniture") = FloorplanParams{}.furniture,
       "Generates a map, exactly as `scout map generate` / `scout run` do for the same\n"
       "generator, size and seed. Returns a (height, width) uint8 array: 1 free,\n"
       "2 occupied. size, width, height, max_obstacle, min_room, max_room, door,\n"
-      "corridor, wall are in [cells]; density, density_min, density_max are\n"
-      "occupied fractions (-1: the generator's default); loops is a fraction.\n"
-      "Raises ValueError for a bad parameter.");
+      "corridor, wall and the floorplan's fp_corridor, fp_min_room, fp_max_room,\n"
+      "fp_door are in [cells]; density, density_min, density_max are occupied\n"
+      "fractions (-1: the generator's default); loops, fp_notch_size (of the map\n"
+      "side) and furniture (of each room's floor) are fractions; fp_notches is a\n"
+      "count. Raises ValueError for a bad parameter.");
 
   m.def(
       "read_map",

@@ -8,7 +8,7 @@ import scout
 from conftest import run_cli
 
 
-@pytest.mark.parametrize("generator", ["rectangles", "rooms", "maze"])
+@pytest.mark.parametrize("generator", ["rectangles", "rooms", "maze", "floorplan"])
 def test_generate_matches_the_cli_and_round_trips_through_every_format(generator, tmp_path, scout_exe):
     grid = scout.generate(generator, size=40, seed=7)
     assert grid.dtype == np.uint8 and grid.shape == (40, 40)
@@ -32,6 +32,11 @@ def test_generator_parameters_change_the_map_and_seeds_are_deterministic():
     np.testing.assert_array_equal(a, scout.generate("rectangles", size=30, seed=3, density=0.1))
     r = scout.generate("rooms", width=40, height=24, seed=2)
     assert r.shape == (24, 40)
+    bare = scout.generate("floorplan", size=60, seed=5, furniture=0.0)
+    furnished = scout.generate("floorplan", size=60, seed=5, furniture=0.3)
+    assert (bare == scout.OCCUPIED).sum() < (furnished == scout.OCCUPIED).sum()
+    with pytest.raises(ValueError, match="notches"):
+        scout.generate("floorplan", size=60, fp_notches=99)
 
 
 def test_unknown_cells_survive_yaml_only(tmp_path):

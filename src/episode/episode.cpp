@@ -75,6 +75,7 @@ void EpisodeParams::validate() const {
   sensor.validate(connectivity);
   if (max_steps != 0)
     requireInRange<std::int64_t>("max_steps", max_steps, 1, std::int64_t{1} << 40);
+  requireInRange<std::int64_t>("done_unexplored", done_unexplored, 0, std::int64_t{1} << 40);
 }
 
 namespace {
@@ -93,7 +94,8 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
   checkEpisodeStart(truth, start);
   const auto t0 = Clock::now();
   EpisodeRecord record;
-  const CoverageTarget target = coverageTarget(truth, start, params.connectivity);
+  const CoverageTarget target = coverageTarget(truth, start, params.connectivity,
+                                               static_cast<std::size_t>(params.done_unexplored));
   record.coverable = target.coverable_count;
   record.reachable = target.reachable_count;
   std::array<std::size_t, 4> milestone{};
@@ -120,6 +122,7 @@ EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planne
   note(world);
   const auto onStep = [&](const Exploration& at) {
     record.steps = at.steps();
+    record.diagonal_steps = at.diagonalSteps();
     record.trajectory.push_back(at.agent());
     note(at);
   };

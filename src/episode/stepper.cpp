@@ -32,7 +32,8 @@ EpisodeStepper::EpisodeStepper(const OccupancyGrid& truth, Cell start, Planner& 
     : truth_(checkedStart(truth, start, params)),
       planner_(planner),
       params_(params),
-      target_(coverageTarget(truth_, start, params.connectivity)),
+      target_(coverageTarget(truth_, start, params.connectivity,
+                             static_cast<std::size_t>(params.done_unexplored))),
       footprint_(params.sensor),
       rng_(params.seed),
       astar_(search::SearchOptions{params.connectivity}) {
@@ -122,6 +123,7 @@ std::int64_t EpisodeStepper::walk(const std::vector<Cell>& path) {
   const PathEnd end = world_->follow(path, cap_, params_.mode == ExecutionMode::RecedingHorizon,
                                      [this](const Exploration& at) {
                                        record_.steps = at.steps();
+                                       record_.diagonal_steps = at.diagonalSteps();
                                        record_.trajectory.push_back(at.agent());
                                        note();
                                      });

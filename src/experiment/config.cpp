@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/planner/planner_config_json.hpp"
@@ -17,7 +18,15 @@
 namespace scout::experiment {
 
 const char* toString(StartPolicy policy) noexcept {
-  return policy == StartPolicy::PerMap ? "per-map" : "per-episode";
+  switch (policy) {
+    case StartPolicy::PerEpisode:
+      return "per-episode";
+    case StartPolicy::Marker:
+      return "marker";
+    case StartPolicy::PerMap:
+      break;
+  }
+  return "per-map";
 }
 
 void WorldParams::validate() const {
@@ -26,6 +35,7 @@ void WorldParams::validate() const {
   params.connectivity = connectivity;
   params.mode = mode;
   params.max_steps = max_steps;
+  params.done_unexplored = done_unexplored;
   params.validate();
 }
 
@@ -93,7 +103,7 @@ void ExperimentConfig::validate() const {
     if (!names.insert(p.label).second) {
       throw ParameterError("planner label", p.label, "a label used by no other planner");
     }
-    if (p.config.name != "nearest") {
+    if (p.config.usesFrontierParams()) {
       if (p.config.frontier.evaluator.connectivity != world.connectivity) {
         throw ParameterError("planner " + p.label + " connectivity", "differs from world",
                              "the world's connectivity");
@@ -105,7 +115,7 @@ void ExperimentConfig::validate() const {
       }
     } else if (!p.model.path.empty()) {
       throw ParameterError("planner " + p.label + " model", p.model.path.string(),
-                           "none: the nearest-frontier planner has no H3");
+                           "none: the " + p.config.name + " planner has no H3");
     }
     if (!p.model.path.empty() && p.model.hash.empty()) {
       throw ParameterError("planner " + p.label + " model", p.model.path.string(),
@@ -318,6 +328,7 @@ WorldParams readWorld(TableReader& r) {
   w.connectivity = connectivity == 8 ? Connectivity::Eight : Connectivity::Four;
   w.mode = parseExecutionMode(r.oneOf("replan", "follow", {"follow", "receding"}));
   w.max_steps = r.integerIn<std::int64_t>("max_steps", 0, 0, std::int64_t{1} << 40);
+  w.done_unexplored = r.integerIn<std::int64_t>("done_unexplored", 0, 0, std::int64_t{1} << 40);
   r.finish();
   try {
     w.validate();
@@ -389,6 +400,14 @@ MapGeneratorParams readGenerator(TableReader& r, const std::string& name) {
     maze->corridor_width = r.integerIn("corridor_width", maze->corridor_width, 1, 64);
     maze->wall_thickness = r.integerIn("wall_thickness", maze->wall_thickness, 1, 64);
     if (auto v = r.number("loop_fraction")) maze->loop_fraction = *v;
+  } else if (auto* plan = std::get_if<FloorplanParams>(&params)) {
+    plan->corridor_width = r.integerIn("corridor_width", plan->corridor_width, 1, 64);
+    plan->min_room_size = r.integerIn("min_room_size", plan->min_room_size, 2, 1024);
+    plan->max_room_size = r.integerIn("max_room_size", plan->max_room_size, 2, 4096);
+    plan->door_width = r.integerIn("door_width", plan->door_width, 1, 1024);
+    plan->notches = r.integerIn("notches", plan->notches, 0, 16);
+    if (auto v = r.number("notch_size")) plan->notch_size = *v;
+    if (auto v = r.number("furniture")) plan->furniture = *v;
   }
   return params;
 }
@@ -438,18 +457,40 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
       if (!std::filesystem::is_directory(dir)) {
         r.fail("folder", "expected a folder of map files; no such folder: " + dir.string());
       }
+      const std::string split_name = r.string("split").value_or("all");
+      FileSplit split = FileSplit::All;
+      try {
+        split = parseFileSplit(split_name);
+      } catch (const ParameterError& e) {
+        r.fail("split", e.what());
+      }
       for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.is_regular_file() && isMapFile(entry.path())) {
+        if (entry.is_regular_file() && isMapFile(entry.path()) &&
+            inFileSplit(entry.path().filename().string(), split)) {
           set.files.push_back(entry.path().lexically_normal());
         }
       }
       std::sort(set.files.begin(), set.files.end());
       if (set.files.empty()) {
         r.fail("folder", std::string("expected map files (") + io::readableMapExtensions() +
-                             ") in " + dir.string());
+                             ") in " + dir.string() +
+                             (split == FileSplit::All ? "" : " of split " + split_name));
+      }
+      // The first `count` files by name (a quick run on part of a folder).
+      const int count = r.integerIn("count", 0, 1, 1000000);
+      if (count > 0 && static_cast<std::size_t>(count) < set.files.size()) {
+        set.files.resize(static_cast<std::size_t>(count));
       }
     }
     if (auto v = r.number("resolution")) set.read.resolution = *v;
+    if (auto v = r.string("image_rule")) {
+      try {
+        set.read.image_rule = io::parseImageRule(*v);
+      } catch (const ParameterError& e) {
+        r.fail("image_rule", e.what());
+      }
+    }
+    set.read.downsample = r.integerIn("downsample", set.read.downsample, 1, 64);
   } else {
     r.failHere("missing key " + r.qualified("generator") + " (a string) or " +
                r.qualified("files") + " / " + r.qualified("folder"));
@@ -511,6 +552,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   }
   f.sampling.n = r.integerIn("N", f.sampling.n, 1, 4096);
   f.sampling.k = r.integerIn("k", f.sampling.k, 0, 4096);
+  if (auto v = r.boolean("with_nearest")) f.sampling.with_nearest = *v;
   // H4 readings: one key each, or all five at once as filter_reading.
   PocketFilterParams& filters = f.evaluator.filters;
   if (auto reading = r.string("filter_reading")) {
@@ -561,6 +603,18 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   if (auto v = r.string("prior")) l.prior = *v;
   if (auto v = r.number("budget_ms")) l.budget_ms = *v;
   l.threads = r.integerIn("rollout_threads", l.threads, 1, 256);
+  ExploreLiteParams& el = spec.config.explore_lite;
+  const bool explore_lite =
+      planner == "explore-lite" || (spec.config.isLookahead() && l.base == "explore-lite");
+  for (const char* key : {"potential_scale", "gain_scale", "min_frontier_size", "resolution"}) {
+    if (!explore_lite && r.has(key)) {
+      r.fail(key, "applies only to planner = \"explore-lite\" (or base = \"explore-lite\")");
+    }
+  }
+  if (auto v = r.number("potential_scale")) el.potential_scale = *v;
+  if (auto v = r.number("gain_scale")) el.gain_scale = *v;
+  if (auto v = r.number("min_frontier_size")) el.min_frontier_size = *v;
+  if (auto v = r.number("resolution")) el.resolution = *v;
   f.evaluator.connectivity = connectivity;
   if (auto b = r.string("baseline")) spec.baseline = *b;
   if (const toml::array* sets = r.array("map_sets")) {
@@ -576,14 +630,14 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   } catch (const ParameterError& e) {
     r.rethrow(e, {});
   }
-  if (planner == "nearest" && !spec.model.path.empty()) {
-    r.fail("model", "the nearest-frontier planner has no H3, so no model");
+  if (!spec.config.usesFrontierParams() && !spec.model.path.empty()) {
+    r.fail("model", "the \"" + planner + "\" planner has no H3, so no model");
   }
   if (planner == "learned" && spec.model.path.empty()) {
     r.fail("model", "the learned planner needs a cost-to-go model (model = \"models/" +
                         std::string("ctg.json") + "\")");
   }
-  if (planner != "nearest" && w.gamma != 0 && spec.model.path.empty()) {
+  if (spec.config.usesFrontierParams() && w.gamma != 0 && spec.model.path.empty()) {
     r.fail("gamma", "expected 0 without an H3 model (add model = \"models/h3_d40_T1.pt\")");
   }
   if (!spec.model.path.empty()) {
@@ -620,14 +674,17 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   TableReader top(root, "", source_name);
   if (auto v = top.string("name")) config.name = *v;
   config.episodes = top.integerIn("episodes", config.episodes, 1, 100000);
-  const std::string start = top.oneOf("start", "per-map", {"per-map", "per-episode"});
+  const std::string start =
+      top.oneOf("start", "per-map", {"per-map", "per-episode", "marker"});
   const std::string default_baseline = top.string("baseline").value_or("");
 
   if (const toml::table* world = top.table("world")) {
     TableReader r(*world, "world", source_name);
     config.world = readWorld(r);
   }
-  config.world.start = start == "per-map" ? StartPolicy::PerMap : StartPolicy::PerEpisode;
+  config.world.start = start == "per-map"       ? StartPolicy::PerMap
+                       : start == "per-episode" ? StartPolicy::PerEpisode
+                                                : StartPolicy::Marker;
 
   const auto arrayOfTables = [&](const std::string& key) {
     const toml::array* list = top.array(key);
@@ -759,6 +816,14 @@ std::string configToToml(const ExperimentConfig& c) {
         t.insert("corridor_width", m->corridor_width);
         t.insert("wall_thickness", m->wall_thickness);
         t.insert("loop_fraction", m->loop_fraction);
+      } else if (const auto* f = std::get_if<FloorplanParams>(&*set.generator)) {
+        t.insert("corridor_width", f->corridor_width);
+        t.insert("min_room_size", f->min_room_size);
+        t.insert("max_room_size", f->max_room_size);
+        t.insert("door_width", f->door_width);
+        t.insert("notches", f->notches);
+        t.insert("notch_size", f->notch_size);
+        t.insert("furniture", f->furniture);
       }
     } else {
       toml::array files;
@@ -767,6 +832,10 @@ std::string configToToml(const ExperimentConfig& c) {
       if (set.read.resolution != io::MapReadOptions{}.resolution) {
         t.insert("resolution", set.read.resolution);
       }
+      if (set.read.image_rule != io::ImageRule::Automatic) {
+        t.insert("image_rule", io::toString(set.read.image_rule));
+      }
+      if (set.read.downsample != 1) t.insert("downsample", set.read.downsample);
     }
     sets.push_back(t);
   }
@@ -788,7 +857,7 @@ std::string configToToml(const ExperimentConfig& c) {
       }
       t.insert("rollout_threads", p.config.lookahead.threads);
     }
-    if (p.config.name != "nearest" && !p.model.path.empty()) {
+    if (p.config.usesFrontierParams() && !p.model.path.empty()) {
       t.insert("model", std::filesystem::absolute(p.model.path).string());
       if (p.model.d != 0) t.insert("d", p.model.d);
     }

@@ -18,13 +18,6 @@
 
 namespace scout::experiment {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
 
 namespace {
 
@@ -49,6 +42,9 @@ Json worldJson(const WorldParams& w) {
   j["connectivity"] = w.connectivity == Connectivity::Eight ? 8 : 4;
   j["replan"] = toString(w.mode);
   j["max_steps"] = w.max_steps;
+  // Only when set, so that the jobs of worlds made before the key keep their
+  // fingerprints.
+  if (w.done_unexplored != 0) j["done_unexplored"] = w.done_unexplored;
   j["start"] = toString(w.start);
   return j;
 }
@@ -120,6 +116,10 @@ std::vector<Job> expandJobs(const ExperimentConfig& config) {
         if (ext == ".json" || set.read.resolution != io::MapReadOptions{}.resolution) {
           m.json["resolution"] = set.read.resolution;
         }
+        if (set.read.image_rule != io::ImageRule::Automatic) {
+          m.json["image_rule"] = io::toString(set.read.image_rule);
+        }
+        if (set.read.downsample != 1) m.json["downsample"] = set.read.downsample;
         m.json["index"] = index;
         m.json["seed"] = std::to_string(m.seed);
         maps.push_back(std::move(m));
@@ -175,6 +175,15 @@ bool inShard(const std::string& key, int index, int count) {
   return static_cast<int>(fnv1a64(key) % static_cast<std::uint64_t>(count)) == index - 1;
 }
 
+JobMap buildJobMap(const ExperimentConfig& config, const Job& job) {
+  const MapSetSpec& set = config.map_sets.at(job.set_index);
+  if (!set.generator) {
+    io::MapFile file = io::readMap(set.files.at(static_cast<std::size_t>(job.map_index)), set.read);
+    return JobMap{io::toTruth(file.cells), file.start};
+  }
+  return JobMap{buildMap(config, job), std::nullopt};
+}
+
 OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job) {
   const MapSetSpec& set = config.map_sets.at(job.set_index);
   if (!set.generator)
@@ -190,9 +199,10 @@ OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job) {
 }
 
 std::optional<Cell> jobStart(const ExperimentConfig& config, const Job& job,
-                             const OccupancyGrid& map) {
+                             const OccupancyGrid& map, std::optional<Cell> marked) {
+  if (config.world.start == StartPolicy::Marker && marked) return marked;
   const std::uint64_t seed =
-      config.world.start == StartPolicy::PerMap ? job.map_seed : job.episode_seed;
+      config.world.start == StartPolicy::PerEpisode ? job.episode_seed : job.map_seed;
   return drawStartCell(map, startCellSeed(seed));
 }
 
@@ -202,6 +212,7 @@ EpisodeParams jobEpisodeParams(const ExperimentConfig& config, const Job& job) {
   params.connectivity = config.world.connectivity;
   params.mode = config.world.mode;
   params.max_steps = config.world.max_steps;
+  params.done_unexplored = config.world.done_unexplored;
   params.seed = job.episode_seed;
   return params;
 }

@@ -163,6 +163,7 @@ struct MapCache {
   std::string group;
   int index = -1;
   OccupancyGrid grid;
+  std::optional<Cell> marked_start;  // the start the map file marks
 };
 
 }  // namespace
@@ -277,13 +278,15 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         const Job& job = *todo[i];
         if (cache.set != job.set_index || cache.group != job.map_group ||
             cache.index != job.map_index) {
-          cache.grid = buildMap(config, job);
+          JobMap built = buildJobMap(config, job);
+          cache.grid = std::move(built.truth);
+          cache.marked_start = built.marked_start;
           cache.set = job.set_index;
           cache.group = job.map_group;
           cache.index = job.map_index;
         }
         Finished done{i, cache.grid.width(), cache.grid.height(), std::nullopt, {}};
-        done.start = jobStart(config, job, cache.grid);
+        done.start = jobStart(config, job, cache.grid, cache.marked_start);
         if (done.start) {
           // The runner hands every planner the true map; only "bound" uses it.
           const auto planner = makeExplorationPlanner(

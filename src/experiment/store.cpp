@@ -1,6 +1,8 @@
 #include "scout/experiment/store.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <type_traits>
@@ -165,6 +167,11 @@ constexpr const char* kStatusBeforeVersion2 =
     "WHEN failure = 'the map has no free cell to start from' THEN 'no_start_cell' "
     "ELSE NULL END";
 
+// A version 1 or 2 row: its steps when the job's motion was 4-connected.
+constexpr const char* kTravelBeforeVersion3 =
+    "CASE WHEN (SELECT json_extract(jobs.params, '$.world.connectivity') FROM jobs "
+    "WHERE jobs.job_key = results.job_key) = 4 THEN CAST(steps AS REAL) ELSE NULL END";
+
 const std::vector<ColumnSpec>& columnSpecs() {
   static const std::vector<ColumnSpec> specs = [] {
     std::vector<ColumnSpec> c;
@@ -233,6 +240,19 @@ const std::vector<ColumnSpec>& columnSpecs() {
          [](const ResultRow& a, const ResultRow& b) { return a.status == b.status; },
          nullptr,
          kStatusBeforeVersion2});
+    // Version 3: the travel distance. Rows of earlier versions know it only
+    // for 4-connected motion (every step straight); others read NULL (NaN).
+    c.push_back(
+        {{"travel", "REAL", Role::Outcome},
+         [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, r.travel); },
+         [](const sql::Statement& s, int i, ResultRow& r) {
+           r.travel = s.isNull(i) ? std::numeric_limits<double>::quiet_NaN() : s.real(i);
+         },
+         [](const ResultRow& a, const ResultRow& b) {
+           return a.travel == b.travel || (std::isnan(a.travel) && std::isnan(b.travel));
+         },
+         nullptr,
+         kTravelBeforeVersion3});
     return c;
   }();
   return specs;
@@ -323,6 +343,7 @@ ResultRow rowOf(const Job& job, int width, int height, std::optional<Cell> start
   row.status = r.status;
   row.failure = r.failure;
   row.steps = r.steps;
+  row.travel = r.travel();
   row.decisions = r.decisions;
   row.replans = r.replans;
   row.fallbacks = r.fallbacks;

@@ -4,13 +4,16 @@
 
 namespace scout {
 
-std::vector<std::string> mapGeneratorNames() { return {"rectangles", "rooms", "maze"}; }
+std::vector<std::string> mapGeneratorNames() {
+  return {"rectangles", "rooms", "maze", "floorplan"};
+}
 
 MapGeneratorParams defaultMapGeneratorParams(const std::string& name) {
   if (name == "rectangles") return RandomRectanglesParams{};
   if (name == "rooms") return RoomsParams{};
   if (name == "maze") return MazeParams{};
-  throw ParameterError("generator", name, "one of: rectangles, rooms, maze");
+  if (name == "floorplan") return FloorplanParams{};
+  throw ParameterError("generator", name, "one of: rectangles, rooms, maze, floorplan");
 }
 
 std::string mapGeneratorName(const MapGeneratorParams& params) {
@@ -18,6 +21,7 @@ std::string mapGeneratorName(const MapGeneratorParams& params) {
     std::string operator()(const RandomRectanglesParams&) const { return "rectangles"; }
     std::string operator()(const RoomsParams&) const { return "rooms"; }
     std::string operator()(const MazeParams&) const { return "maze"; }
+    std::string operator()(const FloorplanParams&) const { return "floorplan"; }
   };
   return std::visit(Name{}, params);
 }
@@ -30,6 +34,7 @@ OccupancyGrid generateMap(const MapGeneratorParams& params, std::uint64_t seed) 
     }
     OccupancyGrid operator()(const RoomsParams& p) const { return generateRooms(p, seed); }
     OccupancyGrid operator()(const MazeParams& p) const { return generateMaze(p, seed); }
+    OccupancyGrid operator()(const FloorplanParams& p) const { return generateFloorplan(p, seed); }
   };
   return std::visit(Generate{seed}, params);
 }

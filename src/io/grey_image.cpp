@@ -12,6 +12,7 @@
 #include "channel_sums.hpp"
 #include "file_access.hpp"
 #include "scout/core/error.hpp"
+#include "scout/io/dungeon_map.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/io/png_codec.hpp"
 #include "text_reader.hpp"
@@ -183,20 +184,6 @@ std::string encodePgm(const Grid<std::uint8_t>& pixels) {
   return bytes;
 }
 
-// --- PNG (libpng, through png_codec.hpp) ------------------------------------------
-
-detail::ChannelSums parsePng(const std::string& file, std::string_view bytes) {
-  const PngPixels pixels = decodePng(file, bytes);
-  detail::ChannelSums image{Grid<std::uint16_t>(pixels.width, pixels.height), pixels.channels};
-  const auto channels = static_cast<std::size_t>(pixels.channels);
-  for (std::size_t i = 0; i < image.sums.size(); ++i) {
-    unsigned sum = 0;
-    for (std::size_t c = 0; c < channels; ++c) sum += pixels.data[i * channels + c];
-    image.sums[i] = static_cast<std::uint16_t>(sum);
-  }
-  return image;
-}
-
 // --- dispatch --------------------------------------------------------------------
 
 enum class ImageFormat { Pgm, Png };
@@ -218,12 +205,22 @@ ImageFormat imageFormatOf(const std::filesystem::path& path, std::string_view by
 
 namespace detail {
 
-ChannelSums readChannelSums(const std::filesystem::path& path) {
+PngPixels readImagePixels(const std::filesystem::path& path) {
   const std::string bytes = readFileBytes(path);
-  if (imageFormatOf(path, bytes) == ImageFormat::Png) return parsePng(path.string(), bytes);
-  const Grid<std::uint8_t> grey = PgmParser(path.string(), bytes).parse();
-  ChannelSums image{Grid<std::uint16_t>(grey.width(), grey.height()), 1};
-  std::copy(grey.begin(), grey.end(), image.sums.begin());
+  if (imageFormatOf(path, bytes) == ImageFormat::Png) return decodePng(path.string(), bytes);
+  Grid<std::uint8_t> grey = PgmParser(path.string(), bytes).parse();
+  return PngPixels{grey.width(), grey.height(), 1, {grey.begin(), grey.end()}};
+}
+
+ChannelSums readChannelSums(const std::filesystem::path& path) {
+  const PngPixels pixels = readImagePixels(path);
+  ChannelSums image{Grid<std::uint16_t>(pixels.width, pixels.height), pixels.channels};
+  const auto channels = static_cast<std::size_t>(pixels.channels);
+  for (std::size_t i = 0; i < image.sums.size(); ++i) {
+    unsigned sum = 0;
+    for (std::size_t c = 0; c < channels; ++c) sum += pixels.data[i * channels + c];
+    image.sums[i] = static_cast<std::uint16_t>(sum);
+  }
   return image;
 }
 
@@ -260,6 +257,16 @@ Grid<CellState> readImageMap(const std::filesystem::path& path) {
     return grey < 128 ? CellState::Occupied : CellState::Free;
   });
   return cells;
+}
+
+MapFile readImageMap(const std::filesystem::path& path, ImageRule rule) {
+  if (rule == ImageRule::Plain) return MapFile{readImageMap(path), {}, std::nullopt};
+  DungeonMap dungeon = readDungeonMap(path);
+  // Without a marker an automatic read is a plain image, as before DungeonMaps.
+  if (rule == ImageRule::Automatic && dungeon.marker.empty()) {
+    return MapFile{readImageMap(path), {}, std::nullopt};
+  }
+  return MapFile{std::move(dungeon.cells), {}, dungeon.start};
 }
 
 }  // namespace scout::io

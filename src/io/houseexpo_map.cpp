@@ -296,7 +296,7 @@ MapFile readHouseExpoMap(const std::filesystem::path& path, const HouseExpoParam
       flipped(Cell{x, cells.height() - 1 - y}) = cells(Cell{x, y});
     }
   }
-  MapFile out{std::move(flipped), {}};
+  MapFile out{std::move(flipped), {}, std::nullopt};
   out.ros.resolution = res;
   out.ros.origin = {x0, y0, 0.0};
   return out;

@@ -12,6 +12,7 @@
 
 #include "file_access.hpp"
 #include "scout/core/error.hpp"
+#include "scout/grid/resample.hpp"
 #include "scout/io/houseexpo_map.hpp"
 
 namespace scout::io {
@@ -144,17 +145,67 @@ OccupancyGrid toTruth(const Grid<CellState>& cells) {
   return truth;
 }
 
-void MapReadOptions::validate() const { HouseExpoParams{resolution}.validate(); }
+const char* toString(ImageRule rule) noexcept {
+  switch (rule) {
+    case ImageRule::Plain:
+      return "plain";
+    case ImageRule::Dungeon:
+      return "dungeon";
+    case ImageRule::Automatic:
+      break;
+  }
+  return "auto";
+}
 
-bool isReadableMapFile(const fs::path& path) { return formatOf(path).has_value(); }
+ImageRule parseImageRule(const std::string& text, const std::string& parameter) {
+  for (const ImageRule rule : {ImageRule::Automatic, ImageRule::Plain, ImageRule::Dungeon}) {
+    if (text == toString(rule)) return rule;
+  }
+  throw ParameterError(parameter, "'" + text + "'", "auto, plain or dungeon");
+}
 
-const char* readableMapExtensions() noexcept { return kReadableExtensions; }
+void MapReadOptions::validate() const {
+  HouseExpoParams{resolution}.validate();
+  if (downsample < 1 || downsample > 64) {
+    throw ParameterError("downsample", std::to_string(downsample), "an integer in 1 .. 64");
+  }
+}
 
-MapFile readMap(const fs::path& path, const MapReadOptions& options) {
-  options.validate();
+namespace {
+
+// The free coarse cell nearest to `cell` (Euclidean, ties in row-major order);
+// `cell` itself when free, nullopt when no cell is free.
+std::optional<Cell> nearestFree(const Grid<CellState>& cells, Cell cell) {
+  if (cells.contains(cell) && cells(cell) == CellState::Free) return cell;
+  std::optional<Cell> best;
+  long long best_d2 = 0;
+  for (int y = 0; y < cells.height(); ++y) {
+    for (int x = 0; x < cells.width(); ++x) {
+      if (cells(Cell{x, y}) != CellState::Free) continue;
+      const long long dx = x - cell.x;
+      const long long dy = y - cell.y;
+      const long long d2 = dx * dx + dy * dy;
+      if (!best || d2 < best_d2) {
+        best = Cell{x, y};
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
+MapFile downsampled(MapFile file, int factor) {
+  if (factor == 1) return file;
+  file.cells = coarsen(file.cells, 1, factor);
+  file.ros.resolution *= factor;
+  if (file.start) file.start = nearestFree(file.cells, {file.start->x / factor, file.start->y / factor});
+  return file;
+}
+
+MapFile readAsStored(const fs::path& path, const MapReadOptions& options) {
   switch (readFormatOf(path)) {
     case Format::MovingAi:
-      return MapFile{readMovingAiMap(path), {}};
+      return MapFile{readMovingAiMap(path), {}, std::nullopt};
     case Format::Ros:
       return readRosMap(path);
     case Format::HouseExpo:
@@ -162,7 +213,18 @@ MapFile readMap(const fs::path& path, const MapReadOptions& options) {
     case Format::Image:
       break;
   }
-  return MapFile{readImageMap(path), {}};
+  return readImageMap(path, options.image_rule);
+}
+
+}  // namespace
+
+bool isReadableMapFile(const fs::path& path) { return formatOf(path).has_value(); }
+
+const char* readableMapExtensions() noexcept { return kReadableExtensions; }
+
+MapFile readMap(const fs::path& path, const MapReadOptions& options) {
+  options.validate();
+  return downsampled(readAsStored(path, options), options.downsample);
 }
 
 OccupancyGrid readTruthMap(const fs::path& path, const MapReadOptions& options) {

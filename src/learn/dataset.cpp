@@ -492,7 +492,7 @@ void DatasetParams::validate() const {
   oracle.validate();
   planner.validate();
   if (label == DatasetLabel::FutureReturn &&
-      (planner.name == "nearest" || planner.name == "learned" || planner.isLookahead())) {
+      (!planner.usesFrontierParams() || planner.name == "learned" || planner.isLookahead())) {
     throw ParameterError("planner", planner.name,
                          "a frontier planner (paper, cost-utility, max-gain)");
   }

@@ -1,7 +1,10 @@
 #include "scout/planner/frontier_planner.hpp"
 
+#include <algorithm>
+
 #include "scout/frontier/frontier.hpp"
 #include "scout/frontier/sampling.hpp"
+#include "scout/planner/nearest_frontier.hpp"
 
 namespace scout {
 
@@ -18,6 +21,17 @@ FrontierPlanner::FrontierPlanner(std::string name, const FrontierPlannerParams& 
       h3_(h3),
       evaluator_(params.evaluator, footprint_, h3) {
   params_.validate();
+  if (params_.sampling.with_nearest) {
+    nearest_ = std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity);
+  }
+}
+
+void FrontierPlanner::addNearestChoice(const PlanningContext& context, std::vector<Cell>& points) {
+  nearest_->decide(context, nearest_decision_);
+  const Candidate* choice = nearest_decision_.best();
+  if (choice != nullptr && std::find(points.begin(), points.end(), choice->point) == points.end()) {
+    points.push_back(choice->point);
+  }
 }
 
 int FrontierPlanner::evaluate(const PlanningContext& context, std::span<const Cell> points,
@@ -55,6 +69,7 @@ void FrontierPlanner::decide(const PlanningContext& context, Decision& decision)
     rng_before_ = context.rng;
     selectFrontierSample(frontier_, context.agent, params_.sampling, context.rng, decision.sampled);
   }
+  if (nearest_) addNearestChoice(context, decision.sampled);
   decision.chosen = evaluate(context, decision.sampled, decision.candidates);
   decision.expansions = params_.reference ? 0 : evaluator_.expansions();
   if (decision.chosen < 0 && decision.sampled.size() < frontier_.size()) {

@@ -18,12 +18,14 @@ struct PlannerEntry {
   PlannerKind kind;
   HeuristicWeights weights;  // alpha : beta : gamma : delta
   double model_gamma;
+  bool frontier_params = true;  // reads FrontierPlannerParams (weights, sampling, H4)
 };
 constexpr PlannerEntry kPlanners[] = {
     {"paper", PlannerKind::Classic, {1, 12, 0, 20}, 1},
     {"cost-utility", PlannerKind::Classic, {1, 15, 0, 0}, 0},
     {"max-gain", PlannerKind::Classic, {1, 0, 0, 0}, 0},
-    {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0},  // weights unused
+    {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0, false},       // weights unused
+    {"explore-lite", PlannerKind::Classic, HeuristicWeights{}, 0, false},  // ExploreLiteParams
     {"bound", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
     {"rollout", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
     {"learned", PlannerKind::Learned, {0, 0, 1, 0}, 1},
@@ -84,8 +86,14 @@ void LookaheadParams::validate() const {
 
 void PlannerConfig::validate() const {
   requireOneOf("planner", name, plannerNames());
-  if (name != "nearest") frontier.validate();
+  if (usesFrontierParams()) frontier.validate();
+  if (name == "explore-lite") explore_lite.validate();
   if (isLookahead()) lookahead.validate();
+}
+
+bool PlannerConfig::usesFrontierParams() const noexcept {
+  const PlannerEntry* e = findPlanner(name);
+  return e == nullptr || e->frontier_params;
 }
 
 bool PlannerConfig::isLookahead() const noexcept {
@@ -96,7 +104,7 @@ bool PlannerConfig::isLookahead() const noexcept {
 bool PlannerConfig::needsModel() const noexcept {
   const PlannerEntry* e = findPlanner(name);
   if (e != nullptr && e->kind == PlannerKind::Learned) return true;
-  return name != "nearest" && frontier.evaluator.weights.gamma > 0;
+  return usesFrontierParams() && frontier.evaluator.weights.gamma > 0;
 }
 
 PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model) {
@@ -118,6 +126,10 @@ std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorMo
   }
   if (config.name == "nearest") {
     return std::make_unique<NearestFrontierPlanner>(config.frontier.evaluator.connectivity);
+  }
+  if (config.name == "explore-lite") {
+    return std::make_unique<ExploreLitePlanner>(config.explore_lite,
+                                                config.frontier.evaluator.connectivity);
   }
   if (config.name == "learned" && h3 == nullptr) {
     throw ParameterError("planner", "learned", "a planner given a cost-to-go model");

@@ -11,6 +11,29 @@ PlannerConfig lookaheadBase(const PlannerConfig& config) {
   return base;
 }
 
+namespace {
+
+// The planner whose sampled, evaluated points join a one-candidate base's
+// choice: Algorithm 1 with the config's frontier parameters.
+PlannerConfig samplerConfig(const PlannerConfig& config) {
+  PlannerConfig sampler = config;
+  sampler.name = "cost-utility";
+  sampler.frontier.sampling.with_nearest = false;
+  return sampler;
+}
+
+}  // namespace
+
+void ClairvoyantPlanner::joinSample(const PlanningContext& context, Decision& out) {
+  sampler_->decide(context, sampled_);
+  const Cell own = out.candidates[static_cast<std::size_t>(out.chosen)].point;
+  for (const Candidate& c : sampled_.candidates) {
+    if (c.reachable && c.point != own) out.candidates.push_back(c);
+  }
+  out.sampled = sampled_.sampled;
+  out.sampled.push_back(own);
+}
+
 std::size_t reachableCandidates(const Decision& decision) noexcept {
   std::size_t n = 0;
   for (const Candidate& c : decision.candidates) n += c.reachable;
@@ -22,11 +45,13 @@ ClairvoyantPlanner::ClairvoyantPlanner(const PlannerConfig& config, const Sensor
     : truth_(truth),
       connectivity_(config.frontier.evaluator.connectivity),
       base_(makePlanner(lookaheadBase(config), sensor)),
+      sampler_(makePlanner(samplerConfig(config), sensor)),
       rollouts_(lookaheadBase(config), sensor, config.lookahead.horizon, config.lookahead.seeds,
                 config.lookahead.threads) {}
 
 void ClairvoyantPlanner::decide(const PlanningContext& context, Decision& out) {
   base_->decide(context, out);
+  if (reachableCandidates(out) == 1) joinSample(context, out);
   if (reachableCandidates(out) < 2) return;
   if (!truth_.contains(context.agent)) {
     throw ParameterError("agent", "outside the map", "a cell of the planner's true map");

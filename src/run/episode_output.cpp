@@ -128,6 +128,8 @@ nlohmann::ordered_json recordToJson(const EpisodeRecord& r) {
   j["status"] = toString(r.status);
   j["failure"] = r.failure;
   j["steps"] = r.steps;
+  j["diagonal_steps"] = r.diagonal_steps;
+  j["travel"] = r.travel();
   j["decisions"] = r.decisions;
   j["replans"] = r.replans;
   j["fallbacks"] = r.fallbacks;

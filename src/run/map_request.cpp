@@ -21,6 +21,10 @@ MapGeneratorParams toGeneratorParams(const MapRequest& o) {
     *m = o.maze;
     m->width = width;
     m->height = height;
+  } else if (auto* f = std::get_if<FloorplanParams>(&params)) {
+    *f = o.floorplan;
+    f->width = width;
+    f->height = height;
   }
   return params;
 }

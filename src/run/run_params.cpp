@@ -25,12 +25,13 @@ Connectivity parseConnectivity(int connectivity) {
 PlannerConfig plannerConfig(const RunParams& o, const std::string& name, bool have_model) {
   PlannerConfig config = defaultPlannerConfig(name, have_model);
   config.lookahead = o.lookahead;
+  config.explore_lite = o.explore_lite;
   HeuristicWeights& w = config.frontier.evaluator.weights;
   if (!std::isnan(o.alpha)) w.alpha = o.alpha;
   if (!std::isnan(o.beta)) w.beta = o.beta;
   if (!std::isnan(o.gamma)) w.gamma = o.gamma;
   if (!std::isnan(o.delta)) w.delta = o.delta;
-  config.frontier.sampling = {o.n, o.k};
+  config.frontier.sampling = {o.n, o.k, o.with_nearest};
   EvaluatorParams& e = config.frontier.evaluator;
   e.filter_mask = parsePocketFilterMask(o.filter_mask, "--filter-mask");
   e.filters.combine = parsePocketFilterCombine(o.filter_combine, "--filter-combine");
@@ -68,6 +69,7 @@ EpisodeParams episodeParams(const RunParams& o, double map_resolution) {
   ep.connectivity = parseConnectivity(o.connectivity);
   ep.mode = parseExecutionMode(o.replan);
   ep.max_steps = o.max_steps;
+  ep.done_unexplored = o.done_unexplored;
   ep.seed = o.episode_seed.value_or(o.seed);
   ep.validate();
   return ep;
@@ -122,7 +124,8 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& mo
 }
 
 nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& o,
-                                         const OccupancyGrid& truth, Cell start, bool start_given,
+                                         const OccupancyGrid& truth, Cell start,
+                                         const std::string& start_rule,
                                          const EpisodeParams& ep,
                                          const nlohmann::ordered_json& planner) {
   map_json["seed"] = o.seed;
@@ -132,7 +135,7 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
   params["scout_version"] = kVersion;
   params["map"] = map_json;
   params["start"] = {start.x, start.y};
-  params["start_rule"] = start_given ? "given" : "largest 4-connected component, map seed";
+  params["start_rule"] = start_rule;
   params["episode_seed"] = ep.seed;
   params["planner"] = planner;
   params["sensor"] = sensorJson(ep.sensor);
@@ -140,11 +143,19 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
   params["replan"] = toString(ep.mode);
   params["max_steps"] =
       ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+  params["done_unexplored"] = ep.done_unexplored;
   return params;
 }
 
-Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed) {
+std::string startRule(bool given, bool marked) {
+  if (given) return "given";
+  return marked ? "marked in the map file" : "largest 4-connected component, map seed";
+}
+
+Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed,
+              std::optional<Cell> marked) {
   if (given) return *given;
+  if (marked) return *marked;
   const std::optional<Cell> drawn = drawStartCell(truth, startCellSeed(seed));
   if (!drawn) throw Error("the map has no free cell to start from");
   return *drawn;

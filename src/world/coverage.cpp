@@ -5,8 +5,10 @@
 
 namespace scout {
 
-CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivity connectivity) {
+CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivity connectivity,
+                              std::size_t done_unexplored) {
   CoverageTarget target;
+  target.done_unexplored = done_unexplored;
   target.reachable = reachableFrom(truth, start, connectivity);
   target.coverable = target.reachable;
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -18,7 +20,10 @@ CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivi
       if (truth.contains(n)) target.coverable(n) = 1;
     }
   }
-  for (const std::uint8_t c : target.coverable) target.coverable_count += c;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    target.coverable_count += target.coverable[i];
+    target.coverable_free_count += target.coverable[i] & (truth[i] == CellState::Free);
+  }
   return target;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "scout/core/error.hpp"
 #include "scout/episode/replay.hpp"
 #include "scout/grid/maze_generator.hpp"
@@ -190,6 +192,79 @@ TEST(Episode, RejectsBadStartAndParameters) {
 
 namespace scout {
 namespace {
+
+// Walks a path drawn by hand, one cell per decision, then offers nothing.
+class ScriptedPlanner final : public Planner {
+ public:
+  explicit ScriptedPlanner(std::vector<Cell> path) : path_(std::move(path)) {}
+  [[nodiscard]] std::string name() const override { return "scripted"; }
+  void decide(const PlanningContext& context, Decision& out) override {
+    out.clear();
+    out.candidates.clear();
+    if (next_ >= path_.size()) return;
+    Candidate c;
+    c.point = path_[next_++];
+    c.reachable = true;
+    c.path = {c.point};
+    EXPECT_LE(std::abs(c.point.x - context.agent.x) + std::abs(c.point.y - context.agent.y), 2);
+    out.candidates.push_back(c);
+    out.chosen = 0;
+  }
+
+ private:
+  std::vector<Cell> path_;
+  std::size_t next_ = 0;
+};
+
+TEST(Episode, TravelCountsOneAStraightStepAndRootTwoADiagonalOne) {
+  const OccupancyGrid truth(30, 30, CellState::Free);
+  EpisodeParams ep;
+  ep.connectivity = Connectivity::Eight;
+  ep.sensor.radius = 1;
+  // Two diagonal steps, three straight ones, one more diagonal.
+  ScriptedPlanner planner({{2, 2}, {3, 3}, {4, 3}, {5, 3}, {5, 4}, {6, 5}});
+  const EpisodeRecord r = runEpisode(truth, Cell{1, 1}, planner, ep);
+  EXPECT_EQ(r.status, EpisodeStatus::NoReachableFrontier);  // the script ran out
+  EXPECT_EQ(r.steps, 6);
+  EXPECT_EQ(r.diagonal_steps, 3);
+  EXPECT_DOUBLE_EQ(r.travel(), 3 + 3 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(travelDistance(10, 0), 10.0);
+}
+
+TEST(Episode, EndsWhenAtMostTheGivenFreeCellsOfCAreUnexplored) {
+  // A corridor of 18 free cells; with r = 1 the scan at column x explores up
+  // to column x + 1, so after k steps east 16 - k free cells are unexplored.
+  const auto truth = testing::asciiGrid({
+      "####################",
+      "#..................#",
+      "####################",
+  });
+  std::vector<Cell> east;
+  for (int x = 2; x <= 18; ++x) east.push_back(Cell{x, 1});
+  EpisodeParams ep;
+  ep.sensor.radius = 1;
+  ep.done_unexplored = 5;
+  ScriptedPlanner early(east);
+  const EpisodeRecord r = runEpisode(truth, Cell{1, 1}, early, ep);
+  EXPECT_TRUE(r.success()) << r.failure;
+  EXPECT_EQ(r.steps, 11);  // 16 - 11 = 5 left
+  EXPECT_EQ(r.trajectory.back(), (Cell{12, 1}));
+  EXPECT_LT(r.coverage(), 1.0);
+  // The paper's rule: every cell of C, the far wall included (seen from x = 18).
+  ep.done_unexplored = 0;
+  ScriptedPlanner full(east);
+  const EpisodeRecord all = runEpisode(truth, Cell{1, 1}, full, ep);
+  EXPECT_TRUE(all.success());
+  EXPECT_EQ(all.steps, 17);
+  EXPECT_EQ(all.coverage(), 1.0);
+  // More unexplored cells allowed than there are: done at the start.
+  ep.done_unexplored = 100;
+  ScriptedPlanner none(east);
+  EXPECT_EQ(runEpisode(truth, Cell{1, 1}, none, ep).steps, 0);
+  ep.done_unexplored = -1;
+  ScriptedPlanner bad(east);
+  EXPECT_THROW(runEpisode(truth, Cell{1, 1}, bad, ep), ParameterError);
+}
 
 TEST(EpisodeReplay, RebuildsTheCoverageCurve) {
   RandomRectanglesParams p;

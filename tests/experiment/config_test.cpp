@@ -381,6 +381,69 @@ planner = "cost-utility"
             std::string::npos);
 }
 
+TEST(ConfigTest, ExploreLiteKeys) {
+  const std::string head = R"(
+name = "el"
+[[map_sets]]
+name = "g"
+base_seed = 1
+generator = "rooms"
+size = 40
+count = 1
+)";
+  const ExperimentConfig defaults = parseExperimentConfig(
+      head + "[[planners]]\nname = \"el\"\nplanner = \"explore-lite\"\n", "el.toml", ".");
+  EXPECT_EQ(defaults.planners.front().config.explore_lite.min_frontier_size, 0.5);
+  const std::string text = head + R"(
+[[planners]]
+name = "el"
+planner = "explore-lite"
+potential_scale = 0.01
+gain_scale = 2
+min_frontier_size = 0.2
+resolution = 0.1
+[[planners]]
+name = "b"
+planner = "bound"
+base = "explore-lite"
+min_frontier_size = 0
+)";
+  const ExperimentConfig c = parseExperimentConfig(text, "el.toml", ".");
+  const ExploreLiteParams& el = c.planners[0].config.explore_lite;
+  EXPECT_EQ(el.potential_scale, 0.01);
+  EXPECT_EQ(el.gain_scale, 2);
+  EXPECT_EQ(el.min_frontier_size, 0.2);
+  EXPECT_EQ(el.resolution, 0.1);
+  EXPECT_EQ(c.planners[1].config.explore_lite.min_frontier_size, 0);
+  const std::vector<Job> jobs = expandJobs(c);
+  EXPECT_NE(jobs.front().params.find(R"("name":"explore-lite","potential_scale":0.01,)"
+                                     R"("gain_scale":2.0,"min_frontier_size":0.2,)"
+                                     R"("resolution":0.1})"),
+            std::string::npos)
+      << jobs.front().params;
+  const std::vector<Job> back =
+      expandJobs(parseExperimentConfig(configToToml(c), "back.toml", "."));
+  ASSERT_EQ(back.size(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(back[i].params, jobs[i].params);
+  // Its keys on another planner, a bad value, and a model are refused by key.
+  const auto errorOf = [&](const std::string& planner) {
+    try {
+      parseExperimentConfig(head + planner, "bad.toml", ".");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(errorOf("[[planners]]\nname = \"cu\"\nplanner = \"cost-utility\"\n"
+                    "gain_scale = 2\n")
+                .find("planners[0].gain_scale: applies only"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[planners]]\nname = \"el\"\nplanner = \"explore-lite\"\n"
+                    "resolution = 0\n")
+                .find("planners[0].resolution"),
+            std::string::npos);
+}
+
 // The library loads no model itself: without model files (the default) a
 // config with a model is refused, and so is running one.
 TEST(ConfigTest, ModelsNeedModelFiles) {

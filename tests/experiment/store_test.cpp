@@ -1,6 +1,8 @@
 #include "scout/experiment/store.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sqlite3.h>
 
 #include <functional>
@@ -179,7 +181,7 @@ std::vector<ColumnInfo> resultsTableInfo(const fs::path& db) {
   return out;
 }
 
-TEST(StoreTest, ColumnTableKeepsVersion1LayoutAndAddsStatusLast) {
+TEST(StoreTest, ColumnTableKeepsVersion1LayoutAndAddsStatusThenTravel) {
   TempFolder dir;
   const Fixture f;
   {
@@ -189,11 +191,12 @@ TEST(StoreTest, ColumnTableKeepsVersion1LayoutAndAddsStatusLast) {
   const std::vector<ColumnInfo> old_columns = resultsTableInfo(kVersion1Database);
   const std::vector<ColumnInfo> new_columns = resultsTableInfo(dir / "new.sqlite");
   ASSERT_EQ(old_columns.size(), 30u);
-  ASSERT_EQ(new_columns.size(), old_columns.size() + 1);
+  ASSERT_EQ(new_columns.size(), old_columns.size() + 2);
   for (std::size_t i = 0; i < old_columns.size(); ++i) {
     EXPECT_EQ(new_columns[i], old_columns[i]) << "column " << i;
   }
-  EXPECT_EQ(new_columns.back(), (ColumnInfo{"status", "TEXT", 0, 0}));
+  EXPECT_EQ(new_columns[30], (ColumnInfo{"status", "TEXT", 0, 0}));       // version 2
+  EXPECT_EQ(new_columns.back(), (ColumnInfo{"travel", "REAL", 0, 0}));   // version 3
   // resultColumns() is the table, in its order.
   const std::vector<ResultColumn> declared = resultColumns();
   ASSERT_EQ(declared.size(), new_columns.size());
@@ -247,6 +250,7 @@ TEST(StoreTest, StatusAndDetailRoundTripThroughTheDatabase) {
   // status comes back from success and the failure text.
   fs::copy_file(dir / "r.sqlite", dir / "v1.sqlite");
   execSql(dir / "v1.sqlite",
+          "ALTER TABLE results DROP COLUMN travel;"
           "ALTER TABLE results DROP COLUMN status;"
           "UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   ASSERT_EQ(resultsTableInfo(dir / "v1.sqlite").size(), 30u);
@@ -299,14 +303,21 @@ TEST(StoreTest, Version1DatabaseReadsAsItIsAndUpgradesOnWrite) {
     EXPECT_EQ(counts.identical, 12u);
     EXPECT_EQ(store.meta("schema_version"), std::to_string(kSchemaVersion));
   }
-  EXPECT_EQ(resultsTableInfo(dir / "old.sqlite").size(), 31u);
+  EXPECT_EQ(resultsTableInfo(dir / "old.sqlite").size(), 32u);
   const std::vector<ResultRow> after =
       ResultStore(dir / "old.sqlite", ResultStore::Mode::ReadOnly).results();
   ASSERT_EQ(after.size(), before.size());
   for (std::size_t i = 0; i < after.size(); ++i) {
     EXPECT_TRUE(after[i].sameOutcome(before[i])) << after[i].job_key;
     EXPECT_EQ(after[i].finished_at, before[i].finished_at);
+    // Its jobs moved 4-connected: every step was straight, the travel is the steps.
+    EXPECT_EQ(after[i].travel, static_cast<double>(after[i].steps)) << after[i].job_key;
   }
+  // An 8-connected job of an old database did not keep its diagonal steps.
+  execSql(dir / "shard.sqlite",
+          "UPDATE jobs SET params = json_set(params, '$.world.connectivity', 8)");
+  for (const ResultRow& r : ResultStore(dir / "shard.sqlite", ResultStore::Mode::ReadOnly).results())
+    EXPECT_TRUE(std::isnan(r.travel)) << r.job_key;
 }
 
 TEST(StoreTest, SameOutcomeLooksAtEveryOutcomeColumn) {
@@ -330,6 +341,7 @@ TEST(StoreTest, SameOutcomeLooksAtEveryOutcomeColumn) {
       [](ResultRow& r) { r.status = EpisodeStatus::StepCap; },
       [](ResultRow& r) { r.failure += "x"; },
       [](ResultRow& r) { ++r.steps; },
+      [](ResultRow& r) { r.travel += 0.5; },
       [](ResultRow& r) { ++r.decisions; },
       [](ResultRow& r) { ++r.replans; },
       [](ResultRow& r) { ++r.fallbacks; },

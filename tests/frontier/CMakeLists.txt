@@ -1,1 +1,1 @@
-scout_add_test_module(scout_frontier_tests frontier_test.cpp)
+scout_add_test_module(scout_frontier_tests frontier_test.cpp frontier_clusters_test.cpp)

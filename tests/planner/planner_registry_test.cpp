@@ -12,10 +12,11 @@ namespace scout {
 namespace {
 
 TEST(PlannerRegistry, NamesAndKindsComeFromOneTable) {
-  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"paper", "cost-utility", "max-gain",
-                                                      "nearest", "bound", "rollout", "learned"}));
-  EXPECT_EQ(classicPlannerNames(),
-            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "nearest"}));
+  EXPECT_EQ(plannerNames(),
+            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "nearest",
+                                      "explore-lite", "bound", "rollout", "learned"}));
+  EXPECT_EQ(classicPlannerNames(), (std::vector<std::string>{"paper", "cost-utility", "max-gain",
+                                                             "nearest", "explore-lite"}));
   for (const std::string& name : plannerNames()) {
     const PlannerConfig c = defaultPlannerConfig(name);
     EXPECT_EQ(c.name, name);

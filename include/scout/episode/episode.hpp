@@ -31,14 +31,26 @@ struct EpisodeParams {
   /// Step cap; 0 means 20 * width * height [steps], else 1 .. 2^40.
   std::int64_t max_steps = 0;
   std::uint64_t seed = 1;  ///< seeds the episode's RNG (frontier sampling)
+  /// The end rule (CoverageTarget::done_unexplored): the episode ends when at
+  /// most this many free cells of C are unexplored [cells], 0 .. 2^40; 0: when
+  /// every cell of C is explored (the paper's rule).
+  std::int64_t done_unexplored = 0;
   void validate() const;
 };
+
+/// Travel distance [cells] of `steps` steps of which `diagonal` are diagonal:
+/// 1 per straight step, sqrt(2) per diagonal one (computed from the two
+/// counts, so it is the same number wherever it is computed).
+[[nodiscard]] inline double travelDistance(std::int64_t steps, std::int64_t diagonal) noexcept {
+  return static_cast<double>(steps - diagonal) +
+         static_cast<double>(diagonal) * 1.4142135623730951;
+}
 
 /// How an episode ended. The names (toString) are stored in results databases
 /// and never change; a new kind of failure is a new value at the end.
 enum class EpisodeStatus : std::uint8_t {
   NotFinished,          ///< still running (a record being filled)
-  Success,              ///< every cell of C explored
+  Success,              ///< every cell of C explored (or the end rule met)
   StepCap,              ///< the step cap was reached first
   NoReachableFrontier,  ///< a decision found no reachable frontier point
   NoStartCell,          ///< the map has no free cell to start from (experiments)
@@ -53,6 +65,7 @@ struct EpisodeRecord {
   EpisodeStatus status = EpisodeStatus::NotFinished;
   std::string failure;     ///< the failure's detail ("" on success)
   std::int64_t steps = 0;  ///< [steps]
+  std::int64_t diagonal_steps = 0;  ///< of which diagonal (8-connected motion)
   std::int64_t decisions = 0;
   std::int64_t replans = 0;     ///< paths abandoned because the next cell was occupied
   std::int64_t fallbacks = 0;   ///< decisions that used the plain frontier
@@ -70,6 +83,10 @@ struct EpisodeRecord {
   std::array<std::int64_t, 4> steps_to{-1, -1, -1, -1};
 
   [[nodiscard]] bool success() const noexcept { return status == EpisodeStatus::Success; }
+  /// Travel distance [cells]: 1 per straight step, sqrt(2) per diagonal one.
+  [[nodiscard]] double travel() const noexcept {
+    return travelDistance(steps, diagonal_steps);
+  }
   /// Ends the record as failed: `why` is not Success, `detail` says what happened.
   void fail(EpisodeStatus why, std::string detail);
 

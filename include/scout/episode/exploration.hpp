@@ -42,8 +42,17 @@ class Exploration {
   /// Direction of the last step (kInitialHeading before the first).
   [[nodiscard]] Cell heading() const noexcept { return heading_; }
   [[nodiscard]] std::size_t covered() const noexcept { return covered_; }
+  /// Explored free cells of C.
+  [[nodiscard]] std::size_t coveredFree() const noexcept { return covered_free_; }
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
-  [[nodiscard]] bool done() const noexcept { return covered_ >= target_.coverable_count; }
+  /// Diagonal steps among steps() (8-connected motion).
+  [[nodiscard]] std::int64_t diagonalSteps() const noexcept { return diagonal_steps_; }
+  /// By the target's end rule (CoverageTarget::done_unexplored).
+  [[nodiscard]] bool done() const noexcept {
+    return target_.done_unexplored == 0
+               ? covered_ >= target_.coverable_count
+               : target_.coverable_free_count - covered_free_ <= target_.done_unexplored;
+  }
   [[nodiscard]] const CoverageTarget& target() const noexcept { return target_; }
 
   /// Follows `path` (start excluded) step by step, scanning the map after each
@@ -63,6 +72,7 @@ class Exploration {
       heading_ = next - agent_;
       agent_ = next;
       ++steps_;
+      diagonal_steps_ += heading_.x != 0 && heading_.y != 0;
       scanHere();
       on_step(*this);
       if (done()) return PathEnd::Covered;
@@ -85,7 +95,9 @@ class Exploration {
   Cell agent_;
   Cell heading_ = kInitialHeading;
   std::size_t covered_ = 0;
+  std::size_t covered_free_ = 0;
   std::int64_t steps_ = 0;
+  std::int64_t diagonal_steps_ = 0;
 };
 
 }  // namespace scout

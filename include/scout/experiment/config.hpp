@@ -37,6 +37,9 @@ namespace scout::experiment {
 enum class StartPolicy : std::uint8_t {
   PerMap,      ///< one start per map, drawn from the map seed (SPEC default)
   PerEpisode,  ///< a start per episode, drawn from the episode seed
+  /// The start the map file marks (DungeonMaps' robot marker); maps that mark
+  /// none start as PerMap.
+  Marker,
 };
 const char* toString(StartPolicy policy) noexcept;
 
@@ -48,6 +51,8 @@ struct WorldParams {
   ExecutionMode mode = ExecutionMode::FollowPath;
   /// Step cap; 0 means 20 * width * height [steps].
   std::int64_t max_steps = 0;
+  /// The end rule [cells] (EpisodeParams::done_unexplored); 0: all of C.
+  std::int64_t done_unexplored = 0;
   StartPolicy start = StartPolicy::PerMap;
   void validate() const;
 };

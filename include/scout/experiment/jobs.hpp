@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scout/core/data_split.hpp"
 #include "scout/experiment/config.hpp"
 
 namespace scout::experiment {
@@ -45,9 +46,8 @@ std::string worldParamsJson(const WorldParams& world);
 
 /// Seeds (see config.hpp).
 
-/// 64-bit FNV-1a of bytes; used for fingerprints, file hashes and shards (not
-/// for security).
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
+/// 64-bit FNV-1a (core/data_split.hpp), for fingerprints, file hashes and shards.
+using scout::fnv1a64;
 /// Fingerprint of a job list: FNV-1a over "key\tparams\n" of the jobs sorted by
 /// key, as 16 hex digits. Equal job lists have equal fingerprints.
 std::string jobListFingerprint(std::vector<std::pair<std::string, std::string>> key_params);
@@ -58,9 +58,16 @@ bool inShard(const std::string& key, int index, int count);
 
 /// The map of a job: generated from its seed or read from its file.
 OccupancyGrid buildMap(const ExperimentConfig& config, const Job& job);
+/// A job's map with the start its file marks, if any (io::MapFile::start).
+struct JobMap {
+  OccupancyGrid truth;
+  std::optional<Cell> marked_start;
+};
+JobMap buildJobMap(const ExperimentConfig& config, const Job& job);
 /// The job's start cell on its map; std::nullopt when the map has no free cell.
+/// `marked`: the start the map file marks, used by StartPolicy::Marker.
 std::optional<Cell> jobStart(const ExperimentConfig& config, const Job& job,
-                             const OccupancyGrid& map);
+                             const OccupancyGrid& map, std::optional<Cell> marked = std::nullopt);
 /// The episode parameters of a job.
 EpisodeParams jobEpisodeParams(const ExperimentConfig& config, const Job& job);
 

@@ -41,7 +41,7 @@
 
 namespace scout::experiment {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 /// The oldest schema version this build still reads.
 inline constexpr int kOldestSchemaVersion = 1;
 
@@ -80,6 +80,9 @@ struct ResultRow {
   EpisodeStatus status = EpisodeStatus::NotFinished;
   std::string failure;     ///< the failure's detail
   std::int64_t steps = 0;  ///< [steps]
+  /// Travel distance [cells] (EpisodeRecord::travel); NaN in rows of a
+  /// version 1 or 2 database with 8-connected motion, which did not keep it.
+  double travel = 0;
   std::int64_t decisions = 0;
   std::int64_t replans = 0;
   std::int64_t fallbacks = 0;

@@ -12,6 +12,11 @@ namespace scout {
 struct SamplingParams {
   int n = 15;  ///< candidates per decision N, 1 .. 4096
   int k = 12;  ///< of which the nearest k, 0 .. N
+  /// Also evaluate the nearest frontier planner's own choice (Yamauchi's cell:
+  /// the frontier cell nearest by path length, planner/nearest_frontier.hpp)
+  /// when the sample misses it, so that a planner ranking the candidates can
+  /// always do what the nearest frontier would (FrontierPlanner).
+  bool with_nearest = false;
   /// Throws ParameterError naming N or k and the allowed range.
   void validate() const;
 };

@@ -7,15 +7,17 @@
 #include <variant>
 #include <vector>
 
+#include "scout/grid/floorplan_generator.hpp"
 #include "scout/grid/maze_generator.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/rooms_generator.hpp"
 
 namespace scout {
 
-using MapGeneratorParams = std::variant<RandomRectanglesParams, RoomsParams, MazeParams>;
+using MapGeneratorParams =
+    std::variant<RandomRectanglesParams, RoomsParams, MazeParams, FloorplanParams>;
 
-/// Generator names: "rectangles" (the paper's), "rooms", "maze".
+/// Generator names: "rectangles" (the paper's), "rooms", "maze", "floorplan".
 std::vector<std::string> mapGeneratorNames();
 /// Default parameters of the named generator; throws ParameterError for an
 /// unknown name.

@@ -26,6 +26,14 @@ inline nlohmann::ordered_json mapGeneratorJson(const MapGeneratorParams& params)
     j["corridor_width"] = m->corridor_width;
     j["wall_thickness"] = m->wall_thickness;
     j["loop_fraction"] = m->loop_fraction;
+  } else if (const auto* f = std::get_if<FloorplanParams>(&params)) {
+    j["corridor_width"] = f->corridor_width;
+    j["min_room_size"] = f->min_room_size;
+    j["max_room_size"] = f->max_room_size;
+    j["door_width"] = f->door_width;
+    j["notches"] = f->notches;
+    j["notch_size"] = f->notch_size;
+    j["furniture"] = f->furniture;
   }
   return j;
 }

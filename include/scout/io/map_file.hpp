@@ -34,6 +34,9 @@ struct RosMetadata {
 struct MapFile {
   Grid<CellState> cells;
   RosMetadata ros;
+  /// The start the file marks (DungeonMaps' robot marker,
+  /// scout/io/dungeon_map.hpp); nullopt when it marks none.
+  std::optional<Cell> start;
 };
 
 /// Grey levels of written images (map_saver's): they read back as the same
@@ -49,11 +52,31 @@ Grid<std::uint8_t> toGreyLevels(const Grid<CellState>& cells);
 /// Free and Occupied).
 OccupancyGrid toTruth(const Grid<CellState>& cells);
 
-/// How to read maps whose cells are not in the file: the resolution at which
-/// vector floor plans (HouseExpo .json) are rasterised.
+/// How a plain image (.png, .pgm) reads as cells.
+enum class ImageRule : std::uint8_t {
+  Automatic,  ///< DungeonMaps when the image holds the start marker (grey 208), else Plain
+  Plain,      ///< grey < 128 occupied, else free (channels averaged)
+  Dungeon,    ///< the DungeonMaps rule: luma grey > 150 free, the marker gives the start
+};
+/// "auto", "plain", "dungeon".
+const char* toString(ImageRule rule) noexcept;
+/// The inverse of toString; throws ParameterError naming `parameter` otherwise.
+ImageRule parseImageRule(const std::string& text, const std::string& parameter = "image_rule");
+
+/// How to read maps: the resolution at which vector floor plans (HouseExpo
+/// .json) are rasterised, the rule for plain images, and a factor to coarsen
+/// any map by after reading.
 struct MapReadOptions {
   double resolution = 0.1;  ///< [m / cell], HouseExpo plans only; 0.005 .. 10
+  ImageRule image_rule = ImageRule::Automatic;
+  /// Cells per output cell along each side, 1 .. 64 (1 = as read). A coarse
+  /// cell is Occupied when any cell under it is (scout::coarsen, which never
+  /// opens a wall); a marked start moves to the coarse cell holding it, or to
+  /// the nearest free coarse cell when that one is not free. The ROS
+  /// resolution is multiplied by the factor.
+  int downsample = 1;
   void validate() const;
+  friend bool operator==(const MapReadOptions&, const MapReadOptions&) = default;
 };
 
 /// Reads any supported map, choosing the format from the extension (any case):
@@ -110,5 +133,7 @@ Grid<std::uint8_t> readGreyImage(const std::filesystem::path& path);
 void writeGreyImage(const std::filesystem::path& path, const Grid<std::uint8_t>& pixels);
 /// Plain image map: grey < 128 occupied, else free.
 Grid<CellState> readImageMap(const std::filesystem::path& path);
+/// An image by `rule` (ImageRule); the DungeonMaps rule also gives the start.
+MapFile readImageMap(const std::filesystem::path& path, ImageRule rule);
 
 }  // namespace scout::io

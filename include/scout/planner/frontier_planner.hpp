@@ -4,6 +4,7 @@
 /// The cost-utility and maximum-gain baselines are this planner with other
 /// weights.
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,8 @@ class FrontierPlanner final : public Planner {
  private:
   int evaluate(const PlanningContext& context, std::span<const Cell> points,
                std::vector<Candidate>& out);
+  // SamplingParams::with_nearest: appends the nearest frontier's choice.
+  void addNearestChoice(const PlanningContext& context, std::vector<Cell>& points);
 
   std::string name_;
   FrontierPlannerParams params_;
@@ -46,6 +49,8 @@ class FrontierPlanner final : public Planner {
   FrontierTracker tracker_;
   std::vector<Cell> frontier_;
   std::optional<Rng> rng_before_;  // the episode's RNG before this decision's draws
+  std::unique_ptr<Planner> nearest_;  // with_nearest only
+  Decision nearest_decision_;
 };
 
 }  // namespace scout

@@ -5,20 +5,29 @@
 /// Header-only, so scout::core itself needs no JSON library; include it where
 /// nlohmann-json is.
 ///
-/// Keys, in order: name; for every planner but "nearest": alpha, beta, gamma,
-/// delta, N, k, filter_mask, filter_sizes, filter_thresholds, then
-/// filter_combine, filter_set, filter_counts and filter_compare only where they
-/// differ from the default reading (so jobs made before those options keep
-/// their params), reference; for "bound" and "rollout" a "lookahead" object
-/// (base, horizon, seeds, and for "rollout" samples, prior, budget_ms). Worker
-/// threads are left out: choices do not depend on them. The model is the
-/// caller's to add (its file, or its name and hash).
+/// Keys, in order: name; for "explore-lite" potential_scale, gain_scale,
+/// min_frontier_size, resolution and nothing else; for every other planner but
+/// "nearest": alpha, beta, gamma, delta, N, k, filter_mask, filter_sizes,
+/// filter_thresholds, then filter_combine, filter_set, filter_counts and
+/// filter_compare only where they differ from the default reading (so jobs
+/// made before those options keep their params), reference; for "bound" and
+/// "rollout" a "lookahead" object (base, horizon, seeds, and for "rollout"
+/// samples, prior, budget_ms; with base "explore-lite" its four keys after
+/// those). Worker threads are left out: choices do not depend on them. The
+/// model is the caller's to add (its file, or its name and hash).
 
 #include <nlohmann/json.hpp>
 
 #include "scout/planner/planner_registry.hpp"
 
 namespace scout {
+
+inline void exploreLiteJson(const ExploreLiteParams& e, nlohmann::ordered_json& j) {
+  j["potential_scale"] = e.potential_scale;
+  j["gain_scale"] = e.gain_scale;
+  j["min_frontier_size"] = e.min_frontier_size;
+  j["resolution"] = e.resolution;
+}
 
 inline nlohmann::ordered_json lookaheadJson(const PlannerConfig& c) {
   const LookaheadParams& l = c.lookahead;
@@ -31,13 +40,15 @@ inline nlohmann::ordered_json lookaheadJson(const PlannerConfig& c) {
     j["prior"] = l.prior;
     j["budget_ms"] = l.budget_ms;
   }
+  if (l.base == "explore-lite") exploreLiteJson(c.explore_lite, j);
   return j;
 }
 
 inline nlohmann::ordered_json plannerConfigJson(const PlannerConfig& c) {
   nlohmann::ordered_json j;
   j["name"] = c.name;
-  if (c.name == "nearest") return j;
+  if (c.name == "explore-lite") exploreLiteJson(c.explore_lite, j);
+  if (!c.usesFrontierParams()) return j;
   const EvaluatorParams& e = c.frontier.evaluator;
   j["alpha"] = e.weights.alpha;
   j["beta"] = e.weights.beta;
@@ -45,6 +56,8 @@ inline nlohmann::ordered_json plannerConfigJson(const PlannerConfig& c) {
   j["delta"] = e.weights.delta;
   j["N"] = c.frontier.sampling.n;
   j["k"] = c.frontier.sampling.k;
+  // Only when set, so that the planners made before the key keep their jobs.
+  if (c.frontier.sampling.with_nearest) j["with_nearest"] = true;
   j["filter_mask"] = toString(e.filter_mask);
   j["filter_sizes"] = e.filters.sizes;
   j["filter_thresholds"] = e.filters.thresholds;

@@ -9,6 +9,7 @@
 /// | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2            | 1 : 15 (the paper's baseline) |
 /// | max-gain     | maximum information gain: H1 only                  | 1 : 0 |
 /// | nearest      | Yamauchi 1997: nearest frontier by path length     | - |
+/// | explore-lite | ROS explore_lite's frontier cost (explore_lite.hpp) | - (potential 1e-3 : gain 1, min size 0.5 m at 0.05 m / cell) |
 /// | bound        | clairvoyant one-step rollout over a base policy (needs the true map) | 1 : 15 |
 /// | rollout      | the same rollout on maps hypothesised from a prior | 1 : 15 |
 /// | learned      | frontier planner ranking by a learned cost-to-go   | 0 : 0 : 1 |
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "scout/planner/explore_lite.hpp"
 #include "scout/planner/frontier_planner.hpp"
 #include "scout/planner/planner.hpp"
 
@@ -30,8 +32,9 @@ namespace scout {
 /// scored by its path plus the base policy's remaining steps, simulated.
 struct LookaheadParams {
   /// The base policy: a classic planner name (paper without a model,
-  /// cost-utility, max-gain, nearest) run with this config's frontier
-  /// parameters; it gives the candidates and is rolled out.
+  /// cost-utility, max-gain, nearest, explore-lite) run with this config's
+  /// frontier (or explore_lite) parameters; it gives the candidates and is
+  /// rolled out.
   std::string base = "cost-utility";
   /// Rollout length after the decision [steps], 0 .. 2^30; 0 = to full
   /// coverage. A rollout cut at H steps is scored by extrapolation (rollout.hpp).
@@ -50,16 +53,21 @@ struct LookaheadParams {
 
 /// What kind of planner a registered name is.
 enum class PlannerKind : std::uint8_t {
-  Classic,    ///< a frontier planner or the nearest frontier; also a rollout base policy
+  Classic,    ///< a frontier planner, nearest or explore-lite; also a rollout base policy
   Lookahead,  ///< simulates rollouts per candidate (rollout/)
   Learned,    ///< a frontier planner ranking by a cost-to-go model
 };
 
 struct PlannerConfig {
   std::string name = "paper";
-  FrontierPlannerParams frontier;  ///< ignored by "nearest"
+  /// Ignored by "nearest" and "explore-lite" but for its connectivity.
+  FrontierPlannerParams frontier;
   LookaheadParams lookahead;       ///< used by "bound" and "rollout" only
+  ExploreLiteParams explore_lite;  ///< used by "explore-lite" only (and as a base policy)
   void validate() const;
+  /// Whether the planner reads the frontier planner's parameters (weights,
+  /// sampling, H4 options): every planner but "nearest" and "explore-lite".
+  [[nodiscard]] bool usesFrontierParams() const noexcept;
   /// Whether this planner needs a FutureReturnModel: "learned" always, the
   /// others when gamma > 0.
   [[nodiscard]] bool needsModel() const noexcept;

@@ -5,8 +5,18 @@
 /// is scored by its rollout cost on the truth (rollout.hpp), and the cheapest
 /// is chosen (ties to the base policy's own choice).
 ///
+/// A base that offers one candidate (the nearest frontier, explore-lite)
+/// would leave nothing to choose from, so its choice is joined by the points
+/// Algorithm 1 samples with the config's frontier parameters (N, k). Its own
+/// choice stays among the candidates with its own path, so with a
+/// deterministic base (one that draws no random numbers: nearest,
+/// explore-lite) and full-length rollouts the look-ahead can only improve on
+/// it (Bertsekas' cost improvement of rollout): each decision's rollout cost
+/// is at most the base's cost from the same state.
+///
 /// Seeds: the planner draws one 64-bit value from the episode's RNG per
-/// decision (after the base policy's sampling); the rollouts are seeded from it.
+/// decision (after the base policy's and the sample's draws); the rollouts are
+/// seeded from it.
 
 #include <memory>
 
@@ -26,9 +36,13 @@ class ClairvoyantPlanner final : public Planner {
   void decide(const PlanningContext& context, Decision& out) override;
 
  private:
+  void joinSample(const PlanningContext& context, Decision& out);
+
   const OccupancyGrid& truth_;
   Connectivity connectivity_;
   std::unique_ptr<Planner> base_;
+  std::unique_ptr<Planner> sampler_;  // Algorithm 1's points beside a one-candidate base
+  Decision sampled_;
   RolloutEvaluator rollouts_;
   CoverageTarget target_;
   std::vector<RolloutCost> costs_;

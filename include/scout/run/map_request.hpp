@@ -21,6 +21,7 @@ struct MapRequest {
   int max_obstacle_size = RandomRectanglesParams{}.max_obstacle_size;  ///< [cells]
   RoomsParams rooms;
   MazeParams maze;
+  FloorplanParams floorplan;
 };
 
 /// The generator parameters a request describes (validated when generating;

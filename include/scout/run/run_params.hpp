@@ -31,6 +31,7 @@ struct RunParams {
   double alpha = kUnset, beta = kUnset, gamma = kUnset, delta = kUnset;
   int n = 15;                              ///< frontier points per decision
   int k = 12;                              ///< of which the nearest k
+  bool with_nearest = false;               ///< also the nearest frontier's cell (SamplingParams)
   std::string filter_mask = "current";     ///< H4 reads: "current", "temp" or "temp-without-point"
   std::string filter_combine = "any";      ///< "any", "all", "count" or "fraction"
   std::string filter_set = "all";          ///< "all" or "larger"
@@ -47,10 +48,12 @@ struct RunParams {
   int connectivity = 4;  ///< 4 or 8
   std::string replan = "follow";  ///< "follow" or "receding"
   std::int64_t max_steps = 0;     ///< [steps], 0: 20 W H
+  std::int64_t done_unexplored = 0;  ///< end rule [cells] (EpisodeParams::done_unexplored)
   std::string model;              ///< H3 model file ("" : the default rule)
   bool no_model = false;          ///< do not load the shipped model
   int state_size = 0;             ///< H3 state size d [cells], 0: the model card's
   LookaheadParams lookahead;      ///< "bound" and "rollout" only
+  ExploreLiteParams explore_lite;  ///< "explore-lite" only (also as a base policy)
 };
 
 /// The model of a run: H3 for the paper planner, or the "learned" planner's
@@ -92,13 +95,20 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& config, const std::strin
 /// The parameters of summary.json for one planner's episode: the map
 /// description `map_json` (seed, width and height are added), the start and
 /// how it was chosen, the episode seed, planner, sensor, motion and step cap.
+/// `start_rule` says how the start was chosen (startRule).
 nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& params,
-                                         const OccupancyGrid& truth, Cell start, bool start_given,
+                                         const OccupancyGrid& truth, Cell start,
+                                         const std::string& start_rule,
                                          const EpisodeParams& episode,
                                          const nlohmann::ordered_json& planner);
 
-/// The start cell of a run: `given` when set, else the start-cell rule with
-/// the map seed. Throws scout::Error when the map has no free cell.
-Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed);
+/// The start cell of a run: `given` when set, else the start the map file
+/// marks (`marked`, io::MapFile::start), else the start-cell rule with the
+/// map seed. Throws scout::Error when the map has no free cell.
+Cell runStart(const OccupancyGrid& truth, std::optional<Cell> given, std::uint64_t seed,
+              std::optional<Cell> marked = std::nullopt);
+/// How runStart chose, as summary.json's "start_rule" says it: "given",
+/// "marked in the map file" or "largest 4-connected component, map seed".
+std::string startRule(bool given, bool marked);
 
 }  // namespace scout::run

@@ -15,10 +15,17 @@ struct CoverageTarget {
   Mask coverable;
   std::size_t reachable_count = 0;
   std::size_t coverable_count = 0;
+  std::size_t coverable_free_count = 0;  ///< free cells of C [cells]
+  /// The end rule: an exploration is done when at most this many free cells of
+  /// C are unexplored (the learned-exploration literature's rule, 250 pixels
+  /// at 640 x 480); 0: when every cell of C is explored, walls included.
+  std::size_t done_unexplored = 0;
 };
 
 /// Computes R and C; both empty when the start is not a free cell.
-CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivity connectivity);
+/// `done_unexplored`: the end rule above.
+CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivity connectivity,
+                              std::size_t done_unexplored = 0);
 
 /// Number of cells of C that `explored` marks.
 std::size_t coveredCount(const Mask& explored, const CoverageTarget& target);
