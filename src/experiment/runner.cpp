@@ -180,12 +180,14 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   params.sensor = config.world.sensor;
   params.connectivity = config.world.connectivity;
   params.mode = config.world.mode;
+  params.done_unexplored = config.world.done_unexplored;
   params.seed = 1;
   std::map<std::string, std::string> out;
   for (const PlannerSpec& p : config.planners) {
     const std::unique_ptr<FutureReturnModel> model = models.load(p);
     const auto planner =
-        makeExplorationPlanner(p.config, config.world.sensor, PlannerResources{model.get(), &map});
+        makeExplorationPlanner(p.config, config.world.sensor,
+                               PlannerResources{model.get(), &map, config.world.done_unexplored});
     const EpisodeRecord r = runEpisode(map, *start, *planner, params);
     std::uint64_t hash = fnv1a64(std::to_string(r.steps) + "/" + std::to_string(r.decisions));
     for (const Cell c : r.trajectory) {
@@ -291,7 +293,8 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
           // The runner hands every planner the true map; only "bound" uses it.
           const auto planner = makeExplorationPlanner(
               config.planners[job.planner_index].config, config.world.sensor,
-              PlannerResources{models[worker][job.planner_index].get(), &cache.grid});
+              PlannerResources{models[worker][job.planner_index].get(), &cache.grid,
+                               config.world.done_unexplored});
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {

@@ -1,5 +1,7 @@
 #include "scout/rollout/clairvoyant_planner.hpp"
 
+#include <limits>
+
 #include "scout/core/error.hpp"
 
 namespace scout {
@@ -41,9 +43,11 @@ std::size_t reachableCandidates(const Decision& decision) noexcept {
 }
 
 ClairvoyantPlanner::ClairvoyantPlanner(const PlannerConfig& config, const SensorModel& sensor,
-                                       const OccupancyGrid& truth)
+                                       const OccupancyGrid& truth, std::int64_t done_unexplored)
     : truth_(truth),
       connectivity_(config.frontier.evaluator.connectivity),
+      full_rollouts_(config.lookahead.horizon == 0),
+      done_unexplored_(static_cast<std::size_t>(done_unexplored)),
       base_(makePlanner(lookaheadBase(config), sensor)),
       sampler_(makePlanner(samplerConfig(config), sensor)),
       rollouts_(lookaheadBase(config), sensor, config.lookahead.horizon, config.lookahead.seeds,
@@ -58,13 +62,23 @@ void ClairvoyantPlanner::decide(const PlanningContext& context, Decision& out) {
   }
   // C is the same from any cell of R; a new component means a new episode.
   if (target_.reachable.size() == 0 || !target_.reachable(context.agent)) {
-    target_ = coverageTarget(truth_, context.agent, connectivity_);
+    target_ = coverageTarget(truth_, context.agent, connectivity_, done_unexplored_);
   }
   const std::uint64_t seed = context.rng.bits();
   costs_.resize(out.candidates.size());
   rollouts_.evaluate(RolloutMap{truth_, target_}, context.belief, context.agent, out.candidates,
                      seed, costs_);
-  out.chosen = cheapestCandidate(out.candidates, costs_, out.chosen);
+  if (full_rollouts_) {
+    // A full-length rollout that stops short is one the base cannot finish
+    // from there: its extrapolated cost is no bound, and choosing it could
+    // leave the episode where the base is stuck. Finished rollouts only, or
+    // the base's own choice when none finishes.
+    for (RolloutCost& c : costs_) {
+      if (c.cut) c.cost = std::numeric_limits<double>::infinity();
+    }
+  }
+  const int cheapest = cheapestCandidate(out.candidates, costs_, out.chosen);
+  if (cheapest >= 0) out.chosen = cheapest;
   for (std::size_t i = 0; i < out.candidates.size(); ++i) out.candidates[i].score = -costs_[i].cost;
 }
 

@@ -14,7 +14,8 @@ std::unique_ptr<Planner> makeExplorationPlanner(const PlannerConfig& config,
     if (resources.truth == nullptr) {
       throw ParameterError("planner", "bound", "a run that hands the planner the true map");
     }
-    return std::make_unique<ClairvoyantPlanner>(config, sensor, *resources.truth);
+    return std::make_unique<ClairvoyantPlanner>(config, sensor, *resources.truth,
+                                                resources.done_unexplored);
   }
   if (config.name == "rollout") return std::make_unique<RolloutPlanner>(config, sensor);
   return makePlanner(config, sensor, resources.h3);

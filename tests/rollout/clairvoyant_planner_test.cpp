@@ -69,6 +69,60 @@ TEST(ClairvoyantPlanner, PicksTheCheapestRolloutOfTheBaseDecision) {
   }
 }
 
+// Bertsekas' cost improvement: with a deterministic base among the candidates
+// (its own choice, its own path) and full-length rollouts on the truth, the
+// look-ahead never takes more steps than its base. Tiny maps of both
+// families, the square sensor and a short laser, 4- and 8-connected.
+TEST(ClairvoyantPlanner, NeverWorseThanADeterministicBaseOnEveryTinyMap) {
+  struct Setting {
+    std::string base;
+    SensorModel sensor;
+    Connectivity connectivity;
+  };
+  SensorModel laser(SensorShape::Laser, 1);
+  laser.laser.range = 4;
+  laser.laser.beams = 64;
+  const std::vector<Setting> settings = {
+      {"nearest", SensorModel(SensorShape::Square, 1), Connectivity::Four},
+      {"nearest", laser, Connectivity::Four},
+      {"nearest", SensorModel(SensorShape::Square, 1), Connectivity::Eight},
+      {"explore-lite", SensorModel(SensorShape::Square, 1), Connectivity::Four},
+  };
+  int maps = 0;
+  int better = 0;
+  for (const Setting& s : settings) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      RandomRectanglesParams g;
+      g.width = g.height = 10;
+      const OccupancyGrid truth = generateRandomRectangles(g, seed);
+      const Cell start = *drawStartCell(truth, startCellSeed(seed));
+      PlannerConfig base = defaultPlannerConfig(s.base);
+      base.frontier.evaluator.connectivity = s.connectivity;
+      base.explore_lite.min_frontier_size = 0;  // every cluster: it then covers C
+      PlannerConfig bound = defaultPlannerConfig("bound");
+      bound.lookahead.base = s.base;
+      bound.frontier.evaluator.connectivity = s.connectivity;
+      bound.explore_lite = base.explore_lite;
+      EpisodeParams ep;
+      ep.sensor = s.sensor;
+      ep.connectivity = s.connectivity;
+      ep.seed = seed;
+      const PlannerResources resources{nullptr, &truth};
+      const auto base_planner = makeExplorationPlanner(base, s.sensor, resources);
+      const auto bound_planner = makeExplorationPlanner(bound, s.sensor, resources);
+      const EpisodeRecord b = runEpisode(truth, start, *base_planner, ep);
+      const EpisodeRecord r = runEpisode(truth, start, *bound_planner, ep);
+      if (!b.success()) continue;  // nothing to improve on
+      ASSERT_TRUE(r.success()) << s.base << " seed " << seed;
+      EXPECT_LE(r.steps, b.steps) << s.base << " seed " << seed;
+      ++maps;
+      better += r.steps < b.steps;
+    }
+  }
+  EXPECT_GE(maps, 120);
+  EXPECT_GT(better, 0) << "the look-ahead should find shorter walks on some maps";
+}
+
 TEST(ClairvoyantPlanner, NeedsTheTrueMap) {
   EXPECT_THROW(makeExplorationPlanner(defaultPlannerConfig("bound"), SensorModel{}),
                ParameterError);

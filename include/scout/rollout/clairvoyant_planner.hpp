@@ -12,7 +12,10 @@
 /// deterministic base (one that draws no random numbers: nearest,
 /// explore-lite) and full-length rollouts the look-ahead can only improve on
 /// it (Bertsekas' cost improvement of rollout): each decision's rollout cost
-/// is at most the base's cost from the same state.
+/// is at most the base's cost from the same state. For that, full-length
+/// rollouts that stop short (the base found no frontier: stuck) count as
+/// infinitely costly, and when every rollout is stuck the base's own choice
+/// is kept.
 ///
 /// Seeds: the planner draws one 64-bit value from the episode's RNG per
 /// decision (after the base policy's and the sample's draws); the rollouts are
@@ -28,9 +31,10 @@ namespace scout {
 
 class ClairvoyantPlanner final : public Planner {
  public:
-  /// `truth` must outlive the planner. config.name is "bound".
+  /// `truth` must outlive the planner. config.name is "bound". Rollouts end
+  /// by the episode's end rule `done_unexplored` (CoverageTarget).
   ClairvoyantPlanner(const PlannerConfig& config, const SensorModel& sensor,
-                     const OccupancyGrid& truth);
+                     const OccupancyGrid& truth, std::int64_t done_unexplored = 0);
   [[nodiscard]] std::string name() const override { return "bound"; }
   using Planner::decide;
   void decide(const PlanningContext& context, Decision& out) override;
@@ -40,6 +44,8 @@ class ClairvoyantPlanner final : public Planner {
 
   const OccupancyGrid& truth_;
   Connectivity connectivity_;
+  bool full_rollouts_;  // horizon 0: a rollout that stops short is stuck
+  std::size_t done_unexplored_;
   std::unique_ptr<Planner> base_;
   std::unique_ptr<Planner> sampler_;  // Algorithm 1's points beside a one-candidate base
   Decision sampled_;

@@ -3,6 +3,7 @@
 /// planners included: what the CLI, the experiment runner and the dataset
 /// builder call.
 
+#include <cstdint>
 #include <memory>
 
 #include "scout/heuristic/future_return.hpp"
@@ -15,6 +16,9 @@ namespace scout {
 struct PlannerResources {
   FutureReturnModel* h3 = nullptr;       ///< H3, or the cost-to-go model of "learned"
   const OccupancyGrid* truth = nullptr;  ///< the true map: "bound" needs it
+  /// The episode's end rule (EpisodeParams::done_unexplored), which "bound"
+  /// rolls out to [cells]; 0: every cell of C.
+  std::int64_t done_unexplored = 0;
 };
 
 /// Builds any registered planner. Throws ParameterError for bad parameters, a
