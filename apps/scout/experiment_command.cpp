@@ -65,6 +65,7 @@ struct ReportCli {
   std::string db;
   std::string out;
   std::string baseline;
+  std::string metric = "steps";
   double level = 0.95;
   bool no_plots = false;
   bool quiet = false;
@@ -82,6 +83,7 @@ void reportCommand(const ReportCli& o) {
   ReportOptions options;
   options.level = o.level;
   options.baseline = o.baseline;
+  options.metric = parseReportMetric(o.metric, "--metric");
   const Report report = buildReport(store, options);
   PlotOptions plots;
   plots.enabled = !o.no_plots;
@@ -157,6 +159,10 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
   p->add_option("--out", report->out, "Folder for the files (default: DB name + -report)");
   p->add_option("--baseline", report->baseline,
                 "Compare every planner with this one (default: the config's baselines)");
+  p->add_option("--metric", report->metric,
+                "What mu and S are of: steps, or travel (1 per straight step, sqrt(2) per "
+                "diagonal one)")
+      ->capture_default_str();
   p->add_option("--level", report->level, "Confidence level of the intervals")
       ->capture_default_str();
   p->add_flag("--no-plots", report->no_plots, "Tables only");

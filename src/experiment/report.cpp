@@ -21,6 +21,16 @@ extern char** environ;
 
 namespace scout::experiment {
 
+const char* toString(ReportMetric metric) noexcept {
+  return metric == ReportMetric::Travel ? "travel" : "steps";
+}
+
+ReportMetric parseReportMetric(const std::string& text, const std::string& parameter) {
+  if (text == "steps") return ReportMetric::Steps;
+  if (text == "travel") return ReportMetric::Travel;
+  throw ParameterError(parameter, "'" + text + "'", "steps or travel");
+}
+
 void ReportOptions::validate() const {
   if (!(level > 0 && level < 1)) {
     throw ParameterError("confidence level", std::to_string(level), "a value in (0, 1)");
@@ -123,6 +133,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
   report.config_name = meta.config_name;
   report.fingerprint = store.fingerprint();
   report.level = options.level;
+  report.metric = options.metric;
 
   std::map<GroupKey, GroupData> cells;
   const std::map<std::string, std::string> jobs = store.jobs();
@@ -148,7 +159,13 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
       ++c.failed_by_status[toString(r.status)];
       continue;
     }
-    m.steps.push_back(static_cast<double>(r.steps));
+    if (options.metric == ReportMetric::Travel && std::isnan(r.travel)) {
+      throw Error(report.database + ": job " + r.job_key +
+                  " has no travel distance (a database made before schema version 3, with "
+                  "8-connected motion); report it by steps");
+    }
+    m.steps.push_back(options.metric == ReportMetric::Travel ? r.travel
+                                                             : static_cast<double>(r.steps));
     for (std::size_t k = 0; k < 3; ++k) {
       if (r.steps_to[k] >= 0) m.steps_to[k].push_back(static_cast<double>(r.steps_to[k]));
     }
@@ -318,8 +335,12 @@ std::string reportMarkdown(const Report& r) {
           << " |\n";
     }
   }
-  out << "\nmu: mean over maps of the per-map mean steps; sigma: mean over maps of (per-map "
-         "mean)^2 minus mu^2 (the paper's \"variance\", steps^2); SE and the t interval of mu "
+  const bool travel = r.metric == ReportMetric::Travel;
+  out << "\nmu: mean over maps of the per-map mean "
+      << (travel ? "travel distance (cells: 1 per straight step, sqrt(2) per diagonal one)"
+                 : "steps")
+      << "; sigma: mean over maps of (per-map mean)^2 minus mu^2 (the paper's \"variance\", "
+      << (travel ? "cells^2" : "steps^2") << "); SE and the t interval of mu "
          "are over maps. S = (mu_baseline - mu) / mu_baseline * 100 on the maps both planners "
          "share, with a delta-method t interval from the paired per-map means; Wilcoxon: "
          "two-sided signed-rank test of the per-map differences (exact for up to 50 maps). "
@@ -378,6 +399,7 @@ std::string reportJson(const Report& r) {
   j["config_name"] = r.config_name;
   j["fingerprint"] = r.fingerprint;
   j["level"] = r.level;
+  j["metric"] = toString(r.metric);
   j["jobs"] = r.jobs;
   j["results"] = r.results;
   Json rows = Json::array();

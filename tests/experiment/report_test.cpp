@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment_test_support.hpp"
+#include "scout/core/error.hpp"
 
 namespace scout::experiment {
 namespace {
@@ -53,6 +54,7 @@ void makeFixture(const fs::path& db) {
     r.status = success ? EpisodeStatus::Success : EpisodeStatus::StepCap;
     r.failure = success ? "" : "step cap of 5000 reached";
     r.steps = steps;
+    r.diagonal_steps = planner == "v" ? steps / 10 : 0;  // v moves diagonally a tenth of the time
     r.coverable = 50;
     r.covered.assign(static_cast<std::size_t>(steps) + 1, 10);
     r.covered.back() = success ? 50 : 40;
@@ -120,6 +122,25 @@ TEST(ReportTest, MuSigmaSAndIntervalsByHand) {
   EXPECT_EQ(swapped.rows[0].baseline, "v");
   EXPECT_NEAR(swapped.rows[0].improvement.s, (550.0 / 3 - 200) / (550.0 / 3) * 100, 1e-9);
   EXPECT_TRUE(swapped.rows[1].baseline.empty());
+}
+
+TEST(ReportTest, TravelIsTheMetricWhenAsked) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  ReportOptions options;
+  options.metric = ReportMetric::Travel;
+  const Report report =
+      buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly), options);
+  EXPECT_EQ(report.metric, ReportMetric::Travel);
+  ASSERT_EQ(report.rows.size(), 2u);
+  EXPECT_NEAR(report.rows[0].mu, 200, 1e-12);  // b: every step straight
+  // v: a step in ten diagonal, so travel = steps (0.9 + 0.1 sqrt 2) per map.
+  const double per_step = 0.9 + 0.1 * std::sqrt(2.0);
+  EXPECT_NEAR(report.rows[1].mu, 550.0 / 3 * per_step, 1e-9);
+  EXPECT_NEAR(report.rows[1].improvement.s, (200 - 550.0 / 3 * per_step) / 200 * 100, 1e-9);
+  EXPECT_NE(reportMarkdown(report).find("per-map mean travel distance"), std::string::npos);
+  EXPECT_EQ(parseReportMetric("travel"), ReportMetric::Travel);
+  EXPECT_THROW(parseReportMetric("distance"), ParameterError);
 }
 
 TEST(ReportTest, BandsFollowTheCurves) {

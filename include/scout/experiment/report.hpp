@@ -12,6 +12,7 @@
 /// failures or unfinished jobs are flagged in the Markdown table.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -22,11 +23,22 @@
 
 namespace scout::experiment {
 
+/// What mu, sigma and S are computed on.
+enum class ReportMetric : std::uint8_t {
+  Steps,   ///< steps taken [steps] (the paper's)
+  Travel,  ///< travel distance [cells]: 1 per straight step, sqrt(2) per diagonal one
+};
+/// "steps", "travel".
+const char* toString(ReportMetric metric) noexcept;
+/// The inverse of toString; throws ParameterError naming `parameter` otherwise.
+ReportMetric parseReportMetric(const std::string& text, const std::string& parameter = "metric");
+
 struct ReportOptions {
   double level = 0.95;  ///< confidence level of every interval, (0, 1)
   /// Compare every other planner with this one instead of the stored
   /// baselines ("" = the config's baselines).
   std::string baseline;
+  ReportMetric metric = ReportMetric::Steps;
   void validate() const;
 };
 
@@ -43,7 +55,7 @@ struct GroupStats {
   /// The failed episodes by kind: EpisodeStatus name (toString) -> count.
   std::map<std::string, std::size_t> failed_by_status;
   std::size_t maps = 0;      ///< maps with at least one successful episode
-  double mu = 0;             ///< [steps] mean over maps of the per-map mean steps
+  double mu = 0;             ///< [steps] mean over maps of the per-map mean steps (or travel)
   double sigma = 0;          ///< [steps^2] the paper's "variance" of per-map means
   MeanInterval mu_interval;  ///< mean, SE and t interval of mu over maps
   /// [steps] mean over maps of the per-map mean first step reaching 90 / 95 / 99 %.
@@ -76,6 +88,7 @@ struct Report {
   std::string config_name;
   std::string fingerprint;
   double level = 0.95;
+  ReportMetric metric = ReportMetric::Steps;  ///< what mu and S are of
   std::size_t jobs = 0;
   std::size_t results = 0;
   std::vector<GroupStats> rows;  ///< by map set, group, planner in config order
