@@ -1,6 +1,7 @@
 #include "scout/planner/planner_registry.hpp"
 
 #include <algorithm>
+#include <numbers>
 
 #include "scout/core/error.hpp"
 #include "scout/grid/map_generator.hpp"
@@ -24,6 +25,7 @@ constexpr PlannerEntry kPlanners[] = {
     {"paper", PlannerKind::Classic, {1, 12, 0, 20}, 1},
     {"cost-utility", PlannerKind::Classic, {1, 15, 0, 0}, 0},
     {"max-gain", PlannerKind::Classic, {1, 0, 0, 0}, 0},
+    {"cost-utility-footprint", PlannerKind::Classic, {1, 15, 0, 0}, 0},  // beta per 7 x 7
     {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0, false},       // weights unused
     {"explore-lite", PlannerKind::Classic, HeuristicWeights{}, 0, false},  // ExploreLiteParams
     {"bound", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
@@ -117,6 +119,14 @@ PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model) {
   return config;
 }
 
+double footprintBetaScale(const SensorModel& sensor) {
+  if (sensor.shape == SensorShape::Laser) {
+    const LaserParams& l = sensor.laser;
+    return std::numbers::pi * l.range * l.range * (l.fov / 360.0) / 49.0;
+  }
+  return static_cast<double>(Footprint(sensor).offsets().size()) / 49.0;
+}
+
 std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorModel& sensor,
                                      FutureReturnModel* h3) {
   config.validate();
@@ -130,6 +140,11 @@ std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorMo
   if (config.name == "explore-lite") {
     return std::make_unique<ExploreLitePlanner>(config.explore_lite,
                                                 config.frontier.evaluator.connectivity);
+  }
+  if (config.name == "cost-utility-footprint") {
+    FrontierPlannerParams scaled = config.frontier;
+    scaled.evaluator.weights.beta *= footprintBetaScale(sensor);
+    return std::make_unique<FrontierPlanner>(config.name, scaled, sensor, h3);
   }
   if (config.name == "learned" && h3 == nullptr) {
     throw ParameterError("planner", "learned", "a planner given a cost-to-go model");

@@ -13,10 +13,12 @@ namespace {
 
 TEST(PlannerRegistry, NamesAndKindsComeFromOneTable) {
   EXPECT_EQ(plannerNames(),
-            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "nearest",
-                                      "explore-lite", "bound", "rollout", "learned"}));
-  EXPECT_EQ(classicPlannerNames(), (std::vector<std::string>{"paper", "cost-utility", "max-gain",
-                                                             "nearest", "explore-lite"}));
+            (std::vector<std::string>{"paper", "cost-utility", "max-gain",
+                                      "cost-utility-footprint", "nearest", "explore-lite", "bound",
+                                      "rollout", "learned"}));
+  EXPECT_EQ(classicPlannerNames(),
+            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "cost-utility-footprint",
+                                      "nearest", "explore-lite"}));
   for (const std::string& name : plannerNames()) {
     const PlannerConfig c = defaultPlannerConfig(name);
     EXPECT_EQ(c.name, name);
@@ -27,6 +29,29 @@ TEST(PlannerRegistry, NamesAndKindsComeFromOneTable) {
   EXPECT_EQ(plannerKind("bound"), PlannerKind::Lookahead);
   EXPECT_THROW(plannerKind("greedy"), ParameterError);
   EXPECT_THROW(defaultPlannerConfig("greedy"), ParameterError);
+}
+
+TEST(PlannerRegistry, FootprintCostUtilityScalesBetaByTheFootprintsCells) {
+  EXPECT_DOUBLE_EQ(footprintBetaScale(SensorModel{}), 1.0);  // the paper's 7 x 7
+  EXPECT_DOUBLE_EQ(footprintBetaScale(SensorModel(SensorShape::Square, 1)), 9.0 / 49);
+  SensorModel laser(SensorShape::Laser, 1);
+  laser.laser.range = 20;
+  EXPECT_NEAR(footprintBetaScale(laser), 3.14159265 * 400 / 49, 1e-6);  // the disc
+  laser.laser.fov = 90;
+  EXPECT_NEAR(footprintBetaScale(laser), 3.14159265 * 100 / 49, 1e-6);
+  // At the paper's sensor it decides as cost-utility 1:15 does.
+  const OccupancyGrid truth(20, 20, CellState::Free);
+  Belief belief(20, 20);
+  belief.scan(truth, Cell{3, 3}, Footprint(SensorModel{}));
+  Rng a(4);
+  Rng b(4);
+  const auto cu = makePlanner(defaultPlannerConfig("cost-utility"), SensorModel{});
+  const auto fp = makePlanner(defaultPlannerConfig("cost-utility-footprint"), SensorModel{});
+  const Decision x = cu->decide(PlanningContext{belief, Cell{3, 3}, a});
+  const Decision y = fp->decide(PlanningContext{belief, Cell{3, 3}, b});
+  ASSERT_GE(x.chosen, 0);
+  EXPECT_EQ(x.best()->point, y.best()->point);
+  EXPECT_EQ(x.best()->score, y.best()->score);
 }
 
 TEST(PlannerRegistry, DefaultWeights) {

@@ -8,6 +8,7 @@
 /// | paper        | the paper's planner: H1, H2, H3, H4                | 1 : 12 : 0 : 20, gamma 1 with a model |
 /// | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2            | 1 : 15 (the paper's baseline) |
 /// | max-gain     | maximum information gain: H1 only                  | 1 : 0 |
+/// | cost-utility-footprint | cost-utility with beta scaled to the sensor's footprint: beta x A / 49, A the footprint's area in cells (49 for the paper's 7 x 7) | 1 : 15 at A = 49 |
 /// | nearest      | Yamauchi 1997: nearest frontier by path length     | - |
 /// | explore-lite | ROS explore_lite's frontier cost (explore_lite.hpp) | - (potential 1e-3 : gain 1, min size 0.5 m at 0.05 m / cell) |
 /// | bound        | clairvoyant one-step rollout over a base policy (needs the true map) | 1 : 15 |
@@ -93,5 +94,10 @@ std::vector<std::string> classicPlannerNames();
 /// makeExplorationPlanner).
 std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorModel& sensor,
                                      FutureReturnModel* h3 = nullptr);
+/// "cost-utility-footprint": the factor its beta is multiplied by, A / 49
+/// with A the area of the sensor's footprint [cells] (square and circle: its
+/// cells; the laser: the sector pi range^2 fov / 360 it can reach), so that a
+/// step costs the same share of a scan as 15 cells do of the paper's 7 x 7.
+double footprintBetaScale(const SensorModel& sensor);
 
 }  // namespace scout
