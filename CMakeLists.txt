@@ -153,6 +153,7 @@ add_library(scout_experiment
   src/experiment/statistics.cpp
   src/experiment/report.cpp
   src/experiment/floorplans.cpp
+  src/experiment/generalize.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io

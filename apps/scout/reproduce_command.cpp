@@ -20,8 +20,10 @@
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/floorplans.hpp"
+#include "scout/experiment/generalize.hpp"
 #include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
+#include "scout/io/atomic_file.hpp"
 #include "scout/paper/beyond.hpp"
 #include "scout/paper/calibration.hpp"
 #include "scout/paper/comparison.hpp"
@@ -506,6 +508,54 @@ void floorplansCommand(const BeyondCli& o) {
   writeReportAndSay(report, out);
 }
 
+struct GeneralizeCli {
+  bool development = false;
+  bool quick = false;
+  int jobs = defaultJobs();
+  std::string config = defaultGeneralizeConfig().string();
+  std::string work;
+  bool quiet = false;
+};
+
+// `reproduce generalize`: every world of configs/generalize.toml, run into one
+// database each, the tables by steps and by travel, the CSV and the figure.
+void generalizeCommand(const GeneralizeCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GeneralizeDesign design;
+  design.development = o.development;
+  design.quick = o.quick;
+  const std::vector<GeneralizeWorld> worlds =
+      generalizeWorlds(o.config, design, learnModelFiles());
+  const std::string mode = std::string(o.development ? "development" : "evaluation") +
+                           (o.quick ? ", --quick" : "");
+  const std::filesystem::path work =
+      !o.work.empty() ? std::filesystem::path(o.work)
+                      : std::filesystem::path(defaultReproduceCache()) /
+                            ("generalize-" + std::string(o.development ? "dev" : "eval") +
+                             (o.quick ? "-quick" : ""));
+  const GeneralizeResult result = runGeneralize(worlds, work, runOptions("", o.jobs, o.quiet));
+  const std::string steps = generalizeTables(result.steps, ReportMetric::Steps);
+  const std::string travel = generalizeTables(result.travel, ReportMetric::Travel);
+  std::cout << "generalize (" << mode << " maps): " << worlds.size() << " worlds\n\nBy steps:\n\n"
+            << steps << "\nBy travel distance:\n\n" << travel << "\n";
+  std::printf("%zu episodes in %.1f s on %d thread(s) (%zu already in the databases); %.1f s in "
+              "all%s\n",
+              result.ran, result.seconds, o.jobs, result.already_done, secondsSince(t0),
+              o.quick ? ". --quick: 2 maps per cell; NOT the design of the README's table" : "");
+  io::writeFileAtomically(work / "generalize.md",
+                          "# generalize (" + mode + " maps)\n\nBy steps:\n\n" + steps +
+                              "\nBy travel distance:\n\n" + travel);
+  io::writeFileAtomically(work / "generalize_steps.csv", generalizeCsv(result.steps));
+  io::writeFileAtomically(work / "generalize_travel.csv", generalizeCsv(result.travel));
+  const std::string why = runPlotScript(
+      "plot_generalize.py", {(work / "generalize_steps.csv").string(),
+                             (work / "generalize.png").string(), "--title", "generalize, " + mode});
+  std::cout << "wrote " << (work / "generalize.md").string() << ", the CSVs"
+            << (why.empty() ? " and " + (work / "generalize.png").string()
+                            : " (no figure: " + why + ")")
+            << "\n";
+}
+
 void addBeyondOptions(CLI::App& cmd, BeyondCli& o) {
   cmd.add_flag("--quick", o.quick, "1 map per set and size, 1 episode, short rollouts (tests)");
   cmd.add_option("--db", o.db, "Keep the results here (resumable); default: a temporary file");
@@ -629,6 +679,22 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   withConfig("floorplans",
              "HouseExpo floor plans with a 4 m laser: every planner against cost-utility 1:15",
              defaultFloorplansConfig(), floorplansCommand);
+  auto g = std::make_shared<GeneralizeCli>();
+  CLI::App* generalize = cmd->add_subcommand(
+      "generalize",
+      "Every family x sensor cell: learned and bound against the cell's best classic planner");
+  generalize->add_flag("--development", g->development,
+                       "Development maps (every choice is made here), not evaluation maps");
+  generalize->add_flag("--quick", g->quick, "2 maps per cell (tests)");
+  generalize->add_option("-j,--jobs", g->jobs, "Worker threads")->capture_default_str();
+  generalize->add_option("--config", g->config, "The design")->capture_default_str();
+  generalize->add_option("--work", g->work,
+                         "Folder of the databases (one per world, resumable) and the report");
+  generalize->add_flag("-q,--quiet", g->quiet, "No progress");
+  generalize->callback([g, &exit_code] {
+    generalizeCommand(*g);
+    exit_code = 0;
+  });
   addReproduceH4Command(*cmd, exit_code);
 }
 

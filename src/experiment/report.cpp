@@ -511,6 +511,18 @@ std::filesystem::path plotScript(const PlotOptions& plots) {
 
 }  // namespace
 
+std::string runPlotScript(const std::string& name, const std::vector<std::string>& args) {
+  const std::filesystem::path script =
+      shippedFile("scripts/" + name).value_or("scripts/" + name);
+  if (!std::filesystem::is_regular_file(script)) return "the script " + script.string() + " is missing";
+  const std::string python = findPython(PlotOptions{});
+  if (python.empty()) return "no python3 that can import matplotlib was found";
+  std::vector<std::string> argv{python, script.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const int rc = runProcess(argv, false);
+  return rc == 0 ? "" : python + " " + script.string() + " exited with " + std::to_string(rc);
+}
+
 WrittenReport writeReport(const Report& report, const std::filesystem::path& dir,
                           const PlotOptions& plots) {
   std::error_code ec;

@@ -29,12 +29,13 @@ Rect block(int v, int bx, int by, Cell p, int width, int height) {
   return Rect{x0, y0, x0 + size, y0 + size};
 }
 
-void scalars(const Belief& belief, const Candidate& c, std::size_t unknown_after, float* out) {
+void scalars(const Belief& belief, const Candidate& c, std::size_t unknown_after,
+             double gain_scale, float* out) {
   const int w = belief.width();
   const int h = belief.height();
   const double side = std::max(w, h);
   const Cell a = c.path.empty() ? c.point : c.path.front();
-  out[0] = static_cast<float>(c.h1 / 100.0);
+  out[0] = static_cast<float>(c.h1 * gain_scale / 100.0);
   out[1] = static_cast<float>(c.h2 / side);
   out[2] = static_cast<float>((c.point.x - a.x) / side);
   out[3] = static_cast<float>((c.point.y - a.y) / side);
@@ -62,21 +63,22 @@ bool anyReachable(std::span<const Candidate> candidates) {
 // std::hypot(dx, dy) for dx, dy >= 0 (the fast path looks it up).
 template <class Distance>
 void decisionRelative(std::span<const Candidate> candidates, std::size_t i, bool any_reachable,
-                      Distance&& hypotOf, float* out) {
+                      double gain_scale, Distance&& hypotOf, float* out) {
   const auto compared = [&](const Candidate& c) { return c.reachable || !any_reachable; };
-  const auto utility = [](const Candidate& c) { return c.h1 - 15.0 * c.h2; };
+  const auto gain = [gain_scale](const Candidate& c) { return c.h1 * gain_scale; };
+  const auto utility = [&](const Candidate& c) { return gain(c) - 15.0 * c.h2; };
   const auto distance = [&](Cell a, Cell b) {
     return hypotOf(std::abs(a.x - b.x), std::abs(a.y - b.y));
   };
   const Candidate& me = candidates[i];
   const Cell from = me.path.empty() ? me.point : me.path.front();
-  double max_h1 = me.h1, min_h2 = me.h2, max_u = utility(me);
+  double max_h1 = gain(me), min_h2 = me.h2, max_u = utility(me);
   int others = 0, better = 0;
   double nearest = 0, sum_from_p = 0, sum_from_a = 0;
   for (std::size_t j = 0; j < candidates.size(); ++j) {
     const Candidate& c = candidates[j];
     if (!compared(c)) continue;
-    max_h1 = std::max(max_h1, c.h1);
+    max_h1 = std::max(max_h1, gain(c));
     min_h2 = std::min(min_h2, c.h2);
     max_u = std::max(max_u, utility(c));
     if (j == i) continue;
@@ -87,7 +89,7 @@ void decisionRelative(std::span<const Candidate> candidates, std::size_t i, bool
     sum_from_p += d;
     sum_from_a += distance(from, c.point);
   }
-  out[0] = static_cast<float>((me.h1 - max_h1) / 100.0);
+  out[0] = static_cast<float>((gain(me) - max_h1) / 100.0);
   out[1] = static_cast<float>((me.h2 - min_h2) / 100.0);
   out[2] = static_cast<float>((utility(me) - max_u) / 100.0);
   out[3] = others > 0 ? static_cast<float>(static_cast<double>(better) / others) : 0.0f;
@@ -206,6 +208,13 @@ void CostToGoFeatures::labelUnknownRegions(const Mask& mask, int w, int h) {
   region_seen_.assign(run_begin_.size(), -1);
 }
 
+void CostToGoFeatures::setGainScale(double scale) {
+  if (!(scale > 0 && std::isfinite(scale))) {
+    throw ParameterError("gain scale", std::to_string(scale), "a finite number > 0");
+  }
+  gain_scale_ = scale;
+}
+
 void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> candidates,
                                std::span<float> out, CostToGoViews views) {
   requireFeatureSpace(candidates.size(), out.size());
@@ -217,7 +226,8 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   if (!views.any()) {
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       float* f = out.data() + i * kCostToGoFeatures;
-      scalars(belief, candidates[i], unknown_now - candidates[i].newly_explored.size(), f);
+      scalars(belief, candidates[i], unknown_now - candidates[i].newly_explored.size(),
+              gain_scale_, f);
       std::fill(f + kCostToGoScalars, f + kCostToGoFeatures, 0.0f);
     }
     return;
@@ -290,7 +300,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Candidate& c = candidates[i];
     float* f = out.data() + i * kCostToGoFeatures;
-    scalars(belief, c, unknown_now - c.newly_explored.size(), f);
+    scalars(belief, c, unknown_now - c.newly_explored.size(), gain_scale_, f);
     if (any_view) std::fill(&fresh[0][0], &fresh[0][0] + 3 * kBlocks, 0);
     // Only the views count the newly explored cells by block.
     const std::span<const std::uint32_t> block_cells =
@@ -333,7 +343,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
       std::fill(decision, decision + kCostToGoDecisionFeatures, 0.0f);
       continue;
     }
-    decisionRelative(candidates, i, any_reachable, distance, decision);
+    decisionRelative(candidates, i, any_reachable, gain_scale_, distance, decision);
     int unknown_in_window[2];
     std::int64_t touched = 0;
     int fresh_in_window[2] = {0, 0};
@@ -362,7 +372,7 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
 }
 
 void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> candidates,
-                               std::span<float> out) {
+                               std::span<float> out, double gain_scale) {
   requireFeatureSpace(candidates.size(), out.size());
   const bool any_reachable = anyReachable(candidates);
   const int w = belief.width();
@@ -374,7 +384,7 @@ void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> 
     std::size_t unknown_after = 0;
     for (std::size_t k = 0; k < temp.size(); ++k) unknown_after += temp[k] == 0;
     float* f = out.data() + i * kCostToGoFeatures;
-    scalars(belief, c, unknown_after, f);
+    scalars(belief, c, unknown_after, gain_scale, f);
     for (int v = 0; v < 3; ++v) {
       float* view = f + kCostToGoScalars + v * 2 * kBlocks;
       for (int by = 0; by < kSide; ++by) {
@@ -400,7 +410,8 @@ void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> 
     }
     float* decision = f + kCostToGoViewFeatures;
     decisionRelative(
-        candidates, i, any_reachable, [](int dx, int dy) { return std::hypot(dx, dy); }, decision);
+        candidates, i, any_reachable, gain_scale, [](int dx, int dy) { return std::hypot(dx, dy); },
+        decision);
     int unknown_in_window[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
       for (int y = c.point.y - kWindowHalf[k]; y <= c.point.y + kWindowHalf[k]; ++y) {

@@ -10,6 +10,7 @@
 
 #include "avx2_clones.hpp"
 #include "scout/core/error.hpp"
+#include "scout/planner/planner_registry.hpp"
 
 namespace scout::learn {
 
@@ -250,6 +251,10 @@ void CostToGoModel::predictFeatures(std::span<const float> features, std::span<d
   for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(y[i]) * scale_ + shift_;
 }
 
+void CostToGoModel::setSensor(const SensorModel& sensor) {
+  features_.setGainScale(1.0 / footprintBetaScale(sensor));
+}
+
 void CostToGoModel::predict(const Belief& belief, std::span<const Candidate> candidates,
                             std::span<double> h3) {
   requireSize("H3 outputs", h3.size(), candidates.size());
@@ -263,7 +268,7 @@ void CostToGoModel::referencePredict(const Belief& belief, std::span<const Candi
                                      std::span<double> h3) const {
   requireSize("H3 outputs", h3.size(), candidates.size());
   std::vector<float> features(candidates.size() * kCostToGoFeatures);
-  referenceCostToGoFeatures(belief, candidates, features);
+  referenceCostToGoFeatures(belief, candidates, features, features_.gainScale());
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     std::vector<double> x(kCostToGoFeatures);
     for (std::size_t k = 0; k < x.size(); ++k) {

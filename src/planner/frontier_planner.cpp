@@ -21,6 +21,7 @@ FrontierPlanner::FrontierPlanner(std::string name, const FrontierPlannerParams& 
       h3_(h3),
       evaluator_(params.evaluator, footprint_, h3) {
   params_.validate();
+  if (h3_ != nullptr) h3_->setSensor(sensor);
   if (params_.sampling.with_nearest) {
     nearest_ = std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity);
   }

@@ -8,6 +8,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   runner_test.cpp
   report_test.cpp
   kill_test.cpp
+  generalize_test.cpp
 )
 find_package(SQLite3 REQUIRED)
 target_link_libraries(scout_experiment_tests PRIVATE scout_experiment scout_experiment_learn SQLite::SQLite3
@@ -74,4 +75,13 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/floorplans_quick.cmake)
   set_tests_properties(scout_reproduce_quick_floorplans PROPERTIES
                        TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
+endif()
+
+# The generality study (issue 23), development maps, 2 maps per cell.
+if(TARGET scout AND SCOUT_WITH_TORCH)
+  add_test(NAME scout_reproduce_quick_generalize
+           COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generalize-quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/generalize_quick.cmake)
+  set_tests_properties(scout_reproduce_quick_generalize PROPERTIES TIMEOUT 600 LABELS reproduce)
 endif()

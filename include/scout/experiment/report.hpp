@@ -131,4 +131,8 @@ struct WrittenReport {
 WrittenReport writeReport(const Report& report, const std::filesystem::path& dir,
                           const PlotOptions& plots = {});
 
+/// Runs the shipped script scripts/`name` (or $SCOUT_SHARE_DIR's) with
+/// `args`, under the python writeReport finds. "" when it ran, else why not.
+std::string runPlotScript(const std::string& name, const std::vector<std::string>& args);
+
 }  // namespace scout::experiment

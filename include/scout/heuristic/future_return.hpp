@@ -8,6 +8,7 @@
 
 #include "scout/heuristic/candidate.hpp"
 #include "scout/world/belief.hpp"
+#include "scout/world/sensor.hpp"
 
 namespace scout {
 
@@ -19,6 +20,10 @@ class FutureReturnModel {
   /// candidate's temp_mask is the belief's mask plus its newly_explored cells.
   virtual void predict(const Belief& belief, std::span<const Candidate> candidates,
                        std::span<double> h3) = 0;
+  /// The sensor of the planner that asks (FrontierPlanner calls it once, before
+  /// any predict): models whose inputs are normalised by it keep what they
+  /// need. The default ignores it.
+  virtual void setSensor(const SensorModel& /*sensor*/) {}
 };
 
 }  // namespace scout

@@ -41,6 +41,13 @@
 ///   401  log(1 + that count) / 10
 ///   Models of the older 392-feature layout read only the first 392.
 ///
+/// Gains carry across sensors: every h1 above (features 0, 392, 394 and the
+/// ranking 395) is h1 times the gain scale, 49 / A for a sensor whose
+/// footprint covers A cells (setGainScale; planner_registry.hpp's
+/// footprintBetaScale gives A / 49). At the paper's 7 x 7 square the scale is
+/// 1 and the features are as trained; a range-20 laser's gains count 1/26 each,
+/// so that a scan's worth of new cells weighs what it weighs at 7 x 7.
+///
 /// Two implementations that must agree: CostToGoFeatures (summed-area tables
 /// and the unknown regions, by runs along rows, built once per decision;
 /// temp_mask applied by subtracting the newly explored cells; distances looked
@@ -83,6 +90,9 @@ class CostToGoFeatures {
   /// `views` are written as 0.
   void compute(const Belief& belief, std::span<const Candidate> candidates, std::span<float> out,
                CostToGoViews views = {});
+  /// The gain scale of the file comment (1: gains as counted), > 0.
+  void setGainScale(double scale);
+  [[nodiscard]] double gainScale() const noexcept { return gain_scale_; }
 
  private:
   void labelUnknownRegions(const Mask& mask, int width, int height);
@@ -96,11 +106,12 @@ class CostToGoFeatures {
   std::vector<std::int32_t> region_seen_;          // the last candidate that counted a region
   std::vector<double> distance_;  // std::hypot(dx, dy) at dy W + dx, -1 until needed
   int distance_width_ = 0;
+  double gain_scale_ = 1.0;
   static constexpr std::size_t kMaxDistanceCells = std::size_t{1} << 20;
 };
 
 /// The plain version (see the file comment), for tests.
 void referenceCostToGoFeatures(const Belief& belief, std::span<const Candidate> candidates,
-                               std::span<float> out);
+                               std::span<float> out, double gain_scale = 1.0);
 
 }  // namespace scout::learn

@@ -66,6 +66,9 @@ class CostToGoModel final : public FutureReturnModel {
   }
   void predict(const Belief& belief, std::span<const Candidate> candidates,
                std::span<double> h3) override;
+  /// Gains in the features are scaled by 49 / A (cost_to_go_features.hpp): 1
+  /// at the paper's 7 x 7 square, where the shipped model was trained.
+  void setSensor(const SensorModel& sensor) override;
   /// Predicted centred cost-to-go [steps] of ready-made feature rows.
   void predictFeatures(std::span<const float> features, std::span<double> out);
   /// The plain path: reference features, double-precision network, H3 as
