@@ -66,6 +66,38 @@ TEST(CostToGoFeatures, FastEqualsReferenceOnRecordedDecisions) {
   EXPECT_GT(decisions, 20U);
 }
 
+// Gains scaled for another sensor: the fast path still equals the reference,
+// and the gain features are the unscaled ones times the scale (up to float
+// rounding), while no other feature moves.
+TEST(CostToGoFeatures, AGainScaleScalesTheGainsAndNothingElse) {
+  CostToGoFeatures fast;
+  CostToGoFeatures plain;
+  EXPECT_EQ(plain.gainScale(), 1.0);
+  fast.setGainScale(0.25);
+  EXPECT_THROW(fast.setGainScale(0), ParameterError);
+  std::size_t decisions = 0;
+  forEachDecision(40, 40, 5, [&](const Belief& b, const Decision& d) {
+    const std::size_t n = d.candidates.size();
+    std::vector<float> a(n * kCostToGoFeatures), r(a.size()), u(a.size());
+    fast.compute(b, d.candidates, a);
+    referenceCostToGoFeatures(b, d.candidates, r, 0.25);
+    plain.compute(b, d.candidates, u);
+    ASSERT_EQ(a, r);
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* x = &a[i * kCostToGoFeatures];
+      const float* y = &u[i * kCostToGoFeatures];
+      EXPECT_NEAR(x[0], 0.25f * y[0], 1e-6f);
+      EXPECT_NEAR(x[392], 0.25f * y[392], 1e-6f);
+      for (int k = 1; k < kCostToGoFeatures; ++k) {
+        if (k == 392 || k == 394 || k == 395) continue;  // the gains and u = gain - 15 h2
+        ASSERT_EQ(x[k], y[k]) << "feature " << k;
+      }
+    }
+    ++decisions;
+  });
+  EXPECT_GT(decisions, 10U);
+}
+
 // Unknown regions of every shape (arms that meet lower down, spirals, single
 // cells) from random beliefs: the run-based labelling of the fast path and the
 // reference's flood fill per candidate give the same pockets (400, 401).
