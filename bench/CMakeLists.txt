@@ -15,7 +15,8 @@ target_compile_definitions(scout_bench_learn PRIVATE
   SCOUT_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/h3_d40_T1.pt")
 
 add_executable(scout_bench_rollout bench_rollout.cpp)
-target_link_libraries(scout_bench_rollout PRIVATE scout_learn_core scout_core scout_warnings
+target_link_libraries(scout_bench_rollout PRIVATE scout_learn_core scout_core scout_io scout_warnings
                                                   benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(scout_bench_rollout PRIVATE
-  SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json")
+  SCOUT_DEFAULT_COST_TO_GO_MODEL="${PROJECT_SOURCE_DIR}/models/cost_to_go.json"
+  SCOUT_DATA_DIR="${SCOUT_DATA_DIR}")

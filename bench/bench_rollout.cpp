@@ -8,6 +8,7 @@
 #include "scout/episode/episode.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/io/map_file.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/rollout/planner_factory.hpp"
 #include "scout/rollout/rollout.hpp"
@@ -115,6 +116,58 @@ BENCHMARK(BM_Decision)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Decision)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// A decision on a DungeonMap (103.png of the shared folder's dev part) with the
+// literature's laser and end rule, as configs/generalize.toml plays it:
+// range(0) the planner (0 cost-utility 1:15, 1 nearest, 2 learned at N = 30,
+// k = 24 with the nearest frontier's choice), range(1) the resolution (4: a
+// quarter, 160 x 120, range 20, 360 beams, 16 cells left; 1: the published
+// 640 x 480, range 80, 720 beams, 250 cells left). One episode per iteration
+// from the marker start.
+void BM_DungeonDecision(benchmark::State& state) {
+  io::MapReadOptions read;
+  read.downsample = static_cast<int>(state.range(1));
+  const io::MapFile file =
+      io::readMap(std::filesystem::path(SCOUT_DATA_DIR) / "dungeon/train/103.png", read);
+  const OccupancyGrid truth = io::toTruth(file.cells);
+  std::unique_ptr<learn::CostToGoModel> model;
+  PlannerConfig config = defaultPlannerConfig(state.range(0) == 1 ? "nearest" : "cost-utility");
+  if (state.range(0) == 2) {
+    if (!std::filesystem::exists(SCOUT_DEFAULT_COST_TO_GO_MODEL)) {
+      state.SkipWithError("no shipped cost-to-go model (make model-learned)");
+      return;
+    }
+    model = learn::CostToGoModel::load(SCOUT_DEFAULT_COST_TO_GO_MODEL);
+    config = defaultPlannerConfig("learned");
+    config.frontier.sampling = {30, 24, true};
+  }
+  EpisodeParams ep;
+  ep.sensor = SensorModel(SensorShape::Laser, 1);
+  const bool full = state.range(1) == 1;
+  ep.sensor.laser.range = full ? 80 : 20;
+  ep.sensor.laser.beams = full ? 720 : 360;
+  ep.done_unexplored = full ? 250 : 16;
+  auto planner = makeExplorationPlanner(config, ep.sensor, {model.get(), &truth});
+  std::int64_t decisions = 0;
+  double decision_time = 0;
+  for (auto _ : state) {
+    const EpisodeRecord r = runEpisode(truth, *file.start, *planner, ep);
+    decisions += r.decisions;
+    decision_time += r.decision_time_s;
+  }
+  state.counters["us/decision"] = decision_time * 1e6 / static_cast<double>(decisions);
+  state.counters["decisions"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DungeonDecision)
+    ->Args({0, 4})
+    ->Args({1, 4})
+    ->Args({2, 4})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The learned model alone on the recorded decisions of a learned episode at
 // N = 30, k = 24: the features and the forward pass that the learned planner

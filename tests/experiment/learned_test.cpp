@@ -139,3 +139,38 @@ TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
 
 }  // namespace
 }  // namespace scout::experiment
+
+namespace scout::experiment {
+namespace {
+
+// The two DungeonMaps configs: the dev part of the shared folder at a quarter
+// and at the published resolution, every start at the marker, the literature's
+// end rule scaled to the cells.
+TEST(DungeonConfigs, QuarterAndFullResolutionReadTheDevPartWithMarkerStarts) {
+  const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
+  const ExperimentConfig quarter = loadExperimentConfig(dir / "dungeon_dev.toml", learnModelFiles());
+  const ExperimentConfig full =
+      loadExperimentConfig(dir / "dungeon_full_dev.toml", learnModelFiles());
+  EXPECT_EQ(quarter.world.done_unexplored, 16);
+  EXPECT_EQ(full.world.done_unexplored, 250);
+  EXPECT_EQ(quarter.world.sensor.laser.range, 20);
+  EXPECT_EQ(full.world.sensor.laser.range, 80);
+  for (const ExperimentConfig* c : {&quarter, &full}) {
+    EXPECT_EQ(c->world.start, StartPolicy::Marker);
+    const MapSetSpec& set = c->map_sets.front();
+    ASSERT_FALSE(set.files.empty());
+    for (const fs::path& f : set.files) {
+      EXPECT_EQ(fileSplitOf(f.filename().string()), FileSplit::Development) << f;
+    }
+    const std::vector<Job> jobs = expandJobs(*c);
+    const JobMap map = buildJobMap(*c, jobs.front());
+    EXPECT_EQ(map.truth.width(), c == &full ? 640 : 160);
+    EXPECT_EQ(map.truth.height(), c == &full ? 480 : 120);
+    ASSERT_TRUE(map.marked_start.has_value());
+    EXPECT_EQ(jobStart(*c, jobs.front(), map.truth, map.marked_start), map.marked_start);
+    EXPECT_EQ(map.truth(*map.marked_start), CellState::Free);
+  }
+}
+
+}  // namespace
+}  // namespace scout::experiment
