@@ -156,7 +156,8 @@ void BM_DungeonDecision(benchmark::State& state) {
     decision_time += r.decision_time_s;
   }
   state.counters["us/decision"] = decision_time * 1e6 / static_cast<double>(decisions);
-  state.counters["decisions"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+  state.counters["decisions"] =
+      static_cast<double>(decisions) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_DungeonDecision)
     ->Args({0, 4})

@@ -524,10 +524,9 @@ void generalizeCommand(const GeneralizeCli& o) {
   GeneralizeDesign design;
   design.development = o.development;
   design.quick = o.quick;
-  const std::vector<GeneralizeWorld> worlds =
-      generalizeWorlds(o.config, design, learnModelFiles());
-  const std::string mode = std::string(o.development ? "development" : "evaluation") +
-                           (o.quick ? ", --quick" : "");
+  const std::vector<GeneralizeWorld> worlds = generalizeWorlds(o.config, design, learnModelFiles());
+  const std::string mode =
+      std::string(o.development ? "development" : "evaluation") + (o.quick ? ", --quick" : "");
   const std::filesystem::path work =
       !o.work.empty() ? std::filesystem::path(o.work)
                       : std::filesystem::path(defaultReproduceCache()) /
@@ -537,14 +536,16 @@ void generalizeCommand(const GeneralizeCli& o) {
   const std::string steps = generalizeTables(result.steps, ReportMetric::Steps);
   const std::string travel = generalizeTables(result.travel, ReportMetric::Travel);
   std::cout << "generalize (" << mode << " maps): " << worlds.size() << " worlds\n\nBy steps:\n\n"
-            << steps << "\nBy travel distance:\n\n" << travel << "\n";
-  std::printf("%zu episodes in %.1f s on %d thread(s) (%zu already in the databases); %.1f s in "
-              "all%s\n",
-              result.ran, result.seconds, o.jobs, result.already_done, secondsSince(t0),
-              o.quick ? ". --quick: 2 maps per cell; NOT the design of the README's table" : "");
-  io::writeFileAtomically(work / "generalize.md",
-                          "# generalize (" + mode + " maps)\n\nBy steps:\n\n" + steps +
-                              "\nBy travel distance:\n\n" + travel);
+            << steps << "\nBy travel distance:\n\n"
+            << travel << "\n";
+  std::printf(
+      "%zu episodes in %.1f s on %d thread(s) (%zu already in the databases); %.1f s in "
+      "all%s\n",
+      result.ran, result.seconds, o.jobs, result.already_done, secondsSince(t0),
+      o.quick ? ". --quick: 2 maps per cell; NOT the design of the README's table" : "");
+  io::writeFileAtomically(work / "generalize.md", "# generalize (" + mode +
+                                                      " maps)\n\nBy steps:\n\n" + steps +
+                                                      "\nBy travel distance:\n\n" + travel);
   io::writeFileAtomically(work / "generalize_steps.csv", generalizeCsv(result.steps));
   io::writeFileAtomically(work / "generalize_travel.csv", generalizeCsv(result.travel));
   const std::string why = runPlotScript(

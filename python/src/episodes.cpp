@@ -297,7 +297,8 @@ void initEpisodes(py::module_& m) {
         nlohmann::ordered_json map_json;
         map_json["source"] = "numpy array";
         result->parameters = run::runParametersJson(
-            map_json, setup->params, result->truth, start_cell, run::startRule(given.has_value(), false), setup->episode,
+            map_json, setup->params, result->truth, start_cell,
+            run::startRule(given.has_value(), false), setup->episode,
             run::plannerJson(setup->config, setup->modelPath(), setup->modelD()));
         auto planner_object = setup->makePlanner(result->truth);
         {

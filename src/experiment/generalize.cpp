@@ -3,7 +3,6 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -154,11 +153,13 @@ std::vector<GeneralizeWorld> generalizeWorlds(const std::filesystem::path& toml_
       if (table == nullptr) fail(file, *best, where + ".best_classic: expected a table");
       for (const auto& [set, label] : *table) {
         const auto* s = label.as_string();
-        if (s == nullptr) fail(file, label, where + ".best_classic." + std::string(set.str()) +
-                                                ": expected a planner label");
+        if (s == nullptr)
+          fail(file, label,
+               where + ".best_classic." + std::string(set.str()) + ": expected a planner label");
         if (std::find(classic.begin(), classic.end(), s->get()) == classic.end()) {
-          fail(file, label, where + ".best_classic." + std::string(set.str()) + ": \"" +
-                                s->get() + "\" is not a planner marked classic = true");
+          fail(file, label,
+               where + ".best_classic." + std::string(set.str()) + ": \"" + s->get() +
+                   "\" is not a planner marked classic = true");
         }
         world.best_classic[std::string(set.str())] = s->get();
       }
@@ -169,8 +170,8 @@ std::vector<GeneralizeWorld> generalizeWorlds(const std::filesystem::path& toml_
     for (const std::string& set : stringArray(file, *world_table, "map_sets", where)) {
       const auto it = set_by_name.find(set);
       if (it == set_by_name.end()) {
-        fail(file, *world_table->get("map_sets"), where + ".map_sets: no map set named \"" + set +
-                                                      "\" in the design");
+        fail(file, *world_table->get("map_sets"),
+             where + ".map_sets: no map set named \"" + set + "\" in the design");
       }
       if (auto in_mode = setInMode(file, *it->second, design, "map_sets." + set)) {
         world_sets.push_back(std::move(*in_mode));
@@ -198,9 +199,9 @@ std::vector<GeneralizeWorld> generalizeWorlds(const std::filesystem::path& toml_
     config.insert_or_assign("planners", world_planners);
     std::ostringstream text;
     text << config;
-    world.config = parseExperimentConfig(
-        text.str(), file + " (world " + world.name + ", as expanded)", toml_path.parent_path(),
-        models);
+    world.config =
+        parseExperimentConfig(text.str(), file + " (world " + world.name + ", as expanded)",
+                              toml_path.parent_path(), models);
     out.push_back(std::move(world));
   }
   return out;
@@ -233,8 +234,8 @@ std::vector<GeneralizeCell> generalizeCells(const GeneralizeWorld& world, const 
     cell.classic = world.classic;
     const auto chosen = world.best_classic.find(set.name);
     cell.best_from_design = chosen != world.best_classic.end();
-    cell.best = cell.best_from_design ? chosen->second
-                                      : bestClassic(plain, set.name, world.classic);
+    cell.best =
+        cell.best_from_design ? chosen->second : bestClassic(plain, set.name, world.classic);
     const Report* report = &plain;
     if (!cell.best.empty()) {
       const auto it = against.find(cell.best);
@@ -315,9 +316,9 @@ std::string generalizeTables(const std::vector<GeneralizeCell>& cells, ReportMet
         out << " - | - | - |";
         continue;
       }
-      out << " " << sText(*g) << (g->failed > 0 ? " (" + std::to_string(g->failed) + " failed)" : "")
-          << " | " << (g->baseline.empty() ? "-" : pText(g->wilcoxon.p)) << " | " << g->pairs
-          << " |";
+      out << " " << sText(*g)
+          << (g->failed > 0 ? " (" + std::to_string(g->failed) + " failed)" : "") << " | "
+          << (g->baseline.empty() ? "-" : pText(g->wilcoxon.p)) << " | " << g->pairs << " |";
     }
     out << "\n";
   }

@@ -18,7 +18,6 @@
 
 namespace scout::experiment {
 
-
 namespace {
 
 std::string hex64(std::uint64_t v) {

@@ -340,7 +340,8 @@ std::string reportMarkdown(const Report& r) {
       << (travel ? "travel distance (cells: 1 per straight step, sqrt(2) per diagonal one)"
                  : "steps")
       << "; sigma: mean over maps of (per-map mean)^2 minus mu^2 (the paper's \"variance\", "
-      << (travel ? "cells^2" : "steps^2") << "); SE and the t interval of mu "
+      << (travel ? "cells^2" : "steps^2")
+      << "); SE and the t interval of mu "
          "are over maps. S = (mu_baseline - mu) / mu_baseline * 100 on the maps both planners "
          "share, with a delta-method t interval from the paired per-map means; Wilcoxon: "
          "two-sided signed-rank test of the per-map differences (exact for up to 50 maps). "
@@ -512,9 +513,9 @@ std::filesystem::path plotScript(const PlotOptions& plots) {
 }  // namespace
 
 std::string runPlotScript(const std::string& name, const std::vector<std::string>& args) {
-  const std::filesystem::path script =
-      shippedFile("scripts/" + name).value_or("scripts/" + name);
-  if (!std::filesystem::is_regular_file(script)) return "the script " + script.string() + " is missing";
+  const std::filesystem::path script = shippedFile("scripts/" + name).value_or("scripts/" + name);
+  if (!std::filesystem::is_regular_file(script))
+    return "the script " + script.string() + " is missing";
   const std::string python = findPython(PlotOptions{});
   if (python.empty()) return "no python3 that can import matplotlib was found";
   std::vector<std::string> argv{python, script.string()};

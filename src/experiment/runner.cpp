@@ -291,10 +291,10 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         done.start = jobStart(config, job, cache.grid, cache.marked_start);
         if (done.start) {
           // The runner hands every planner the true map; only "bound" uses it.
-          const auto planner = makeExplorationPlanner(
-              config.planners[job.planner_index].config, config.world.sensor,
-              PlannerResources{models[worker][job.planner_index].get(), &cache.grid,
-                               config.world.done_unexplored});
+          const auto planner =
+              makeExplorationPlanner(config.planners[job.planner_index].config, config.world.sensor,
+                                     PlannerResources{models[worker][job.planner_index].get(),
+                                                      &cache.grid, config.world.done_unexplored});
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
@@ -242,17 +242,16 @@ const std::vector<ColumnSpec>& columnSpecs() {
          kStatusBeforeVersion2});
     // Version 3: the travel distance. Rows of earlier versions know it only
     // for 4-connected motion (every step straight); others read NULL (NaN).
-    c.push_back(
-        {{"travel", "REAL", Role::Outcome},
-         [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, r.travel); },
-         [](const sql::Statement& s, int i, ResultRow& r) {
-           r.travel = s.isNull(i) ? std::numeric_limits<double>::quiet_NaN() : s.real(i);
-         },
-         [](const ResultRow& a, const ResultRow& b) {
-           return a.travel == b.travel || (std::isnan(a.travel) && std::isnan(b.travel));
-         },
-         nullptr,
-         kTravelBeforeVersion3});
+    c.push_back({{"travel", "REAL", Role::Outcome},
+                 [](sql::Statement& s, int i, const ResultRow& r) { s.bind(i, r.travel); },
+                 [](const sql::Statement& s, int i, ResultRow& r) {
+                   r.travel = s.isNull(i) ? std::numeric_limits<double>::quiet_NaN() : s.real(i);
+                 },
+                 [](const ResultRow& a, const ResultRow& b) {
+                   return a.travel == b.travel || (std::isnan(a.travel) && std::isnan(b.travel));
+                 },
+                 nullptr,
+                 kTravelBeforeVersion3});
     return c;
   }();
   return specs;

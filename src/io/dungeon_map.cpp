@@ -22,9 +22,9 @@ DungeonMap dungeonMapOf(const PngPixels& pixels) {
       const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(pixels.width) +
                              static_cast<std::size_t>(x)) *
                             channels;
-      const int grey = channels == 1 ? pixels.data[i]
-                                     : dungeonGrey(pixels.data[i], pixels.data[i + 1],
-                                                   pixels.data[i + 2]);
+      const int grey = channels == 1
+                           ? pixels.data[i]
+                           : dungeonGrey(pixels.data[i], pixels.data[i + 1], pixels.data[i + 2]);
       map.cells(Cell{x, y}) = grey > kDungeonFreeAbove ? CellState::Free : CellState::Occupied;
       if (grey == kDungeonMarkerGrey) map.marker.push_back(Cell{x, y});
     }

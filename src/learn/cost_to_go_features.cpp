@@ -29,8 +29,8 @@ Rect block(int v, int bx, int by, Cell p, int width, int height) {
   return Rect{x0, y0, x0 + size, y0 + size};
 }
 
-void scalars(const Belief& belief, const Candidate& c, std::size_t unknown_after,
-             double gain_scale, float* out) {
+void scalars(const Belief& belief, const Candidate& c, std::size_t unknown_after, double gain_scale,
+             float* out) {
   const int w = belief.width();
   const int h = belief.height();
   const double side = std::max(w, h);
@@ -226,8 +226,8 @@ void CostToGoFeatures::compute(const Belief& belief, std::span<const Candidate> 
   if (!views.any()) {
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       float* f = out.data() + i * kCostToGoFeatures;
-      scalars(belief, candidates[i], unknown_now - candidates[i].newly_explored.size(),
-              gain_scale_, f);
+      scalars(belief, candidates[i], unknown_now - candidates[i].newly_explored.size(), gain_scale_,
+              f);
       std::fill(f + kCostToGoScalars, f + kCostToGoFeatures, 0.0f);
     }
     return;

@@ -25,7 +25,7 @@ constexpr PlannerEntry kPlanners[] = {
     {"paper", PlannerKind::Classic, {1, 12, 0, 20}, 1},
     {"cost-utility", PlannerKind::Classic, {1, 15, 0, 0}, 0},
     {"max-gain", PlannerKind::Classic, {1, 0, 0, 0}, 0},
-    {"cost-utility-footprint", PlannerKind::Classic, {1, 15, 0, 0}, 0},  // beta per 7 x 7
+    {"cost-utility-footprint", PlannerKind::Classic, {1, 15, 0, 0}, 0},    // beta per 7 x 7
     {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0, false},       // weights unused
     {"explore-lite", PlannerKind::Classic, HeuristicWeights{}, 0, false},  // ExploreLiteParams
     {"bound", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},

@@ -125,8 +125,7 @@ nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& mo
 
 nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const RunParams& o,
                                          const OccupancyGrid& truth, Cell start,
-                                         const std::string& start_rule,
-                                         const EpisodeParams& ep,
+                                         const std::string& start_rule, const EpisodeParams& ep,
                                          const nlohmann::ordered_json& planner) {
   map_json["seed"] = o.seed;
   map_json["width"] = truth.width();

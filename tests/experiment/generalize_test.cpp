@@ -123,8 +123,7 @@ TEST(Generalize, BadDesignsNameTheFileLineAndKey) {
   EXPECT_NE(e1.find("worlds[1].map_sets: no map set named \"roomz\""), std::string::npos) << e1;
   std::string not_classic = kDesign;
   not_classic.replace(not_classic.find(R"(rect = "near")"), 13, R"(rect = "bound")");
-  EXPECT_NE(errorOf(not_classic).find("is not a planner marked classic = true"),
-            std::string::npos);
+  EXPECT_NE(errorOf(not_classic).find("is not a planner marked classic = true"), std::string::npos);
   EXPECT_NE(errorOf("name = \"x\"\n").find("missing [[worlds]]"), std::string::npos);
 }
 
@@ -147,8 +146,8 @@ TEST(Generalize, TheBestClassicIsTheLowestMuWithoutFailures) {
 }
 
 TEST(Generalize, TheShippedDesignExpandsInBothModes) {
-  const std::filesystem::path design = std::filesystem::path(SCOUT_SOURCE_DIR) /
-                                       "configs/generalize.toml";
+  const std::filesystem::path design =
+      std::filesystem::path(SCOUT_SOURCE_DIR) / "configs/generalize.toml";
   GeneralizeDesign dev;
   dev.development = true;
   const auto development = generalizeWorlds(design, dev, learnModelFiles());

@@ -148,7 +148,8 @@ namespace {
 // end rule scaled to the cells.
 TEST(DungeonConfigs, QuarterAndFullResolutionReadTheDevPartWithMarkerStarts) {
   const fs::path dir = fs::path(SCOUT_SOURCE_DIR) / "configs";
-  const ExperimentConfig quarter = loadExperimentConfig(dir / "dungeon_dev.toml", learnModelFiles());
+  const ExperimentConfig quarter =
+      loadExperimentConfig(dir / "dungeon_dev.toml", learnModelFiles());
   const ExperimentConfig full =
       loadExperimentConfig(dir / "dungeon_full_dev.toml", learnModelFiles());
   EXPECT_EQ(quarter.world.done_unexplored, 16);

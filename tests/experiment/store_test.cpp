@@ -1,10 +1,9 @@
 #include "scout/experiment/store.hpp"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
 #include <sqlite3.h>
 
+#include <cmath>
 #include <functional>
 #include <tuple>
 
@@ -195,8 +194,8 @@ TEST(StoreTest, ColumnTableKeepsVersion1LayoutAndAddsStatusThenTravel) {
   for (std::size_t i = 0; i < old_columns.size(); ++i) {
     EXPECT_EQ(new_columns[i], old_columns[i]) << "column " << i;
   }
-  EXPECT_EQ(new_columns[30], (ColumnInfo{"status", "TEXT", 0, 0}));       // version 2
-  EXPECT_EQ(new_columns.back(), (ColumnInfo{"travel", "REAL", 0, 0}));   // version 3
+  EXPECT_EQ(new_columns[30], (ColumnInfo{"status", "TEXT", 0, 0}));     // version 2
+  EXPECT_EQ(new_columns.back(), (ColumnInfo{"travel", "REAL", 0, 0}));  // version 3
   // resultColumns() is the table, in its order.
   const std::vector<ResultColumn> declared = resultColumns();
   ASSERT_EQ(declared.size(), new_columns.size());
@@ -316,7 +315,8 @@ TEST(StoreTest, Version1DatabaseReadsAsItIsAndUpgradesOnWrite) {
   // An 8-connected job of an old database did not keep its diagonal steps.
   execSql(dir / "shard.sqlite",
           "UPDATE jobs SET params = json_set(params, '$.world.connectivity', 8)");
-  for (const ResultRow& r : ResultStore(dir / "shard.sqlite", ResultStore::Mode::ReadOnly).results())
+  for (const ResultRow& r :
+       ResultStore(dir / "shard.sqlite", ResultStore::Mode::ReadOnly).results())
     EXPECT_TRUE(std::isnan(r.travel)) << r.job_key;
 }
 

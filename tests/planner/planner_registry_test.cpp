@@ -13,9 +13,8 @@ namespace {
 
 TEST(PlannerRegistry, NamesAndKindsComeFromOneTable) {
   EXPECT_EQ(plannerNames(),
-            (std::vector<std::string>{"paper", "cost-utility", "max-gain",
-                                      "cost-utility-footprint", "nearest", "explore-lite", "bound",
-                                      "rollout", "learned"}));
+            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "cost-utility-footprint",
+                                      "nearest", "explore-lite", "bound", "rollout", "learned"}));
   EXPECT_EQ(classicPlannerNames(),
             (std::vector<std::string>{"paper", "cost-utility", "max-gain", "cost-utility-footprint",
                                       "nearest", "explore-lite"}));

@@ -42,8 +42,7 @@ struct EpisodeParams {
 /// 1 per straight step, sqrt(2) per diagonal one (computed from the two
 /// counts, so it is the same number wherever it is computed).
 [[nodiscard]] inline double travelDistance(std::int64_t steps, std::int64_t diagonal) noexcept {
-  return static_cast<double>(steps - diagonal) +
-         static_cast<double>(diagonal) * 1.4142135623730951;
+  return static_cast<double>(steps - diagonal) + static_cast<double>(diagonal) * 1.4142135623730951;
 }
 
 /// How an episode ended. The names (toString) are stored in results databases
@@ -63,8 +62,8 @@ std::optional<EpisodeStatus> parseEpisodeStatus(std::string_view name) noexcept;
 /// Everything measured in one episode.
 struct EpisodeRecord {
   EpisodeStatus status = EpisodeStatus::NotFinished;
-  std::string failure;     ///< the failure's detail ("" on success)
-  std::int64_t steps = 0;  ///< [steps]
+  std::string failure;              ///< the failure's detail ("" on success)
+  std::int64_t steps = 0;           ///< [steps]
   std::int64_t diagonal_steps = 0;  ///< of which diagonal (8-connected motion)
   std::int64_t decisions = 0;
   std::int64_t replans = 0;     ///< paths abandoned because the next cell was occupied
@@ -84,9 +83,7 @@ struct EpisodeRecord {
 
   [[nodiscard]] bool success() const noexcept { return status == EpisodeStatus::Success; }
   /// Travel distance [cells]: 1 per straight step, sqrt(2) per diagonal one.
-  [[nodiscard]] double travel() const noexcept {
-    return travelDistance(steps, diagonal_steps);
-  }
+  [[nodiscard]] double travel() const noexcept { return travelDistance(steps, diagonal_steps); }
   /// Ends the record as failed: `why` is not Success, `detail` says what happened.
   void fail(EpisodeStatus why, std::string detail);
 

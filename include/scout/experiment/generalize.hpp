@@ -37,8 +37,8 @@ struct GeneralizeDesign {
 struct GeneralizeWorld {
   std::string name;
   ExperimentConfig config;
-  std::vector<std::string> classic;                  ///< labels of the classic candidates
-  std::map<std::string, std::string> best_classic;   ///< map set -> label (from the design)
+  std::vector<std::string> classic;                 ///< labels of the classic candidates
+  std::map<std::string, std::string> best_classic;  ///< map set -> label (from the design)
 };
 
 /// Expands the design into its worlds, in file order; a world with no map set
@@ -59,10 +59,10 @@ std::string bestClassic(const Report& report, const std::string& map_set,
 struct GeneralizeCell {
   std::string world;
   std::string map_set;
-  std::string best;           ///< the best classic planner's label ("" when none finished)
+  std::string best;                  ///< the best classic planner's label ("" when none finished)
   std::vector<std::string> classic;  ///< the world's classic candidates
-  bool best_from_design = false;  ///< false: chosen on this report (development)
-  std::vector<GroupStats> rows;   ///< every planner of the world on the set, vs best
+  bool best_from_design = false;     ///< false: chosen on this report (development)
+  std::vector<GroupStats> rows;      ///< every planner of the world on the set, vs best
 };
 
 /// The cells of one world from its results: `against` maps a baseline label
@@ -81,9 +81,9 @@ std::string generalizeTables(const std::vector<GeneralizeCell>& cells, ReportMet
 struct GeneralizeResult {
   std::vector<GeneralizeCell> steps;
   std::vector<GeneralizeCell> travel;
-  std::size_t ran = 0;           ///< episodes run now
-  std::size_t already_done = 0;  ///< found in the databases
-  double seconds = 0;            ///< [s] running
+  std::size_t ran = 0;                           ///< episodes run now
+  std::size_t already_done = 0;                  ///< found in the databases
+  double seconds = 0;                            ///< [s] running
   std::vector<std::filesystem::path> databases;  ///< one per world, in order
 };
 GeneralizeResult runGeneralize(const std::vector<GeneralizeWorld>& worlds,

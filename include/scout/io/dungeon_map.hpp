@@ -22,8 +22,8 @@
 
 namespace scout::io {
 
-inline constexpr int kDungeonFreeAbove = 150;      ///< grey > this is free
-inline constexpr int kDungeonMarkerGrey = 208;     ///< the start marker's grey
+inline constexpr int kDungeonFreeAbove = 150;           ///< grey > this is free
+inline constexpr int kDungeonMarkerGrey = 208;          ///< the start marker's grey
 inline constexpr std::size_t kDungeonStartIndex = 127;  ///< ARiADNE's marker pixel
 
 /// An image read by the DungeonMaps rule.

@@ -48,7 +48,7 @@ class FrontierPlanner final : public Planner {
   CandidateEvaluator evaluator_;
   FrontierTracker tracker_;
   std::vector<Cell> frontier_;
-  std::optional<Rng> rng_before_;  // the episode's RNG before this decision's draws
+  std::optional<Rng> rng_before_;     // the episode's RNG before this decision's draws
   std::unique_ptr<Planner> nearest_;  // with_nearest only
   Decision nearest_decision_;
 };

@@ -46,14 +46,14 @@ struct RunParams {
   LaserParams laser;     ///< sensor "laser" only (range in cells)
   double range_m = 0;    ///< laser range [m] (needs a map resolution); 0: laser.range [cells]
   int connectivity = 4;  ///< 4 or 8
-  std::string replan = "follow";  ///< "follow" or "receding"
-  std::int64_t max_steps = 0;     ///< [steps], 0: 20 W H
+  std::string replan = "follow";     ///< "follow" or "receding"
+  std::int64_t max_steps = 0;        ///< [steps], 0: 20 W H
   std::int64_t done_unexplored = 0;  ///< end rule [cells] (EpisodeParams::done_unexplored)
-  std::string model;              ///< H3 model file ("" : the default rule)
-  bool no_model = false;          ///< do not load the shipped model
-  int state_size = 0;             ///< H3 state size d [cells], 0: the model card's
-  LookaheadParams lookahead;      ///< "bound" and "rollout" only
-  ExploreLiteParams explore_lite;  ///< "explore-lite" only (also as a base policy)
+  std::string model;                 ///< H3 model file ("" : the default rule)
+  bool no_model = false;             ///< do not load the shipped model
+  int state_size = 0;                ///< H3 state size d [cells], 0: the model card's
+  LookaheadParams lookahead;         ///< "bound" and "rollout" only
+  ExploreLiteParams explore_lite;    ///< "explore-lite" only (also as a base policy)
 };
 
 /// The model of a run: H3 for the paper planner, or the "learned" planner's
