@@ -154,9 +154,10 @@ add_library(scout_experiment
   src/experiment/report.cpp
   src/experiment/floorplans.cpp
   src/experiment/generalize.cpp
+  src/experiment/dataset_design.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
-target_link_libraries(scout_experiment PUBLIC scout_core scout_io
+target_link_libraries(scout_experiment PUBLIC scout_core scout_io scout_learn_core
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3
                               tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -176,7 +177,7 @@ add_library(scout_learn_core
   src/learn/cost_to_go_model.cpp
 )
 add_library(scout::learn_core ALIAS scout_learn_core)
-target_link_libraries(scout_learn_core PUBLIC scout_core
+target_link_libraries(scout_learn_core PUBLIC scout_core scout_io
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> nlohmann_json::nlohmann_json Threads::Threads)
 if(SCOUT_WITH_TORCH)
   find_package(Torch REQUIRED)
@@ -247,6 +248,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/reproduce_h4.cpp
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
+    apps/scout/world_options.cpp
   )
   target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)

@@ -25,6 +25,7 @@
 #include "scout/run/run_params.hpp"
 #include "scout/viz/episode_frame.hpp"
 #include "scout/world/sensor_json.hpp"
+#include "world_options.hpp"
 
 namespace scout::cli {
 namespace {
@@ -86,8 +87,8 @@ class RunObserver final : public run::TraceObserver {
 
 void printSummary(const std::string& name, const EpisodeRecord& r) {
   std::cout << name << ": " << (r.success() ? "coverage complete" : "FAILED: " + r.failure) << '\n'
-            << "  steps " << r.steps << ", travel " << r.travel() << ", decisions " << r.decisions << ", replans " << r.replans
-            << ", fallbacks " << r.fallbacks << '\n'
+            << "  steps " << r.steps << ", travel " << r.travel() << ", decisions " << r.decisions
+            << ", replans " << r.replans << ", fallbacks " << r.fallbacks << '\n'
             << "  coverage " << 100.0 * r.coverage() << " % of C = " << r.coverable
             << " cells; steps to 90/95/99/100 %: " << r.steps_to[0] << " / " << r.steps_to[1]
             << " / " << r.steps_to[2] << " / " << r.steps_to[3] << '\n'
@@ -190,9 +191,8 @@ void run(const RunOptions& o, int& exit_code) {
   const bool live = !o.quiet && isatty(STDERR_FILENO);
   bool all_succeeded = true;
   for (PlannedRun& r : runs) {
-    auto planner =
-        makeExplorationPlanner(r.config, ep.sensor,
-                               PlannerResources{model.model.get(), &truth, ep.done_unexplored});
+    auto planner = makeExplorationPlanner(
+        r.config, ep.sensor, PlannerResources{model.model.get(), &truth, ep.done_unexplored});
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);
@@ -320,31 +320,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--explore-resolution", el.resolution,
                   "explore-lite: the cell size its metres refer to [m / cell]")
       ->capture_default_str();
-  cmd->add_option("-r,--radius", o->params.radius, "Sensor radius r [cells]")
-      ->capture_default_str();
-  cmd->add_option("--sensor", o->params.sensor, "Sensor footprint: square, circle or laser")
-      ->capture_default_str();
-  cmd->add_flag("--occlusion", o->params.occlusion,
-                "Line-of-sight occlusion (the laser always has it)");
-  LaserParams& laser = o->params.laser;
-  cmd->add_option("--range", laser.range, "laser: range [cells]")->capture_default_str();
+  addWorldOptions(*cmd, o->params);
   cmd->add_option("--range-m", o->params.range_m,
                   "laser: range [m], divided by the map's resolution (ROS or HouseExpo maps)");
-  cmd->add_option("--fov", laser.fov, "laser: field of view [degrees]")->capture_default_str();
-  cmd->add_option("--beams", laser.beams, "laser: number of beams")->capture_default_str();
-  cmd->add_option("--range-noise", laser.range_noise,
-                  "laser: standard deviation of each beam's range [cells] (0: none)")
-      ->capture_default_str();
-  cmd->add_option("--noise-seed", laser.noise_seed, "laser: seed of the range noise")
-      ->capture_default_str();
-  cmd->add_option("--connectivity", o->params.connectivity, "Motion model: 4 or 8")
-      ->capture_default_str();
   cmd->add_option("--replan", o->params.replan,
                   "follow (whole path) or receding (replan every step)")
-      ->capture_default_str();
-  cmd->add_option("--done-unexplored", o->params.done_unexplored,
-                  "End rule: stop when at most this many free cells of C are unexplored "
-                  "(0: when all of C is explored; the DungeonMaps literature uses 250 at 640 x 480)")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->params.max_steps, "Step cap (0: 20 W H)")
       ->capture_default_str();

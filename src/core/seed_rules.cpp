@@ -32,7 +32,9 @@ std::uint64_t startCellSeed(std::uint64_t seed) { return deriveSeed(seed, kStart
 SeedRuleText seedRuleText() noexcept {
   return {"map_seed = deriveSeed(deriveSeed(base_seed, 65536 W + H), j)",
           "drawStartCell(map, deriveSeed(map_seed, 0x5747))",
-          "deriveSeed(deriveSeed(map_seed, 0x45504953), e)"};
+          "deriveSeed(deriveSeed(map_seed, 0x45504953), e)",
+          "map_seed = deriveSeed(base_seed, j), j the file's index in the list (a folder sorted by "
+          "name)"};
 }
 
 }  // namespace scout

@@ -14,6 +14,7 @@
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/planner/planner_config_json.hpp"
+#include "table_reader.hpp"
 
 namespace scout::experiment {
 
@@ -153,159 +154,10 @@ void ExperimentConfig::validate() const {
   }
 }
 
-namespace {
+using detail::indexed;
+using detail::TableReader;
 
-// The keys and expected types of one TOML table, read once each, so that any
-// key left unread at the end is an unknown key.
-class TableReader {
- public:
-  TableReader(const toml::table& table, std::string path, const std::string& file)
-      : table_(table), path_(std::move(path)), file_(file) {}
-
-  [[nodiscard]] bool has(const std::string& key) const { return table_.contains(key); }
-
-  std::optional<std::int64_t> integer(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* v = node->as_integer()) return v->get();
-    wrongType(key, *node, "an integer");
-  }
-  std::optional<double> number(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* v = node->as_floating_point()) return v->get();
-    if (const auto* v = node->as_integer()) return static_cast<double>(v->get());
-    wrongType(key, *node, "a number");
-  }
-  std::optional<bool> boolean(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* v = node->as_boolean()) return v->get();
-    wrongType(key, *node, "a boolean (true or false)");
-  }
-  std::optional<std::string> string(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* v = node->as_string()) return v->get();
-    wrongType(key, *node, "a string");
-  }
-  const toml::array* array(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return nullptr;
-    if (const auto* v = node->as_array()) return v;
-    wrongType(key, *node, "an array");
-  }
-  const toml::table* table(const std::string& key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) return nullptr;
-    if (const auto* v = node->as_table()) return v;
-    wrongType(key, *node, "a table");
-  }
-
-  std::int64_t requiredInteger(const std::string& key) {
-    if (auto v = integer(key)) return *v;
-    missing(key, "an integer");
-  }
-  std::string requiredString(const std::string& key) {
-    if (auto v = string(key)) return *v;
-    missing(key, "a string");
-  }
-  template <typename T>
-  T integerIn(const std::string& key, T fallback, std::int64_t lo, std::int64_t hi) {
-    const auto v = integer(key);
-    if (!v) return fallback;
-    if (*v < lo || *v > hi) {
-      fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                    "], got " + std::to_string(*v));
-    }
-    return static_cast<T>(*v);
-  }
-  std::string oneOf(const std::string& key, const std::string& fallback,
-                    const std::vector<std::string>& allowed) {
-    const auto v = string(key);
-    if (!v) return fallback;
-    if (std::find(allowed.begin(), allowed.end(), *v) == allowed.end()) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-      fail(key, "expected one of " + list + ", got \"" + *v + "\"");
-    }
-    return *v;
-  }
-
-  /// Throws for the first key (in file order) that no getter asked for.
-  void finish() const {
-    const toml::node* first = nullptr;
-    std::string first_key;
-    for (const auto& [key, node] : table_) {
-      if (read_.count(std::string(key.str())) != 0) continue;
-      if (first == nullptr || lineOf(node) < lineOf(*first)) {
-        first = &node;
-        first_key = std::string(key.str());
-      }
-    }
-    if (first == nullptr) return;
-    std::string list;
-    for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
-    throw ParseError(file_, lineOf(*first),
-                     "unknown key " + qualified(first_key) + " (known here: " + list + ")");
-  }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    const toml::node* node = table_.get(key);
-    throw ParseError(file_, node != nullptr ? lineOf(*node) : line(), qualified(key) + ": " + what);
-  }
-  [[noreturn]] void failHere(const std::string& what) const {
-    throw ParseError(file_, line(), (path_.empty() ? "" : path_ + ": ") + what);
-  }
-  // A ParameterError from a core validate() is reported at the key it names
-  // when the table has one, else at the table.
-  [[noreturn]] void rethrow(const ParameterError& e,
-                            const std::vector<std::pair<std::string, std::string>>& names) const {
-    for (const auto& [core_name, key] : names) {
-      if (e.name() == core_name && table_.contains(key)) fail(key, e.what());
-    }
-    if (table_.contains(e.name())) fail(e.name(), e.what());
-    failHere(e.what());
-  }
-
-  [[nodiscard]] std::size_t line() const { return lineOf(table_); }
-  [[nodiscard]] std::string qualified(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
-  [[nodiscard]] const std::string& file() const { return file_; }
-
-  static std::size_t lineOf(const toml::node& node) {
-    return static_cast<std::size_t>(node.source().begin.line);
-  }
-
- private:
-  const toml::node* find(const std::string& key) {
-    read_.insert(key);
-    if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
-    return table_.get(key);
-  }
-  [[noreturn]] void wrongType(const std::string& key, const toml::node& node,
-                              const std::string& expected) const {
-    std::ostringstream got;
-    got << node.type();
-    fail(key, "expected " + expected + ", got " + got.str());
-  }
-  [[noreturn]] void missing(const std::string& key, const std::string& expected) const {
-    failHere("missing key " + qualified(key) + " (" + expected + ")");
-  }
-
-  const toml::table& table_;
-  std::string path_;
-  const std::string& file_;
-  std::set<std::string> read_;
-  std::vector<std::string> asked_;
-};
-
-std::string indexed(const std::string& name, std::size_t i) {
-  return name + "[" + std::to_string(i) + "]";
-}
-
-WorldParams readWorld(TableReader& r) {
+WorldParams detail::readWorld(TableReader& r, bool finish) {
   WorldParams w;
   w.sensor.shape = parseSensorShape(r.oneOf("sensor", "square", {"square", "circle", "laser"}));
   w.sensor.radius = r.integerIn("radius", w.sensor.radius, 1, 64);
@@ -329,7 +181,7 @@ WorldParams readWorld(TableReader& r) {
   w.mode = parseExecutionMode(r.oneOf("replan", "follow", {"follow", "receding"}));
   w.max_steps = r.integerIn<std::int64_t>("max_steps", 0, 0, std::int64_t{1} << 40);
   w.done_unexplored = r.integerIn<std::int64_t>("done_unexplored", 0, 0, std::int64_t{1} << 40);
-  r.finish();
+  if (finish) r.finish();
   try {
     w.validate();
   } catch (const ParameterError& e) {
@@ -341,6 +193,8 @@ WorldParams readWorld(TableReader& r) {
   }
   return w;
 }
+
+namespace {
 
 std::vector<MapSize> readSizes(TableReader& r) {
   std::vector<MapSize> sizes;
@@ -412,9 +266,9 @@ MapGeneratorParams readGenerator(TableReader& r, const std::string& name) {
   return params;
 }
 
-bool isMapFile(const std::filesystem::path& path) { return io::isReadableMapFile(path); }
+}  // namespace
 
-MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
+MapSetSpec detail::readMapSet(TableReader& r, const std::filesystem::path& base_dir, bool finish) {
   MapSetSpec set;
   set.name = r.requiredString("name");
   const std::int64_t seed = r.requiredInteger("base_seed");
@@ -464,22 +318,16 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
       } catch (const ParameterError& e) {
         r.fail("split", e.what());
       }
-      for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.is_regular_file() && isMapFile(entry.path()) &&
-            inFileSplit(entry.path().filename().string(), split)) {
-          set.files.push_back(entry.path().lexically_normal());
-        }
-      }
-      std::sort(set.files.begin(), set.files.end());
-      if (set.files.empty()) {
-        r.fail("folder", std::string("expected map files (") + io::readableMapExtensions() +
-                             ") in " + dir.string() +
-                             (split == FileSplit::All ? "" : " of split " + split_name));
-      }
-      // The first `count` files by name (a quick run on part of a folder).
+      // The first `count` files by name (a quick run on part of a folder),
+      // after the first `offset` (another part).
       const int count = r.integerIn("count", 0, 1, 1000000);
-      if (count > 0 && static_cast<std::size_t>(count) < set.files.size()) {
-        set.files.resize(static_cast<std::size_t>(count));
+      const int offset = r.integerIn("offset", 0, 0, 1000000);
+      set.files = io::listMapFiles(dir, split, count, offset);
+      if (set.files.empty()) {
+        r.fail(offset > 0 ? "offset" : "folder",
+               std::string("expected map files (") + io::readableMapExtensions() + ") in " +
+                   dir.string() + (split == FileSplit::All ? "" : " of split " + split_name) +
+                   (offset > 0 ? " after the first " + std::to_string(offset) : ""));
       }
     }
     if (auto v = r.number("resolution")) set.read.resolution = *v;
@@ -495,7 +343,7 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
     r.failHere("missing key " + r.qualified("generator") + " (a string) or " +
                r.qualified("files") + " / " + r.qualified("folder"));
   }
-  r.finish();
+  if (finish) r.finish();
   try {
     set.validate();
   } catch (const ParameterError& e) {
@@ -503,6 +351,8 @@ MapSetSpec readMapSet(TableReader& r, const std::filesystem::path& base_dir) {
   }
   return set;
 }
+
+namespace {
 
 std::filesystem::path resolveModel(TableReader& r, const std::string& planner,
                                    const std::string& text, const std::filesystem::path& base_dir,
@@ -674,13 +524,12 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   TableReader top(root, "", source_name);
   if (auto v = top.string("name")) config.name = *v;
   config.episodes = top.integerIn("episodes", config.episodes, 1, 100000);
-  const std::string start =
-      top.oneOf("start", "per-map", {"per-map", "per-episode", "marker"});
+  const std::string start = top.oneOf("start", "per-map", {"per-map", "per-episode", "marker"});
   const std::string default_baseline = top.string("baseline").value_or("");
 
   if (const toml::table* world = top.table("world")) {
     TableReader r(*world, "world", source_name);
-    config.world = readWorld(r);
+    config.world = detail::readWorld(r);
   }
   config.world.start = start == "per-map"       ? StartPolicy::PerMap
                        : start == "per-episode" ? StartPolicy::PerEpisode
@@ -701,7 +550,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
 
   for (std::size_t i = 0; i < sets->size(); ++i) {
     TableReader r(*sets->get(i)->as_table(), indexed("map_sets", i), source_name);
-    config.map_sets.push_back(readMapSet(r, base_dir));
+    config.map_sets.push_back(detail::readMapSet(r, base_dir));
     for (std::size_t j = 0; j < i; ++j) {
       if (config.map_sets[j].name == config.map_sets[i].name) {
         r.fail("name", "the map set name \"" + config.map_sets[i].name + "\" is used twice");

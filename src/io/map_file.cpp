@@ -198,7 +198,8 @@ MapFile downsampled(MapFile file, int factor) {
   if (factor == 1) return file;
   file.cells = coarsen(file.cells, 1, factor);
   file.ros.resolution *= factor;
-  if (file.start) file.start = nearestFree(file.cells, {file.start->x / factor, file.start->y / factor});
+  if (file.start)
+    file.start = nearestFree(file.cells, {file.start->x / factor, file.start->y / factor});
   return file;
 }
 
@@ -221,6 +222,24 @@ MapFile readAsStored(const fs::path& path, const MapReadOptions& options) {
 bool isReadableMapFile(const fs::path& path) { return formatOf(path).has_value(); }
 
 const char* readableMapExtensions() noexcept { return kReadableExtensions; }
+
+std::vector<fs::path> listMapFiles(const fs::path& dir, FileSplit split, int count, int offset) {
+  if (!fs::is_directory(dir)) throw ParseError(dir.string(), "not a folder of map files");
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_regular_file() && isReadableMapFile(entry.path()) &&
+        inFileSplit(entry.path().filename().string(), split)) {
+      files.push_back(entry.path().lexically_normal());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  const std::size_t skipped = std::min(files.size(), static_cast<std::size_t>(std::max(offset, 0)));
+  files.erase(files.begin(), files.begin() + static_cast<std::ptrdiff_t>(skipped));
+  if (count > 0 && static_cast<std::size_t>(count) < files.size()) {
+    files.resize(static_cast<std::size_t>(count));
+  }
+  return files;
+}
 
 MapFile readMap(const fs::path& path, const MapReadOptions& options) {
   options.validate();

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
 #include "scout/core/seed_rules.hpp"
@@ -22,8 +23,10 @@
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/learn/npy.hpp"
 #include "scout/learn/state.hpp"
+#include "scout/planner/planner_config_json.hpp"
 #include "scout/rollout/planner_factory.hpp"
 #include "scout/rollout/rollout.hpp"
+#include "scout/world/sensor_json.hpp"
 
 namespace scout::learn {
 
@@ -41,8 +44,28 @@ std::pair<int, int> mapSize(const MapGeneratorParams& g) {
 }
 
 std::uint64_t mapSeed(const DatasetParams& p, int j) {
+  if (!p.files.empty()) return fileMapSeed(p.base_seed, j);
   const auto [w, h] = mapSize(p.generator);
   return generatedMapSeed(p.base_seed, w, h, j);
+}
+
+// Training map j: the true map and its start (none when it has no free cell).
+struct TrainingMap {
+  OccupancyGrid truth;
+  std::optional<Cell> start;
+};
+
+TrainingMap trainingMap(const DatasetParams& p, int j, std::uint64_t map_seed) {
+  TrainingMap m;
+  if (p.files.empty()) {
+    m.truth = generateMap(p.generator, map_seed);
+  } else {
+    const io::MapFile file = io::readMap(p.files[static_cast<std::size_t>(j)], p.read);
+    m.truth = io::toTruth(file.cells);
+    m.start = file.start;
+  }
+  if (!m.start) m.start = drawStartCell(m.truth, startCellSeed(map_seed));
+  return m;
 }
 
 // The generator and the map size (one size per dataset), in the key order the
@@ -59,16 +82,40 @@ Json generatorJson(const MapGeneratorParams& params) {
 
 std::string readText(const fs::path& path);
 
+// Map files by name and content (not by folder, so a dataset does not depend
+// on where the data lie), with how they were read.
+Json filesJson(const DatasetParams& p) {
+  Json j;
+  j["source"] = "files";
+  Json files = Json::array();
+  for (const fs::path& f : p.files) {
+    files.push_back({{"name", f.filename().string()}, {"fnv1a64", fnv1aHex(readText(f))}});
+  }
+  j["files"] = files;
+  j["image_rule"] = io::toString(p.read.image_rule);
+  j["downsample"] = p.read.downsample;
+  if (p.read.resolution != io::MapReadOptions{}.resolution) j["resolution"] = p.read.resolution;
+  return j;
+}
+
 // Everything the data depend on; a folder is resumed only when this matches.
+// Keys that only newer options set appear only when set, so the cards of
+// datasets made before them are unchanged.
 Json paramsJson(const DatasetParams& p) {
   Json j;
   j["format"] = kFormat;
   j["format_version"] = kFormatVersion;
-  j["maps"] = generatorJson(p.generator);
+  j["maps"] = p.files.empty() ? generatorJson(p.generator) : filesJson(p);
   j["maps"]["count"] = p.maps;
   j["maps"]["base_seed"] = p.base_seed;
-  j["maps"]["seed_rule"] = seedRuleText().map_seed;
-  j["maps"]["start_rule"] = seedRuleText().start_cell;
+  if (p.files.empty()) {
+    j["maps"]["seed_rule"] = seedRuleText().map_seed;
+    j["maps"]["start_rule"] = seedRuleText().start_cell;
+  } else {
+    j["maps"]["seed_rule"] = seedRuleText().file_map_seed;
+    j["maps"]["start_rule"] =
+        std::string("the file's marked start, else ") + seedRuleText().start_cell;
+  }
   j["episodes"] = p.episodes;
   j["episode_seed_rule"] = seedRuleText().episode_seed;
   j["oracle_seed_rule"] =
@@ -86,10 +133,9 @@ Json paramsJson(const DatasetParams& p) {
                  {"alpha", o.alpha},    {"beta", o.beta},
                  {"N", o.sampling.n},   {"k", o.sampling.k},
                  {"samples", o.samples}};
-  j["world"] = {{"sensor", toString(o.sensor.shape)},
-                {"radius", o.sensor.radius},
-                {"occlusion", o.sensor.occlusion},
-                {"connectivity", static_cast<int>(o.connectivity)}};
+  j["world"] = sensorJson(o.sensor);
+  j["world"]["connectivity"] = static_cast<int>(o.connectivity);
+  if (p.done_unexplored != 0) j["world"]["done_unexplored"] = p.done_unexplored;
   const HeuristicWeights& w = p.planner.frontier.evaluator.weights;
   j["planner"] = {{"name", p.planner.name},
                   {"alpha", w.alpha},
@@ -98,6 +144,8 @@ Json paramsJson(const DatasetParams& p) {
                   {"delta", w.delta},
                   {"N", p.planner.frontier.sampling.n},
                   {"k", p.planner.frontier.sampling.k}};
+  if (p.planner.frontier.sampling.with_nearest) j["planner"]["with_nearest"] = true;
+  if (p.planner.name == "explore-lite") exploreLiteJson(p.planner.explore_lite, j["planner"]);
   j["subsample"] = {{"every", p.every}, {"rule", "decisions q with q % every == 0"}};
   if (p.label == DatasetLabel::CostToGo) {
     // Cost-to-go datasets have their own keys; future-return cards are unchanged.
@@ -118,6 +166,10 @@ Json paramsJson(const DatasetParams& p) {
                     {"seed_rule",
                      "decision q: deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q); "
                      "rollout m: deriveSeed(that, m)"}};
+    if (p.rollout_base.name == "explore-lite") {
+      j["rollout"]["explore_lite"] = Json::object();
+      exploreLiteJson(p.rollout_base.explore_lite, j["rollout"]["explore_lite"]);
+    }
     if (!p.planner_model.empty()) {
       j["planner"]["model"] = {{"file", p.planner_model.filename().string()},
                                {"fnv1a64", fnv1aHex(readText(p.planner_model))}};
@@ -222,7 +274,11 @@ class CostToGoRecorder final : public EpisodeObserver {
         truth_(truth),
         seed_(deriveSeed(episode_seed, kOracleSalt)),
         out_(out),
-        report_(report) {}
+        report_(report) {
+    // The features the learned planner computes with this sensor
+    // (CostToGoModel::setSensor): gains in units of the 7 x 7 footprint.
+    extractor_.setGainScale(1.0 / footprintBetaScale(params.oracle.sensor));
+  }
 
   void onDecision(const Decision& decision, const Belief& belief, Cell agent,
                   std::int64_t) override {
@@ -270,20 +326,23 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
   DatasetMapReport report;
   report.map = j;
   report.map_seed = mapSeed(p, j);
-  const OccupancyGrid truth = generateMap(p.generator, report.map_seed);
-  const std::optional<Cell> start = drawStartCell(truth, startCellSeed(report.map_seed));
+  const TrainingMap map = trainingMap(p, j, report.map_seed);
+  const OccupancyGrid& truth = map.truth;
+  const std::optional<Cell>& start = map.start;
   const std::string base = shardName(j);
   Json episodes = Json::array();
   EpisodeParams ep;
   ep.sensor = p.oracle.sensor;
   ep.connectivity = p.oracle.connectivity;
+  ep.done_unexplored = p.done_unexplored;
   const auto episodeSeedOf = [&](int e) { return episodeSeed(report.map_seed, e); };
   PlannerConfig config = p.planner;
   config.frontier.evaluator.connectivity = p.oracle.connectivity;
   if (p.label == DatasetLabel::CostToGo) {
     CostToGoRecorder::Arrays arrays;
     if (start) {
-      const CoverageTarget target = coverageTarget(truth, *start, p.oracle.connectivity);
+      const CoverageTarget target = coverageTarget(truth, *start, p.oracle.connectivity,
+                                                   static_cast<std::size_t>(p.done_unexplored));
       const RolloutMap world{truth, target};
       PlannerConfig rollout_base = p.rollout_base;
       rollout_base.frontier.evaluator.connectivity = p.oracle.connectivity;
@@ -292,8 +351,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       const std::unique_ptr<CostToGoModel> model =
           p.planner_model.empty() ? nullptr : CostToGoModel::load(p.planner_model);
       for (int e = 0; e < p.episodes; ++e) {
-        auto planner =
-            makeExplorationPlanner(config, ep.sensor, PlannerResources{model.get(), &truth});
+        auto planner = makeExplorationPlanner(
+            config, ep.sensor, PlannerResources{model.get(), &truth, p.done_unexplored});
         ep.seed = episodeSeedOf(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
@@ -489,8 +548,13 @@ void DatasetParams::validate() const {
   requireInRange("maps", maps, 1, 1000000);
   requireInRange("episodes", episodes, 1, 10000);
   validateStateSize(d);
-  oracle.validate();
+  if (label == DatasetLabel::FutureReturn) {
+    oracle.validate();
+  } else {
+    oracle.sensor.validate(oracle.connectivity);  // the rest of the oracle is unused
+  }
   planner.validate();
+  requireInRange<std::int64_t>("done unexplored", done_unexplored, 0, std::int64_t{1} << 40);
   if (label == DatasetLabel::FutureReturn &&
       (!planner.usesFrontierParams() || planner.name == "learned" || planner.isLookahead())) {
     throw ParameterError("planner", planner.name,
@@ -498,7 +562,7 @@ void DatasetParams::validate() const {
   }
   if (label == DatasetLabel::CostToGo) {
     rollout_base.validate();
-    if (rollout_base.isLookahead() || rollout_base.needsModel()) {
+    if (plannerKind(rollout_base.name) != PlannerKind::Classic || rollout_base.needsModel()) {
       throw ParameterError("rollout base", rollout_base.name, "a classic planner without a model");
     }
     requireInRange("rollout horizon", rollout_horizon, 0, 1 << 30);
@@ -515,7 +579,23 @@ void DatasetParams::validate() const {
   requireInRange("shard index", shard_index, 1, shard_count);
   requireInRange("every", every, 1, 1000000);
   requireInRange("jobs", jobs, 1, 256);
-  std::visit([](const auto& g) { g.validate(); }, generator);
+  if (files.empty()) {
+    std::visit([](const auto& g) { g.validate(); }, generator);
+    return;
+  }
+  read.validate();
+  if (static_cast<std::size_t>(maps) != files.size()) {
+    throw ParameterError("maps", std::to_string(maps),
+                         "the number of map files (" + std::to_string(files.size()) + ")");
+  }
+  for (const fs::path& f : files) {
+    const std::string name = f.filename().string();
+    if (fileSplitOf(name) == FileSplit::Evaluation) {
+      throw ParameterError("map files", f.string(),
+                           "files of the training or development split only (" + name +
+                               " is an evaluation file, core/data_split.hpp)");
+    }
+  }
 }
 
 std::string fnv1aHex(const std::string& bytes) {

@@ -203,6 +203,32 @@ TEST_F(Cli, DatasetRefusesEvaluationAndDevelopmentSeeds) {
   EXPECT_TRUE(fs::exists(dir_ / "train" / "card.json"));
 }
 
+// Map files are labelled from the training or development split only; the
+// card names each file.
+TEST_F(Cli, DatasetLabelsMapFilesButNoEvaluationSplit) {
+  const std::string folder = (fs::path(SCOUT_DATA_DIR) / "dungeon/train").string();
+  const std::string common = "dataset --label cost-to-go --planner cost-utility --map-folder " +
+                             folder + " --image-rule dungeon --downsample 8 " +
+                             "--base-seed 93999701 --sensor laser --range 10 -q --out ";
+  // The first 40 files by name hold evaluation files (144.png).
+  for (const char* split : {"eval", "all"}) {
+    const Result r = scout(common + path(split) + " --count 40 --split " + split);
+    EXPECT_NE(r.exit_code, 0) << split << ": " << r.output;
+    EXPECT_NE(r.output.find("--split"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path(split))) << split;
+  }
+  const Result ok = scout(common + path("dev") + " --count 1 --split dev --planner-with-nearest " +
+                          "--done-unexplored 4 --rollout-base explore-lite");
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  std::ifstream card(dir_ / "dev" / "card.json");
+  std::ostringstream text;
+  text << card.rdbuf();
+  EXPECT_NE(text.str().find("\"name\": \"103.png\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"sensor\": \"laser\""), std::string::npos) << text.str();
+  // --count belongs to --map-folder.
+  EXPECT_NE(scout("dataset --size 12 --maps 1 --count 2 -q --out " + path("gen")).exit_code, 0);
+}
+
 // The network layout and its channel list are checked before any data is read
 // or anything is written.
 TEST_F(Cli, TrainRefusesAnUnknownLayoutAndAWrongChannelCount) {

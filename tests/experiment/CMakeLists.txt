@@ -8,6 +8,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   runner_test.cpp
   report_test.cpp
   kill_test.cpp
+  dataset_design_test.cpp
   generalize_test.cpp
 )
 find_package(SQLite3 REQUIRED)
@@ -75,6 +76,16 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/floorplans_quick.cmake)
   set_tests_properties(scout_reproduce_quick_floorplans PROPERTIES
                        TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
+endif()
+
+# The shipped dataset design (configs/generalize_train.toml), one map per row.
+if(TARGET scout)
+  add_test(NAME scout_dataset_design_quick
+           COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout>
+                   -DDESIGN=${PROJECT_SOURCE_DIR}/configs/generalize_train.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/dataset-design-quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/dataset_design_quick.cmake)
+  set_tests_properties(scout_dataset_design_quick PROPERTIES TIMEOUT 600 LABELS e2e)
 endif()
 
 # The generality study (issue 23), development maps, 2 maps per cell.

@@ -1,7 +1,8 @@
 # The learned H3 in two executables: the core (oracle, states, datasets) needs
 # no libtorch, so it builds and runs without it.
 scout_add_test_module(scout_learn_core_tests oracle_test.cpp state_test.cpp pooled_state_test.cpp
-                      npy_test.cpp dataset_test.cpp cost_to_go_test.cpp cost_to_go_dataset_test.cpp)
+                      npy_test.cpp dataset_test.cpp cost_to_go_test.cpp cost_to_go_dataset_test.cpp
+                      dataset_files_test.cpp)
 target_link_libraries(scout_learn_core_tests PRIVATE scout_learn_core nlohmann_json::nlohmann_json)
 target_compile_definitions(scout_learn_core_tests PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -25,6 +25,7 @@ struct SeedRuleText {
   const char* map_seed;
   const char* start_cell;
   const char* episode_seed;
+  const char* file_map_seed;  ///< map file j of a list or folder
 };
 SeedRuleText seedRuleText() noexcept;
 

@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "scout/core/data_split.hpp"
 #include "scout/grid/grid.hpp"
 
 namespace scout::io {
@@ -92,6 +94,15 @@ OccupancyGrid readTruthMap(const std::filesystem::path& path, const MapReadOptio
 bool isReadableMapFile(const std::filesystem::path& path);
 /// The extensions readMap reads, for messages: ".map, .yaml, .yml, .pgm, .png or .json".
 const char* readableMapExtensions() noexcept;
+/// The files directly in `dir` that readMap reads (isReadableMapFile) and
+/// whose names are in `split` (core/data_split.hpp), sorted by path and
+/// lexically normal; without the first `offset` of them, and only the next
+/// `count` when count > 0. The list of a folder map set (experiment configs,
+/// dataset designs) and of `scout dataset --map-folder`. Throws ParseError
+/// when `dir` is not a folder.
+std::vector<std::filesystem::path> listMapFiles(const std::filesystem::path& dir,
+                                                FileSplit split = FileSplit::All, int count = 0,
+                                                int offset = 0);
 
 /// Writes a map, choosing the format from the extension (.map, .yaml/.yml with a
 /// PGM image beside it named after the YAML, .pgm, .png). Output is byte-identical

@@ -16,8 +16,10 @@
 ///
 /// Seeds (the rules of core/seed_rules.hpp, shared with experiments, so a base
 /// seed names one set of maps everywhere). Training map j of size W x H has seed
-///   map_seed = generatedMapSeed(base_seed, W, H, j);
-/// its start cell is drawStartCell(map, startCellSeed(map_seed)); episode e
+///   map_seed = generatedMapSeed(base_seed, W, H, j),
+/// map file j (DatasetParams::files) has seed fileMapSeed(base_seed, j);
+/// its start cell is the file's marked start (io::MapFile::start) when it has
+/// one, else drawStartCell(map, startCellSeed(map_seed)); episode e
 /// runs with seed episodeSeed(map_seed, e); the
 /// oracle's subtree of candidate i at the q-th decision of that episode is
 /// rooted at deriveSeed(deriveSeed(deriveSeed(episode_seed, kOracleSalt), q), i).
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "scout/grid/map_generator.hpp"
+#include "scout/io/map_file.hpp"
 #include "scout/learn/oracle.hpp"
 #include "scout/planner/planner_registry.hpp"
 
@@ -60,20 +63,37 @@ DatasetLabel parseDatasetLabel(const std::string& name);
 /// rollouts of decision q of an episode are seeded with
 /// deriveSeed(deriveSeed(episode_seed, kOracleSalt), q).
 struct DatasetParams {
-  /// Map generator; its width and height are the training map size.
+  /// Map generator; its width and height are the training map size. Unused
+  /// when `files` are given.
   MapGeneratorParams generator = RandomRectanglesParams{};
-  int maps = 240;    ///< training maps, 1 .. 1000000
-  int episodes = 1;  ///< episodes per map, 1 .. 10000
+  /// Map files instead of generated maps (when not empty): map j is files[j],
+  /// read with `read`; `maps` must equal their number. The card records each
+  /// file's name and the FNV-1a 64 of its bytes. Files of the evaluation split
+  /// (core/data_split.hpp: fileSplitOf) are refused.
+  std::vector<std::filesystem::path> files;
+  io::MapReadOptions read;  ///< how `files` are read (image rule, downsample)
+  int maps = 240;           ///< training maps, 1 .. 1000000
+  int episodes = 1;         ///< episodes per map, 1 .. 10000
   std::uint64_t base_seed = kTrainingBaseSeed;
-  int d = 40;           ///< state size [cells]
-  OracleParams oracle;  ///< T, objective, tree sampling, sensor and motion
+  int d = 40;  ///< state size [cells]
+  /// T, objective, tree sampling, sensor and motion. Future-return labels
+  /// take a square or circle sensor (the oracle's sweeps know no heading);
+  /// cost-to-go labels any sensor, the laser too, and use only the sensor and
+  /// the connectivity.
+  OracleParams oracle;
+  /// The end rule [cells] (EpisodeParams::done_unexplored), 0 .. 2^40: the
+  /// recorded episodes end, and the cost-to-go rollouts' coverage target
+  /// (coverageTarget) is met, when at most this many free cells of C are
+  /// unexplored; 0: all of C.
+  std::int64_t done_unexplored = 0;
   /// The planner whose decisions are recorded (run with gamma = 0: no model).
   PlannerConfig planner = defaultPlannerConfig("paper");
   int every = 2;  ///< record decisions q with q % every == 0, 1 .. 1000000
   int jobs = 1;   ///< maps generated in parallel, 1 .. 256 (data do not depend on it)
   DatasetLabel label = DatasetLabel::FutureReturn;
-  /// Cost-to-go labels: the rolled-out base policy, its horizon (0 = to full
-  /// coverage) [steps] and seeds per candidate.
+  /// Cost-to-go labels: the rolled-out base policy (a classic planner without
+  /// a model: nearest, explore-lite, cost-utility, ...), its horizon (0 = to
+  /// the end rule) [steps] and seeds per candidate.
   PlannerConfig rollout_base = defaultPlannerConfig("cost-utility");
   int rollout_horizon = 0;
   int rollout_seeds = 1;
