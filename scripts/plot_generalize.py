@@ -35,9 +35,15 @@ def main():
             planners.append(r["planner"])
     if not planners:
         raise SystemExit("plot_generalize.py: no learned or look-ahead planner in " + args.cells)
-    fig, axes = plt.subplots(1, len(planners), figsize=(1.6 + 1.5 * len(sets) * len(planners),
-                                                         1.2 + 0.55 * len(worlds)), squeeze=False)
-    for ax, planner in zip(axes[0], planners):
+    cols = min(2, len(planners))
+    rows_of_panels = math.ceil(len(planners) / cols)
+    fig, axes = plt.subplots(rows_of_panels, cols,
+                             figsize=(cols * (2.8 + 0.95 * len(sets)),
+                                      rows_of_panels * (1.6 + 0.42 * len(worlds))),
+                             squeeze=False)
+    for ax in axes.flat[len(planners):]:
+        ax.axis("off")
+    for ax, planner in zip(axes.flat, planners):
         grid = np.full((len(worlds), len(sets)), np.nan)
         for r in rows:
             if r["planner"] != planner or not r["baseline"] or int(r["pairs"]) < 2:

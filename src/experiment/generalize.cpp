@@ -345,8 +345,10 @@ std::string generalizeTables(const std::vector<GeneralizeCell>& cells, ReportMet
     }
     out << "\n";
   }
-  out << "\n* best classic chosen on these results (development maps), not taken from the "
-         "design.\n";
+  if (std::any_of(cells.begin(), cells.end(), [](const auto& c) { return !c.best_from_design; })) {
+    out << "\n* best classic chosen on these results (development maps), not taken from the "
+           "design.\n";
+  }
   return out.str();
 }
 
