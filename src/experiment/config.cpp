@@ -511,13 +511,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source_name,
                                        const std::filesystem::path& base_dir,
                                        const ModelFiles& models) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw ParseError(source_name, static_cast<std::size_t>(e.source().begin.line),
-                     "TOML syntax: " + std::string(e.description()));
-  }
+  const toml::table root = detail::parseTomlText(text, source_name);
   ExperimentConfig config;
   config.source_name = source_name;
   config.source_text = text;

@@ -182,13 +182,7 @@ void writeText(const fs::path& path, const std::string& text, int writer) {
 
 DatasetDesign parseDatasetDesign(const std::string& text, const std::string& source_name,
                                  const fs::path& base_dir, const BaseSeedCheck& check_seed) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw ParseError(source_name, static_cast<std::size_t>(e.source().begin.line),
-                     "TOML syntax: " + std::string(e.description()));
-  }
+  const toml::table root = detail::parseTomlText(text, source_name);
   DatasetDesign design;
   design.source_name = source_name;
   design.source_text = text;

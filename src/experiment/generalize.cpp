@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
+#include "table_reader.hpp"
 
 namespace scout::experiment {
 
@@ -92,13 +94,11 @@ std::vector<GeneralizeWorld> generalizeWorlds(const std::filesystem::path& toml_
                                               const ModelFiles& models) {
   design.validate();
   const std::string file = toml_path.string();
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw ParseError(file, static_cast<std::size_t>(e.source().begin.line),
-                     "TOML syntax: " + std::string(e.description()));
-  }
+  std::ifstream in(toml_path);
+  if (!in) throw ParseError(file, "cannot open the design");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const toml::table root = detail::parseTomlText(bytes.str(), file);
   const toml::array* worlds = root["worlds"].as_array();
   if (worlds == nullptr || worlds->empty()) {
     fail(file, root, "missing [[worlds]] tables (a [world] and the map sets it is played on)");

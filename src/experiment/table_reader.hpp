@@ -2,7 +2,7 @@
 // How src/experiment/ reads TOML: one table's keys with their types, lines
 // and unknown keys (TableReader), and the readers of the tables that
 // experiment configs and dataset designs share. Not installed; included by
-// config.cpp and dataset_design.cpp only.
+// config.cpp, dataset_design.cpp and generalize.cpp only.
 
 #include <toml++/toml.h>
 
@@ -20,6 +20,16 @@
 #include "scout/experiment/config.hpp"
 
 namespace scout::experiment::detail {
+
+// TOML text as a table; a syntax error is a ParseError naming the line.
+inline toml::table parseTomlText(const std::string& text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw ParseError(source_name, static_cast<std::size_t>(e.source().begin.line),
+                     "TOML syntax: " + std::string(e.description()));
+  }
+}
 
 // The keys and expected types of one TOML table, read once each, so that any
 // key left unread at the end is an unknown key.
