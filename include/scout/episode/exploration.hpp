@@ -42,8 +42,6 @@ class Exploration {
   /// Direction of the last step (kInitialHeading before the first).
   [[nodiscard]] Cell heading() const noexcept { return heading_; }
   [[nodiscard]] std::size_t covered() const noexcept { return covered_; }
-  /// Explored free cells of C.
-  [[nodiscard]] std::size_t coveredFree() const noexcept { return covered_free_; }
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
   /// Diagonal steps among steps() (8-connected motion).
   [[nodiscard]] std::int64_t diagonalSteps() const noexcept { return diagonal_steps_; }
