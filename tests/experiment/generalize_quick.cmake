@@ -1,3 +1,5 @@
+cmake_policy(SET CMP0007 NEW)  # keep the empty baseline field of a best classic row
+cmake_policy(SET CMP0054 NEW)  # quoted strings are strings
 # `scout reproduce generalize --development --quick` exits 0 and its cells hold
 # every planner: the CSV has a row per (world, map set, planner), each
 # non-baseline row compared with its cell's best classic planner on both maps.
@@ -13,7 +15,7 @@ if(NOT header STREQUAL "world,map_set,planner,baseline,mu,s,s_lo,s_hi,p,pairs,fa
   message(FATAL_ERROR "unexpected CSV header: ${header}")
 endif()
 set(cells "")
-set(learned 0)
+set(learned_rows 0)
 foreach(line IN LISTS lines)
   string(REPLACE "," ";" f "${line}")
   list(LENGTH f n)
@@ -27,7 +29,7 @@ foreach(line IN LISTS lines)
   list(GET f 9 pairs)
   list(APPEND cells "${world}/${set}")
   if(planner STREQUAL "learned")
-    math(EXPR learned "${learned} + 1")
+    math(EXPR learned_rows "${learned_rows} + 1")
     if(baseline STREQUAL "" OR NOT pairs EQUAL 2)
       message(FATAL_ERROR "learned is not compared with a best classic on 2 maps: ${line}")
     endif()
@@ -36,8 +38,8 @@ endforeach()
 list(REMOVE_DUPLICATES cells)
 list(LENGTH cells ncells)
 # 9 worlds of the design less the HouseExpo one (evaluation only): 22 cells.
-if(NOT ncells EQUAL 22 OR NOT learned EQUAL 22)
-  message(FATAL_ERROR "expected 22 cells each with a learned row, got ${ncells} and ${learned}")
+if(NOT ncells EQUAL 22 OR NOT learned_rows EQUAL 22)
+  message(FATAL_ERROR "expected 22 cells each with a learned row, got ${ncells} and ${learned_rows}")
 endif()
 if(NOT EXISTS ${WORK}/generalize.png)
   message(FATAL_ERROR "no figure:\n${out}")
