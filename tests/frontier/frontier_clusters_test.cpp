@@ -19,25 +19,8 @@ namespace {
 using testing::asciiBelief;
 using testing::findMark;
 
-// A 12 x 12 room (x, y in 1 .. 12) whose top edge (row 0, x = 1 .. 11), left
-// edge (column 0, y = 3 .. 12) and a 2-cell gap in the bottom wall are
-// unexplored. The agent A stands at (2, 8).
-const std::initializer_list<std::string> kRoom = {
-    "#???????????##",  //
-    "#............#",  //
-    "#............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?.A..........#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "#####??#######",  //
-};
+// The room of support/ascii_belief.hpp (kFrontierRoom).
+const std::initializer_list<std::string>& kRoom = testing::kFrontierRoom;
 
 const FrontierCluster* clusterWith(const std::vector<FrontierCluster>& clusters, Cell c) {
   for (const FrontierCluster& k : clusters) {

@@ -24,26 +24,8 @@ using testing::asciiBelief;
 using testing::asciiGrid;
 using testing::findMark;
 
-// The room of frontier_clusters_test.cpp: the agent A at (2, 8) in a 12 x 12
-// room whose top edge (11 cells, nearest (2, 0) at 8 cells), left edge (10
-// cells, nearest (0, 8) at 2 cells) and a 2-cell gap in the bottom wall
-// (nearest (5, 13) at sqrt(34) cells) are unexplored.
-const std::initializer_list<std::string> kRoom = {
-    "#???????????##",  //
-    "#............#",  //
-    "#............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?.A..........#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "?............#",  //
-    "#####??#######",  //
-};
+// The room of support/ascii_belief.hpp (kFrontierRoom).
+const std::initializer_list<std::string>& kRoom = testing::kFrontierRoom;
 // The same with a top edge of 10 cells (x = 1 .. 10), as long as the left one.
 const std::initializer_list<std::string> kEvenRoom = {
     "#??????????###",  //

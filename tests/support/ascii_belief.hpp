@@ -27,4 +27,26 @@ inline Belief asciiBelief(std::initializer_list<std::string> rows) {
   return belief;
 }
 
+/// A 12 x 12 room (x, y in 1 .. 12) whose top edge (row 0, x = 1 .. 11: 11
+/// cells, nearest (2, 0) at 8 cells from A), left edge (column 0, y = 3 .. 12:
+/// 10 cells, nearest (0, 8) at 2) and a 2-cell gap in the bottom wall
+/// (nearest (5, 13) at sqrt(34)) are unexplored; the agent A stands at (2, 8).
+/// The frontier-cluster and explore_lite tests share it.
+inline const std::initializer_list<std::string> kFrontierRoom = {
+    "#???????????##",  //
+    "#............#",  //
+    "#............#",  //
+    "?............#",  //
+    "?............#",  //
+    "?............#",  //
+    "?............#",  //
+    "?............#",  //
+    "?.A..........#",  //
+    "?............#",  //
+    "?............#",  //
+    "?............#",  //
+    "?............#",  //
+    "#####??#######",  //
+};
+
 }  // namespace scout::testing
