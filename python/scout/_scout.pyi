@@ -1,7 +1,7 @@
 """Type stub of scout's C++ extension (scout._scout)."""
 
 import os
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -47,7 +47,10 @@ def generate(
     fp_notch_size: float = 0.35,
     furniture: float = 0.05,
 ) -> Grid: ...
-def read_map(path: PathLike) -> Grid: ...
+def read_map(path: PathLike, *, image_rule: str = "auto", downsample: int = 1) -> Grid: ...
+def marked_start(
+    path: PathLike, *, image_rule: str = "auto", downsample: int = 1
+) -> Optional[Tuple[int, int]]: ...
 def write_map(path: PathLike, grid: Grid) -> None: ...
 
 class EpisodeRecord:

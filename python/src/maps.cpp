@@ -168,18 +168,44 @@ void initMaps(py::module_& m) {
 
   m.def(
       "read_map",
-      [](const std::filesystem::path& path) {
+      [](const std::filesystem::path& path, const std::string& image_rule, int downsample) {
+        io::MapReadOptions options;
+        options.image_rule = io::parseImageRule(image_rule);
+        options.downsample = downsample;
         io::MapFile file;
         {
           py::gil_scoped_release release;
-          file = io::readMap(path);
+          file = io::readMap(path, options);
         }
         return arrayFromGrid(file.cells);
       },
-      py::arg("path"),
-      "Reads a map file (.map Moving AI, .yaml ROS map_server, .png/.pgm image) as a\n"
-      "(height, width) uint8 array: 0 unknown (ROS maps only), 1 free, 2 occupied.\n"
-      "Raises scout.ParseError (a ValueError) naming the file and line for a bad file.");
+      py::arg("path"), py::kw_only(), py::arg("image_rule") = "auto", py::arg("downsample") = 1,
+      "Reads a map file (.map Moving AI, .yaml ROS map_server, .png/.pgm image, a\n"
+      "DungeonMaps PNG) as a (height, width) uint8 array: 0 unknown (ROS maps only),\n"
+      "1 free, 2 occupied. image_rule: 'auto' (DungeonMaps' rule when the start marker\n"
+      "is there), 'plain' or 'dungeon'; downsample: coarsen by this factor (1 .. 64; a\n"
+      "cell is occupied when any cell under it is). Raises scout.ParseError (a\n"
+      "ValueError) naming the file and line for a bad file, ValueError for a bad option.");
+
+  m.def(
+      "marked_start",
+      [](const std::filesystem::path& path, const std::string& image_rule,
+         int downsample) -> py::object {
+        io::MapReadOptions options;
+        options.image_rule = io::parseImageRule(image_rule);
+        options.downsample = downsample;
+        io::MapFile file;
+        {
+          py::gil_scoped_release release;
+          file = io::readMap(path, options);
+        }
+        if (!file.start) return py::none();
+        return py::make_tuple(file.start->x, file.start->y);
+      },
+      py::arg("path"), py::kw_only(), py::arg("image_rule") = "auto", py::arg("downsample") = 1,
+      "The start (x, y) a map file marks (DungeonMaps' robot marker: the 128th of its\n"
+      "pixels), on the map as read_map returns it with the same options; None when\n"
+      "it marks none.");
 
   m.def(
       "write_map",

@@ -95,3 +95,22 @@ def test_bad_generator_parameters_raise_value_error():
         scout.generate("rectangles", size=20, density_max=0.95)
     with pytest.raises(ValueError, match="generator"):
         scout.generate("caves")
+
+
+def test_dungeon_maps_read_with_their_rule_start_and_downsampling():
+    import os
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "dungeon",
+                        "train", "1.png")
+    full = scout.read_map(path)
+    assert full.shape == (480, 640)
+    assert scout.marked_start(path) == (447, 263)  # the 128th pixel of the marker block
+    assert full[263, 447] == scout.FREE
+    quarter = scout.read_map(path, downsample=4)
+    assert quarter.shape == (120, 160)
+    x, y = scout.marked_start(path, downsample=4)
+    assert quarter[y, x] == scout.FREE
+    assert scout.marked_start(path, image_rule="plain") is None
+    with pytest.raises(ValueError, match="image_rule"):
+        scout.read_map(path, image_rule="ariadne")
+    with pytest.raises(ValueError, match="downsample"):
+        scout.read_map(path, downsample=0)
