@@ -98,6 +98,21 @@ Cell cellFromObject(const py::handle& object, const char* what) {
                         py::repr(object).cast<std::string>());
 }
 
+namespace {
+
+// read_map and marked_start: the file read with the options they share, the
+// GIL released while it is read.
+io::MapFile readMapFile(const std::filesystem::path& path, const std::string& image_rule,
+                        int downsample) {
+  io::MapReadOptions options;
+  options.image_rule = io::parseImageRule(image_rule);
+  options.downsample = downsample;
+  py::gil_scoped_release release;
+  return io::readMap(path, options);
+}
+
+}  // namespace
+
 void initMaps(py::module_& m) {
   m.attr("UNKNOWN") = static_cast<int>(CellState::Unknown);
   m.attr("FREE") = static_cast<int>(CellState::Free);
@@ -169,14 +184,7 @@ void initMaps(py::module_& m) {
   m.def(
       "read_map",
       [](const std::filesystem::path& path, const std::string& image_rule, int downsample) {
-        io::MapReadOptions options;
-        options.image_rule = io::parseImageRule(image_rule);
-        options.downsample = downsample;
-        io::MapFile file;
-        {
-          py::gil_scoped_release release;
-          file = io::readMap(path, options);
-        }
+        const io::MapFile file = readMapFile(path, image_rule, downsample);
         return arrayFromGrid(file.cells);
       },
       py::arg("path"), py::kw_only(), py::arg("image_rule") = "auto", py::arg("downsample") = 1,
@@ -191,14 +199,7 @@ void initMaps(py::module_& m) {
       "marked_start",
       [](const std::filesystem::path& path, const std::string& image_rule,
          int downsample) -> py::object {
-        io::MapReadOptions options;
-        options.image_rule = io::parseImageRule(image_rule);
-        options.downsample = downsample;
-        io::MapFile file;
-        {
-          py::gil_scoped_release release;
-          file = io::readMap(path, options);
-        }
+        const io::MapFile file = readMapFile(path, image_rule, downsample);
         if (!file.start) return py::none();
         return py::make_tuple(file.start->x, file.start->y);
       },
