@@ -273,6 +273,29 @@ def main():
     print("validation regret of H1 - 15 H2 - gamma * prediction [steps]: " +
           ", ".join(f"gamma {g}: {r:.2f}" for g, r in mix.items()), file=sys.stderr)
 
+    # Per dataset, in steps: the model's choice against the nearest frontier's
+    # (the candidate with the shortest path) and cost-utility 1:15's, on the
+    # validation maps of that dataset alone.
+    nearest = torch.from_numpy((x[:, 1] * 100 * x[:, 7]).astype(np.float32))
+    steps = torch.from_numpy(y.astype(np.float32))
+    by_dataset = {}
+    with torch.no_grad():
+        pred = net(xt[val_index.reshape(-1)]).reshape(val_index.shape)
+        source = torch.from_numpy(sources)[val_index[:, 0]]
+        for k, card in enumerate(cards):
+            rows = source == k
+            if not rows.any():
+                continue
+            index, mask = val_index[rows], val_mask[rows]
+            model_r, random_r, cu_r = regrets(pred[rows], steps[index], mask, cu[index])
+            nearest_r = regrets(nearest[index], steps[index], mask, cu[index])[0]
+            by_dataset[card["folder"]] = {"decisions": int(rows.sum()), "model": model_r,
+                                          "nearest": nearest_r, "cost_utility": cu_r,
+                                          "random": random_r}
+            print(f"  {card['folder']}: validation regret [steps] model {model_r:.2f}, nearest "
+                  f"{nearest_r:.2f}, cost-utility {cu_r:.2f}, random {random_r:.2f} "
+                  f"({int(rows.sum())} decisions)", file=sys.stderr)
+
     linears = [m for m in net if isinstance(m, torch.nn.Linear)]
     with torch.no_grad():
         linears[0].weight[:, torch.from_numpy(unused)] = 0  # the inputs it never saw
@@ -302,6 +325,7 @@ def main():
             "val_regret_random_steps": regret_random * scale,
             "val_regret_cost_utility_steps": regret_cu * scale,
             "val_regret_mixed_steps": mix,
+            "val_regret_by_dataset_steps": by_dataset,
             "seconds": round(time.time() - t0, 1),
         },
     }

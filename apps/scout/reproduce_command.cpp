@@ -514,6 +514,7 @@ struct GeneralizeCli {
   int jobs = defaultJobs();
   std::string config = defaultGeneralizeConfig().string();
   std::string work;
+  bool extend = false;
   bool quiet = false;
 };
 
@@ -532,7 +533,9 @@ void generalizeCommand(const GeneralizeCli& o) {
                       : std::filesystem::path(defaultReproduceCache()) /
                             ("generalize-" + std::string(o.development ? "dev" : "eval") +
                              (o.quick ? "-quick" : ""));
-  const GeneralizeResult result = runGeneralize(worlds, work, runOptions("", o.jobs, o.quiet));
+  RunOptions options = runOptions("", o.jobs, o.quiet);
+  options.extend = o.extend;
+  const GeneralizeResult result = runGeneralize(worlds, work, options);
   const std::string steps = generalizeTables(result.steps, ReportMetric::Steps);
   const std::string travel = generalizeTables(result.travel, ReportMetric::Travel);
   std::cout << "generalize (" << mode << " maps): " << worlds.size() << " worlds\n\nBy steps:\n\n"
@@ -691,6 +694,9 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   generalize->add_option("--config", g->config, "The design")->capture_default_str();
   generalize->add_option("--work", g->work,
                          "Folder of the databases (one per world, resumable) and the report");
+  generalize->add_flag("--extend", g->extend,
+                       "Add the jobs of planners new to the design to the databases in --work, "
+                       "keeping their results (as `experiment run --extend`)");
   generalize->add_flag("-q,--quiet", g->quiet, "No progress");
   generalize->callback([g, &exit_code] {
     generalizeCommand(*g);

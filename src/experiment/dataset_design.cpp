@@ -23,27 +23,34 @@ namespace {
 // another planner keeps the defaults' with_nearest, say).
 struct Recipe {
   std::string planner = "cost-utility";
+  fs::path model;  ///< the learned collecting planner's cost-to-go model (DAgger)
   std::optional<double> alpha, beta;
   std::optional<int> n, k;
   std::optional<bool> with_nearest;
   std::string rollout_base = "nearest";
   int rollout_horizon = 0;
   int rollout_seeds = 1;
+  RolloutTerminal rollout_terminal = RolloutTerminal::OwnRate;
   int every = 2;
   int episodes = 1;
 };
 
-Recipe readRecipe(TableReader& r, Recipe out) {
+Recipe readRecipe(TableReader& r, Recipe out, const fs::path& base_dir) {
+  if (auto v = r.string("model")) out.model = base_dir / *v;
   if (auto v = r.string("planner")) {
-    if (*v == "learned") {
-      r.fail("planner", "a planner without a model (a design names no cost-to-go model)");
-    }
     try {
       (void)defaultPlannerConfig(*v);
     } catch (const ParameterError& e) {
       r.fail("planner", e.what());
     }
     out.planner = *v;
+  }
+  if ((out.planner == "learned") != !out.model.empty()) {
+    r.failHere(out.model.empty()
+                   ? "planner = \"learned\" collects with a cost-to-go model: give its file as "
+                     "model = \"...\""
+                   : "model = \"" + out.model.string() +
+                         "\" is for planner = \"learned\" (the planner is " + out.planner + ")");
   }
   if (auto v = r.number("alpha")) out.alpha = *v;
   if (auto v = r.number("beta")) out.beta = *v;
@@ -62,6 +69,13 @@ Recipe readRecipe(TableReader& r, Recipe out) {
   }
   out.rollout_horizon = r.integerIn("rollout_horizon", out.rollout_horizon, 0, 1 << 30);
   out.rollout_seeds = r.integerIn("rollout_seeds", out.rollout_seeds, 1, 64);
+  if (auto v = r.string("rollout_terminal")) {
+    try {
+      out.rollout_terminal = parseRolloutTerminal(*v, "rollout_terminal");
+    } catch (const ParameterError& e) {
+      r.fail("rollout_terminal", e.what());
+    }
+  }
   out.every = r.integerIn("every", out.every, 1, 1000000);
   return out;
 }
@@ -110,7 +124,7 @@ DatasetDesignRow readRow(TableReader& r, const Recipe& defaults, const fs::path&
     }
   }
   const WorldParams world = detail::readWorld(r, false);
-  Recipe recipe = readRecipe(r, defaults);
+  Recipe recipe = readRecipe(r, defaults, base_dir);
   recipe.episodes = set.episodes != 0 ? set.episodes : defaults.episodes;
   r.finish();
 
@@ -150,14 +164,17 @@ DatasetDesignRow readRow(TableReader& r, const Recipe& defaults, const fs::path&
   p.oracle.connectivity = world.connectivity;
   p.done_unexplored = world.done_unexplored;
   p.planner = recordingPlanner(r, recipe);
+  p.planner_model = recipe.model;
   p.rollout_base = defaultPlannerConfig(recipe.rollout_base);
   p.rollout_horizon = recipe.rollout_horizon;
   p.rollout_seeds = recipe.rollout_seeds;
+  p.rollout_terminal = recipe.rollout_terminal;
   p.every = recipe.every;
   try {
     p.validate();
   } catch (const ParameterError& e) {
     r.rethrow(e, {{"rollout base", "rollout_base"},
+                  {"planner model", "model"},
                   {"planner", "planner"},
                   {"maps", "count"},
                   {"episodes", "episodes"},
@@ -190,7 +207,7 @@ DatasetDesign parseDatasetDesign(const std::string& text, const std::string& sou
   design.name = top.string("name").value_or("");
   Recipe defaults;
   defaults.episodes = top.integerIn("episodes", defaults.episodes, 1, 10000);
-  defaults = readRecipe(top, defaults);
+  defaults = readRecipe(top, defaults, base_dir);
   const toml::array* rows = top.array("rows");
   if (rows == nullptr) top.failHere("missing [[rows]] tables");
   for (const toml::node& node : *rows) {

@@ -166,6 +166,11 @@ Json paramsJson(const DatasetParams& p) {
                     {"seed_rule",
                      "decision q: deriveSeed(deriveSeed(episode_seed, 0x4f52434c), q); "
                      "rollout m: deriveSeed(that, m)"}};
+    // Written only when it is not the default, so that the cards of earlier
+    // datasets (and their resumption) stay as they were.
+    if (p.rollout_terminal != RolloutTerminal::OwnRate) {
+      j["rollout"]["terminal"] = rolloutTerminalName(p.rollout_terminal);
+    }
     if (p.rollout_base.name == "explore-lite") {
       j["rollout"]["explore_lite"] = Json::object();
       exploreLiteJson(p.rollout_base.explore_lite, j["rollout"]["explore_lite"]);
@@ -348,6 +353,7 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       rollout_base.frontier.evaluator.connectivity = p.oracle.connectivity;
       RolloutEvaluator rollouts(rollout_base, p.oracle.sensor, p.rollout_horizon, p.rollout_seeds,
                                 1);
+      rollouts.setTerminal(p.rollout_terminal);
       const std::unique_ptr<CostToGoModel> model =
           p.planner_model.empty() ? nullptr : CostToGoModel::load(p.planner_model);
       for (int e = 0; e < p.episodes; ++e) {

@@ -41,9 +41,9 @@ std::uint64_t RolloutEvaluator::simulatedDecisions() const noexcept {
   return total;
 }
 
-double RolloutEvaluator::rolloutOnce(const RolloutMap& world, const Belief& belief, Cell agent,
-                                     std::span<const Cell> path, std::uint64_t rollout_seed,
-                                     std::size_t worker, std::int64_t* simulated_steps) {
+RolloutEvaluator::Trace RolloutEvaluator::trace(const RolloutMap& world, const Belief& belief,
+                                                Cell agent, std::span<const Cell> path,
+                                                std::uint64_t rollout_seed, std::size_t worker) {
   Worker& w = *workers_.at(worker);
   Exploration run(world.map, world.target, footprint_, belief, agent);
   const std::size_t covered_at_start = run.covered();
@@ -58,12 +58,26 @@ double RolloutEvaluator::rolloutOnce(const RolloutMap& world, const Belief& beli
     if (best == nullptr) break;  // stuck: extrapolated like a cut rollout
     run.follow(best->path, cap);
   }
-  const double s = static_cast<double>(run.steps());
-  if (simulated_steps != nullptr) *simulated_steps = run.steps();
-  if (run.done()) return s;
-  const double unexplored = static_cast<double>(world.target.coverable_count - run.covered());
-  const double gained = static_cast<double>(run.covered() - covered_at_start);
+  Trace t;
+  t.steps = static_cast<double>(run.steps());
+  t.done = run.done();
+  t.unexplored = static_cast<double>(world.target.coverable_count - run.covered());
+  t.gained = static_cast<double>(run.covered() - covered_at_start);
+  return t;
+}
+
+namespace {
+double ownRateCost(double s, double unexplored, double gained) {
   return s + unexplored * std::max(s, 1.0) / std::max(gained, 1.0);
+}
+}  // namespace
+
+double RolloutEvaluator::rolloutOnce(const RolloutMap& world, const Belief& belief, Cell agent,
+                                     std::span<const Cell> path, std::uint64_t rollout_seed,
+                                     std::size_t worker, std::int64_t* simulated_steps) {
+  const Trace t = trace(world, belief, agent, path, rollout_seed, worker);
+  if (simulated_steps != nullptr) *simulated_steps = static_cast<std::int64_t>(t.steps);
+  return t.done ? t.steps : ownRateCost(t.steps, t.unexplored, t.gained);
 }
 
 void RolloutEvaluator::evaluate(const RolloutMap& world, const Belief& belief, Cell agent,
@@ -72,14 +86,20 @@ void RolloutEvaluator::evaluate(const RolloutMap& world, const Belief& belief, C
   requireSize("rollout costs", costs.size(), candidates.size());
   const std::size_t n = candidates.size();
   const std::size_t seeds = static_cast<std::size_t>(seeds_);
-  std::vector<double> cost(n * seeds, 0.0);
-  std::vector<std::int64_t> steps(n * seeds, 0);
+  std::vector<Trace> traces(n * seeds);
   parallelFor(n * seeds, workers_.size(), [&](std::size_t worker, std::size_t t) {
     const Candidate& c = candidates[t / seeds];
     if (!c.reachable) return;
-    cost[t] =
-        rolloutOnce(world, belief, agent, c.path, deriveSeed(seed, t % seeds), worker, &steps[t]);
+    traces[t] = trace(world, belief, agent, c.path, deriveSeed(seed, t % seeds), worker);
   });
+  // The decision's rate: over its stopped rollouts, in a fixed order.
+  double gained = 0, stopped_steps = 0;
+  for (std::size_t t = 0; t < traces.size(); ++t) {
+    if (!candidates[t / seeds].reachable || traces[t].done) continue;
+    gained += traces[t].gained;
+    stopped_steps += traces[t].steps;
+  }
+  const double rate = std::max(gained, 1.0) / std::max(stopped_steps, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
     RolloutCost& out = costs[i];
     out = RolloutCost{};
@@ -88,15 +108,29 @@ void RolloutEvaluator::evaluate(const RolloutMap& world, const Belief& belief, C
       continue;
     }
     for (std::size_t m = 0; m < seeds; ++m) {
-      const std::size_t t = i * seeds + m;
-      out.cost += cost[t];
-      out.steps += static_cast<double>(steps[t]);
-      // A rollout is cut when its cost exceeds its simulated steps.
-      out.cut = out.cut || cost[t] > static_cast<double>(steps[t]);
+      const Trace& t = traces[i * seeds + m];
+      const double cost = t.done ? t.steps
+                          : terminal_ == RolloutTerminal::OwnRate
+                              ? ownRateCost(t.steps, t.unexplored, t.gained)
+                              : t.steps + t.unexplored / rate;
+      out.cost += cost;
+      out.steps += t.steps;
+      // A rollout is cut when it stopped before covering C.
+      out.cut = out.cut || !t.done;
     }
     out.cost /= static_cast<double>(seeds);
     out.steps /= static_cast<double>(seeds);
   }
+}
+
+const char* rolloutTerminalName(RolloutTerminal terminal) noexcept {
+  return terminal == RolloutTerminal::OwnRate ? "own-rate" : "decision-rate";
+}
+
+RolloutTerminal parseRolloutTerminal(std::string_view text, std::string_view what) {
+  if (text == "own-rate") return RolloutTerminal::OwnRate;
+  if (text == "decision-rate") return RolloutTerminal::DecisionRate;
+  throw ParameterError(std::string(what), std::string(text), "own-rate or decision-rate");
 }
 
 int cheapestCandidate(std::span<const Candidate> candidates, std::span<const RolloutCost> costs,

@@ -8,6 +8,7 @@
 
 #include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
+#include "scout/rollout/rollout.hpp"
 #include "support/temp_dir.hpp"
 
 namespace scout::experiment {
@@ -152,6 +153,35 @@ TEST(DatasetDesign, RefusesALookaheadBaseAndTwoSizes) {
       << base;
   const std::string sizes = parseError(replaced(kGood, "size = 30", "sizes = [30, 40]"));
   EXPECT_NE(sizes.find("d.toml:11: rows[0].sizes: expected one size"), std::string::npos) << sizes;
+}
+
+// Horizon-cut rows may extrapolate at the decision's rate (rollout.hpp); a
+// DAgger round collects with the learned planner and its model.
+TEST(DatasetDesign, ReadsTheRolloutTerminalAndALearnedCollector) {
+  const DatasetDesign own = parseDatasetDesign(kGood, "tiny.toml", kData);
+  EXPECT_EQ(own.rows[0].params.rollout_terminal, RolloutTerminal::OwnRate);
+  const DatasetDesign rate = parseDatasetDesign(
+      replaced(kGood, "every = 3", "every = 3\nrollout_terminal = \"decision-rate\""), "t.toml",
+      kData);
+  EXPECT_EQ(rate.rows[0].params.rollout_terminal, RolloutTerminal::OwnRate);
+  EXPECT_EQ(rate.rows[1].params.rollout_terminal, RolloutTerminal::DecisionRate);
+  const std::string bad =
+      parseError(replaced(kGood, "every = 3", "every = 3\nrollout_terminal = \"own\""));
+  EXPECT_NE(bad.find("d.toml:34: rows[1].rollout_terminal:"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("own-rate or decision-rate"), std::string::npos) << bad;
+
+  const std::string learned = replaced(kGood, "planner = \"cost-utility\"\nalpha = 1\nbeta = 15",
+                                       "planner = \"learned\"\nmodel = \"m.json\"\nN = 30");
+  const DatasetDesign dagger = parseDatasetDesign(learned, "t.toml", kData);
+  for (const DatasetDesignRow& row : dagger.rows) {
+    EXPECT_EQ(row.params.planner.name, "learned");
+    EXPECT_EQ(row.params.planner_model, kData / "m.json");
+    EXPECT_EQ(row.params.planner.frontier.sampling.n, 30);
+  }
+  const std::string no_model = parseError(replaced(learned, "model = \"m.json\"\n", ""));
+  EXPECT_NE(no_model.find("give its file as model"), std::string::npos) << no_model;
+  const std::string stray = parseError(replaced(kGood, "alpha = 1", "model = \"m.json\""));
+  EXPECT_NE(stray.find("is for planner = \"learned\""), std::string::npos) << stray;
 }
 
 TEST(DatasetDesign, GeneratesEveryRowAndResumes) {

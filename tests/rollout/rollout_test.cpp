@@ -51,9 +51,14 @@ DecisionState stateAfter(int side, std::uint64_t seed, int decisions) {
 
 // Brute force: step the candidate's path on a belief copy, then the base
 // policy (reference evaluation, a fresh planner) until C is covered or the
-// horizon; cut rollouts extrapolated as rollout.hpp says.
-double bruteForceCost(const DecisionState& s, const std::vector<Cell>& path, std::uint64_t seed,
-                      int horizon) {
+// horizon: its steps, and the cells of C left unexplored and gained.
+struct BruteTrace {
+  double steps, unexplored, gained;
+  bool done;
+};
+
+BruteTrace bruteForceTrace(const DecisionState& s, const std::vector<Cell>& path,
+                           std::uint64_t seed, int horizon) {
   const SensorModel sensor;
   const Footprint footprint(sensor);
   Belief belief = s.belief;
@@ -84,10 +89,16 @@ double bruteForceCost(const DecisionState& s, const std::vector<Cell>& path, std
     if (d.best() == nullptr) break;
     walk(d.best()->path);
   }
-  const double st = static_cast<double>(steps);
-  if (covered() == s.target.coverable_count) return st;
-  const double unexplored = static_cast<double>(s.target.coverable_count - covered());
-  return st + unexplored * std::max(st, 1.0) / std::max(double(covered() - at_start), 1.0);
+  return {static_cast<double>(steps), static_cast<double>(s.target.coverable_count - covered()),
+          static_cast<double>(covered() - at_start), covered() == s.target.coverable_count};
+}
+
+// A cut rollout extrapolated at its own rate, as rollout.hpp says.
+double bruteForceCost(const DecisionState& s, const std::vector<Cell>& path, std::uint64_t seed,
+                      int horizon) {
+  const BruteTrace t = bruteForceTrace(s, path, seed, horizon);
+  if (t.done) return t.steps;
+  return t.steps + t.unexplored * std::max(t.steps, 1.0) / std::max(t.gained, 1.0);
 }
 
 TEST(RolloutEvaluator, EqualsBruteForceOnTinyMaps) {
@@ -116,6 +127,54 @@ TEST(RolloutEvaluator, EqualsBruteForceOnTinyMaps) {
     }
   }
   EXPECT_GE(compared, 12);
+}
+
+// The decision rate: one rate, sum of gains over sum of steps of the stopped
+// rollouts of every candidate and seed, extrapolates each stopped rollout.
+TEST(RolloutEvaluator, DecisionRateSharesOneRateAcrossCandidates) {
+  int cut = 0;
+  for (const std::uint64_t seed : {3u, 8u, 21u}) {
+    const DecisionState s = stateAfter(24, seed, 2);
+    ASSERT_GE(s.decision.candidates.size(), 2U);
+    const int horizon = 20;
+    RolloutEvaluator rollouts(defaultPlannerConfig("cost-utility"), SensorModel{}, horizon, 2, 2);
+    rollouts.setTerminal(RolloutTerminal::DecisionRate);
+    std::vector<RolloutCost> costs(s.decision.candidates.size());
+    rollouts.evaluate(RolloutMap{s.truth, s.target}, s.belief, s.agent, s.decision.candidates,
+                      seed * 7, costs);
+    std::vector<BruteTrace> traces;
+    double gained = 0, steps = 0;
+    for (const Candidate& c : s.decision.candidates) {
+      for (const std::uint64_t m : {0u, 1u}) {
+        if (!c.reachable) continue;
+        traces.push_back(bruteForceTrace(s, c.path, deriveSeed(seed * 7, m), horizon));
+        if (!traces.back().done) gained += traces.back().gained, steps += traces.back().steps;
+      }
+    }
+    const double rate = std::max(gained, 1.0) / std::max(steps, 1.0);
+    std::size_t t = 0;
+    for (std::size_t i = 0; i < costs.size(); ++i) {
+      if (!s.decision.candidates[i].reachable) {
+        EXPECT_TRUE(std::isinf(costs[i].cost));
+        continue;
+      }
+      double expected = 0;
+      for (int m = 0; m < 2; ++m, ++t) {
+        const BruteTrace& b = traces[t];
+        expected += b.done ? b.steps : b.steps + b.unexplored / rate;
+        cut += b.done ? 0 : 1;
+      }
+      EXPECT_NEAR(costs[i].cost, expected / 2, 1e-9 * expected) << "seed " << seed << " " << i;
+    }
+  }
+  EXPECT_GE(cut, 6);  // the horizon stops most of them
+}
+
+TEST(RolloutEvaluator, TerminalNamesRoundTrip) {
+  for (const RolloutTerminal t : {RolloutTerminal::OwnRate, RolloutTerminal::DecisionRate}) {
+    EXPECT_EQ(parseRolloutTerminal(rolloutTerminalName(t), "terminal"), t);
+  }
+  EXPECT_THROW(parseRolloutTerminal("own", "terminal"), ParameterError);
 }
 
 TEST(RolloutEvaluator, CostsDoNotDependOnThreads) {

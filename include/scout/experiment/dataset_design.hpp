@@ -8,7 +8,8 @@
 /// Format. Top-level keys, every row's defaults: name, episodes (per map, 1),
 /// every (2), planner ("cost-utility"), alpha, beta, N, k (the planner's
 /// own), with_nearest (false), rollout_base ("nearest"), rollout_horizon (0),
-/// rollout_seeds (1). Then [[rows]], each with
+/// rollout_seeds (1), rollout_terminal ("own-rate" or "decision-rate",
+/// rollout.hpp). Then [[rows]], each with
 ///   - name (the folder; letters, digits and _ . : + -) and base_seed;
 ///   - a map family with the keys of an experiment's [[map_sets]]: generator
 ///     with its parameters, one size (size = L or sizes = [[W, H]]) and

@@ -35,6 +35,7 @@
 #include "scout/io/map_file.hpp"
 #include "scout/learn/oracle.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/rollout.hpp"
 
 namespace scout::learn {
 
@@ -97,6 +98,8 @@ struct DatasetParams {
   PlannerConfig rollout_base = defaultPlannerConfig("cost-utility");
   int rollout_horizon = 0;
   int rollout_seeds = 1;
+  /// How a horizon-cut rollout's remaining steps are estimated (rollout.hpp).
+  RolloutTerminal rollout_terminal = RolloutTerminal::OwnRate;
   /// The cost-to-go model of a "learned" collecting planner (DAgger); its
   /// content hash goes into the card.
   std::filesystem::path planner_model;

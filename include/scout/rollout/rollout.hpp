@@ -9,8 +9,14 @@
 /// Cost of one rollout [steps]: the steps simulated, s. When the rollout stops
 /// at the horizon H (or the base policy finds no frontier) with u cells of C
 /// still unexplored, after g cells of C were gained during the rollout, the
-/// remaining steps are extrapolated at the rollout's own rate:
-///   cost = s + u * s / max(g, 1).
+/// remaining steps are extrapolated (RolloutTerminal):
+///   own rate       cost = s + u * s / max(g, 1), each rollout at its own rate
+///                  (the default);
+///   decision rate  cost = s + u / rho, rho = (sum of g) / (sum of s) over the
+///                  decision's stopped rollouts, one rate for all of its
+///                  candidates: they then differ by the cells they left
+///                  unexplored, not by the noise of each one's early rate
+///                  (labels of horizon-cut datasets, learn/dataset.hpp).
 /// A candidate's cost is the mean over its rollout seeds.
 ///
 /// Seeds: rollout m of every candidate runs the base policy with
@@ -21,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "scout/heuristic/candidate.hpp"
@@ -30,6 +37,12 @@
 #include "scout/world/sensor.hpp"
 
 namespace scout {
+
+/// How a stopped rollout's remaining steps are estimated (file comment).
+enum class RolloutTerminal { OwnRate, DecisionRate };
+/// "own-rate", "decision-rate"; the parse throws ParameterError naming `what`.
+const char* rolloutTerminalName(RolloutTerminal terminal) noexcept;
+RolloutTerminal parseRolloutTerminal(std::string_view text, std::string_view what);
 
 /// The outcome of a candidate's rollouts.
 struct RolloutCost {
@@ -66,6 +79,8 @@ class RolloutEvaluator {
                      std::span<const Cell> path, std::uint64_t rollout_seed, std::size_t worker = 0,
                      std::int64_t* simulated_steps = nullptr);
 
+  void setTerminal(RolloutTerminal terminal) noexcept { terminal_ = terminal; }
+  [[nodiscard]] RolloutTerminal terminal() const noexcept { return terminal_; }
   [[nodiscard]] int horizon() const noexcept { return horizon_; }
   [[nodiscard]] int seeds() const noexcept { return seeds_; }
   [[nodiscard]] int threads() const noexcept { return threads_; }
@@ -79,7 +94,16 @@ class RolloutEvaluator {
   int horizon_;
   int seeds_;
   int threads_;
+  RolloutTerminal terminal_ = RolloutTerminal::OwnRate;
   std::vector<std::unique_ptr<Worker>> workers_;
+  /// What one rollout reached: its steps, and for a stopped one the cells of C
+  /// still unexplored and those gained on the way.
+  struct Trace {
+    double steps = 0, unexplored = 0, gained = 0;
+    bool done = false;
+  };
+  Trace trace(const RolloutMap& world, const Belief& belief, Cell agent, std::span<const Cell> path,
+              std::uint64_t rollout_seed, std::size_t worker);
 };
 
 /// Index of the reachable candidate with the lowest cost; ties go to
