@@ -135,6 +135,25 @@ add_library(scout_viz
 add_library(scout::viz ALIAS scout_viz)
 target_link_libraries(scout_viz PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_io GIF::GIF)
 
+# --- scout::optimum: how far from optimal (issue 24). The bracket LB <= OPT <= UB
+# of the offline coverage walk on the true map and the exact search on small
+# maps; above grid, world, search and the episode's scan, below planners and
+# experiments. GLPK (Debian's libglpk-dev) solves its one LP. -------------------------
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(scout_optimum
+  src/optimum/coverage_problem.cpp
+  src/optimum/walk_replay.cpp
+  src/optimum/upper_bound.cpp
+  src/optimum/lp_bound.cpp
+  src/optimum/lower_bound.cpp
+  src/optimum/exact_search.cpp
+  src/optimum/optimum.cpp
+)
+add_library(scout::optimum ALIAS scout_optimum)
+target_include_directories(scout_optimum SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(scout_optimum PUBLIC scout_core PRIVATE $<BUILD_INTERFACE:scout_warnings> ${GLPK_LIBRARY})
+
 # --- scout::experiment: configs, runner, results store, statistics, reports. It
 # loads no model (experiment/model_files.hpp), so it needs no libtorch;
 # scout::experiment_learn (below scout::learn) checks and loads models. --------
@@ -230,7 +249,7 @@ target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn
 
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
-set_target_properties(scout_core scout_io scout_viz scout_experiment scout_learn_core scout_learn
+set_target_properties(scout_core scout_io scout_viz scout_optimum scout_experiment scout_learn_core scout_learn
                       scout_run scout_paper scout_experiment_learn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- the scout command-line tool. ---------------------------------------------------
@@ -249,8 +268,9 @@ if(SCOUT_BUILD_CLI)
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
     apps/scout/world_options.cpp
+    apps/scout/optimum_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_optimum scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
+  # The LP of the optimum's lower bound (include/scout/optimum/lp_bound.hpp).
+  libglpk-dev
   libtorch-dev
   # The Python package: pybind11 against Debian's /usr/bin/python3, its tests, and
   # PyTorch for H3 models written in Python.

@@ -20,6 +20,8 @@ void addReproduceCommand(CLI::App& app, int& exit_code);
 void addReproduceH4Command(CLI::App& reproduce, int& exit_code);
 void addDatasetCommand(CLI::App& app, int& exit_code);
 void addTrainCommand(CLI::App& app, int& exit_code);
+/// `scout optimum`: the bracket LB <= OPT <= UB of the offline coverage walk.
+void addOptimumCommand(CLI::App& app, int& exit_code);
 
 /// The shipped H3 model (core/data_dir.hpp), or its name relative to the
 /// current folder when no shipped files are found.

@@ -267,3 +267,40 @@ TEST(CliPath, MatchesOnlyUnderTheBenchmarksMotionModel) {
 }
 
 }  // namespace
+
+namespace {
+
+// `scout optimum` writes the bracket LB <= OPT <= UB and the UB walk.
+TEST_F(Cli, OptimumWritesTheBracketAndTheWalk) {
+  const Result r = scout("optimum --size 12 --seed 3 -r 2 --exact --out " + path("opt"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"optimum.json", "walk.csv", "walk.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "opt" / f)) << f;
+  }
+  const auto j = nlohmann::json::parse(slurp(dir_ / "opt" / "optimum.json"));
+  const auto& result = j["result"];
+  EXPECT_TRUE(result["feasible"].get<bool>());
+  const long lb = result["lb"].get<long>();
+  const long ub = result["ub"].get<long>();
+  EXPECT_LE(lb, ub);
+  EXPECT_EQ(result["upper"]["walk"].size(), static_cast<std::size_t>(ub) + 1);
+  EXPECT_EQ(j["params"]["sensor"]["radius"], 2);
+  if (result["exact"]["status"] == "solved") {
+    EXPECT_LE(lb, result["exact"]["steps"].get<long>());
+    EXPECT_LE(result["exact"]["steps"].get<long>(), ub);
+  }
+}
+
+TEST_F(Cli, OptimumRefusesBadParameters) {
+  for (const auto& [args, expected] :
+       std::vector<std::pair<std::string, std::string>>{{"-r 0", "sensor radius r"},
+                                                        {"--time-limit 0", "time_limit_s"},
+                                                        {"--max-states 0", "max_states"},
+                                                        {"--start 99,99", "start"}}) {
+    const Result r = scout("optimum --size 12 --quiet " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+}  // namespace
