@@ -174,9 +174,11 @@ add_library(scout_experiment
   src/experiment/floorplans.cpp
   src/experiment/generalize.cpp
   src/experiment/dataset_design.cpp
+  src/experiment/optimum_cache.cpp
+  src/experiment/optimum_study.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
-target_link_libraries(scout_experiment PUBLIC scout_core scout_io scout_learn_core
+target_link_libraries(scout_experiment PUBLIC scout_core scout_io scout_learn_core scout_optimum
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> SQLite::SQLite3
                               tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -22,6 +22,7 @@
 #include "scout/experiment/floorplans.hpp"
 #include "scout/experiment/generalize.hpp"
 #include "scout/experiment/learn_model_files.hpp"
+#include "scout/experiment/optimum_study.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/io/atomic_file.hpp"
 #include "scout/paper/beyond.hpp"
@@ -508,6 +509,46 @@ void floorplansCommand(const BeyondCli& o) {
   writeReportAndSay(report, out);
 }
 
+// `reproduce optimum`: configs/optimum.toml with its optimum cache, run, the
+// tables of steps / UB and steps / LB, the report and the figure. The results
+// stay in the work folder unless --db says otherwise, so a second run computes
+// no optimum again.
+void optimumCommand(const BeyondCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OptimumDesign design;
+  design.quick = o.quick;
+  const ExperimentConfig config = optimumStudyConfig(o.config, design, learnModelFiles());
+  const std::filesystem::path work =
+      !o.out.empty() ? std::filesystem::path(o.out)
+                     : std::filesystem::path(o.work) / (o.quick ? "optimum-quick" : "optimum");
+  std::filesystem::create_directories(work);
+  const std::string db = !o.db.empty() ? o.db : (work / "results.sqlite").string();
+  const auto [run, run_s, report, against] = runAndReport(config, db, o.jobs, o.quiet);
+  std::cout << config.name << "\n\n"
+            << "Every planner against the offline optimum of its map and start (LB <= OPT <= "
+               "UB, docs/optimum.md), "
+            << config.episodes << " episode(s) per map, optimum time limit "
+            << formatNumber(config.optimum.time_limit_s) << " s per map.\n\n"
+            << optimumTable(report, config) << "\n";
+  std::printf("optimum: %zu computed, %zu cached, %.1f s\n", run.optima_computed, run.optima_cached,
+              run.optimum_s);
+  printRunLine(run, run_s, o.jobs, t0,
+               o.quick ? ". --quick: 2 maps of 20 x 20 per family, 1 episode; NOT the design of "
+                         "the README's table"
+                       : "");
+  writeReportAndSay(report, (work / "report").string());
+  io::writeFileAtomically(work / "optimum.csv", optimumCsv(report, config));
+  io::writeFileAtomically(work / "optimum.md",
+                          "# " + config.name + "\n\n" + optimumTable(report, config));
+  const std::string why = runPlotScript(
+      "plot_optimum.py",
+      {(work / "optimum.csv").string(), (work / "optimum.png").string(), "--title", config.name});
+  std::cout << "wrote " << (work / "optimum.md").string() << ", " << (work / "optimum.csv").string()
+            << (why.empty() ? " and " + (work / "optimum.png").string()
+                            : " (no figure: " + why + ")")
+            << "\n";
+}
+
 struct GeneralizeCli {
   bool development = false;
   bool quick = false;
@@ -683,6 +724,10 @@ void addReproduceCommand(CLI::App& app, int& exit_code) {
   withConfig("floorplans",
              "HouseExpo floor plans with a 4 m laser: every planner against cost-utility 1:15",
              defaultFloorplansConfig(), floorplansCommand);
+  withConfig("optimum",
+             "How far from optimal: steps / UB and steps / LB of every planner, L = 30 .. 100 "
+             "and rooms",
+             defaultOptimumConfig(), optimumCommand);
   auto g = std::make_shared<GeneralizeCli>();
   CLI::App* generalize = cmd->add_subcommand(
       "generalize",

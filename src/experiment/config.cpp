@@ -78,6 +78,14 @@ void MapSetSpec::validate() const {
                                 std::numeric_limits<std::int64_t>::max());
 }
 
+void OptimumSettings::validate() const {
+  if (!(time_limit_s > 0 && time_limit_s <= 3600)) {
+    throw ParameterError("optimum_time_limit", formatNumber(time_limit_s),
+                         "a number of seconds in (0, 3600]");
+  }
+  requireInRange("optimum_perturbations", perturbations, 0, 1000000);
+}
+
 int ExperimentConfig::plannerIndex(const std::string& label) const noexcept {
   for (std::size_t i = 0; i < planners.size(); ++i) {
     if (planners[i].label == label) return static_cast<int>(i);
@@ -88,6 +96,7 @@ int ExperimentConfig::plannerIndex(const std::string& label) const noexcept {
 void ExperimentConfig::validate() const {
   requireInRange("episodes", episodes, 1, 100000);
   world.validate();
+  optimum.validate();
   if (map_sets.empty()) throw ParameterError("map_sets", "none", "at least one map set");
   if (planners.empty()) throw ParameterError("planners", "none", "at least one planner");
   std::set<std::string> names;
@@ -520,6 +529,19 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   config.episodes = top.integerIn("episodes", config.episodes, 1, 100000);
   const std::string start = top.oneOf("start", "per-map", {"per-map", "per-episode", "marker"});
   const std::string default_baseline = top.string("baseline").value_or("");
+  if (auto v = top.boolean("optimum")) config.optimum.enabled = *v;
+  for (const char* key : {"optimum_time_limit", "optimum_perturbations"}) {
+    if (top.has(key) && !config.optimum.enabled) top.fail(key, "applies only with optimum = true");
+  }
+  if (auto v = top.number("optimum_time_limit")) {
+    if (!(*v > 0 && *v <= 3600)) {
+      top.fail("optimum_time_limit",
+               "expected a number of seconds in (0, 3600], got " + formatNumber(*v));
+    }
+    config.optimum.time_limit_s = *v;
+  }
+  config.optimum.perturbations =
+      top.integerIn("optimum_perturbations", config.optimum.perturbations, 0, 1000000);
 
   if (const toml::table* world = top.table("world")) {
     TableReader r(*world, "world", source_name);
@@ -622,6 +644,11 @@ std::string configToToml(const ExperimentConfig& c) {
   if (!c.name.empty()) root.insert("name", c.name);
   root.insert("episodes", c.episodes);
   root.insert("start", toString(c.world.start));
+  if (c.optimum.enabled) {
+    root.insert("optimum", true);
+    root.insert("optimum_time_limit", c.optimum.time_limit_s);
+    root.insert("optimum_perturbations", c.optimum.perturbations);
+  }
   // The world's one serializer (its job params); the start policy is a
   // top-level key in TOML, and a noise seed a TOML integer, not a string.
   toml::table world;

@@ -60,6 +60,14 @@ double meanOf(const std::vector<double>& v) {
 struct MapData {
   std::vector<double> steps;  // successful episodes
   std::array<std::vector<double>, 3> steps_to;
+  // Successful episodes with an optimum: steps / UB, steps / LB, and the
+  // optimum's LB, UB, gap and whether a time limit bound.
+  std::vector<double> to_ub;
+  std::vector<double> to_lb;
+  std::vector<double> lb;
+  std::vector<double> ub;
+  std::vector<double> gap;
+  bool limited = false;
 };
 
 struct GroupData {
@@ -143,6 +151,21 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     if (parts.size() != 5) throw Error(report.database + ": malformed job key " + key);
     ++cells[{parts[0], parts[1], parts[3]}].planned;
   }
+  // The optimum cache under the settings the experiment ran with.
+  std::map<std::tuple<std::string, std::string, int, int, int>, OptimumRow> optima;
+  if (const auto settings = store.meta("optimum")) {
+    std::string hash;
+    try {
+      hash = nlohmann::json::parse(*settings).at("params_hash").get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(report.database + ": corrupt meta value optimum: " + e.what());
+    }
+    for (MapOptimum& m : store.mapOptima(hash)) {
+      const Cell start = m.optimum.start;
+      optima.emplace(std::make_tuple(m.map_set, m.map_group, m.map_index, start.x, start.y),
+                     std::move(m.optimum));
+    }
+  }
   const std::vector<ResultRow> results = store.results();
   report.results = results.size();
   for (const ResultRow& r : results) {
@@ -168,6 +191,18 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
                                                              : static_cast<double>(r.steps));
     for (std::size_t k = 0; k < 3; ++k) {
       if (r.steps_to[k] >= 0) m.steps_to[k].push_back(static_cast<double>(r.steps_to[k]));
+    }
+    const auto opt =
+        optima.find(std::make_tuple(r.map_set, r.map_group, r.map_index, r.start.x, r.start.y));
+    if (opt != optima.end() && opt->second.feasible && opt->second.ub > 0) {
+      const OptimumRow& o = opt->second;
+      const auto steps = static_cast<double>(r.steps);
+      m.to_ub.push_back(steps / static_cast<double>(o.ub));
+      if (o.lb > 0) m.to_lb.push_back(steps / static_cast<double>(o.lb));
+      m.lb.push_back(static_cast<double>(o.lb));
+      m.ub.push_back(static_cast<double>(o.ub));
+      m.gap.push_back(static_cast<double>(o.ub - o.lb) / static_cast<double>(o.ub));
+      m.limited = m.limited || o.limited;
     }
   }
 
@@ -222,6 +257,29 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
         if (!data.steps_to[k].empty()) per_map.push_back(meanOf(data.steps_to[k]));
       }
       g.steps_to[k] = meanOf(per_map);
+    }
+    std::vector<double> to_ub;
+    std::vector<double> to_lb;
+    std::vector<double> lb;
+    std::vector<double> ub;
+    std::vector<double> gap;
+    for (const auto& [index, data] : c.maps) {
+      if (data.to_ub.empty()) continue;
+      to_ub.push_back(meanOf(data.to_ub));
+      if (!data.to_lb.empty()) to_lb.push_back(meanOf(data.to_lb));
+      lb.push_back(meanOf(data.lb));
+      ub.push_back(meanOf(data.ub));
+      gap.push_back(meanOf(data.gap));
+      g.optimum.limited += data.limited ? 1 : 0;
+    }
+    g.optimum.maps = to_ub.size();
+    if (g.optimum.maps > 0) {
+      report.has_optimum = true;
+      g.optimum.to_ub = meanInterval(to_ub, options.level);
+      g.optimum.to_lb = meanInterval(to_lb, options.level);
+      g.optimum.lb = meanOf(lb);
+      g.optimum.ub = meanOf(ub);
+      g.optimum.gap = meanOf(gap);
     }
     report.rows.push_back(std::move(g));
     if (!c.rows.empty()) report.bands.push_back(makeBand(key, c));
@@ -361,6 +419,37 @@ std::string reportMarkdown(const Report& r) {
     out << "\n(!) episodes: not every planned job has a result yet (run the experiment again "
            "to finish it).\n";
   }
+  if (r.has_optimum) {
+    out << "\n## How far from optimal\n\n"
+        << "| map set | size | planner | maps | LB | UB | gap % | steps / UB | " << level
+        << " CI | steps / LB | " << level << " CI |\n"
+        << "|---|---|---|---:|---:|---:|---:|---:|---|---:|---|\n";
+    bool limited = false;
+    for (const GroupStats& g : r.rows) {
+      if (g.optimum.maps == 0) continue;
+      const OptimumRatios& o = g.optimum;
+      std::string maps = std::to_string(o.maps);
+      if (o.limited > 0) {
+        maps += " (" + std::to_string(o.limited) + " limited)";
+        limited = true;
+      }
+      out << "| " << g.map_set << " | " << g.map_group << " | " << g.planner << " | " << maps
+          << " | " << fixed(o.lb, 1) << " | " << fixed(o.ub, 1) << " | " << fixed(100 * o.gap, 1)
+          << " | " << fixed(o.to_ub.mean, 3) << " | " << interval(o.to_ub.lo, o.to_ub.hi, 3)
+          << " | " << fixed(o.to_lb.mean, 3) << " | " << interval(o.to_lb.lo, o.to_lb.hi, 3)
+          << " |\n";
+    }
+    out << "\nThe offline optimum OPT of each map and start, on the true map with the "
+           "episodes' sensor, motion and end rule, bracketed LB <= OPT <= UB (docs/optimum.md). "
+           "LB, UB: means over the maps; gap: mean (UB - LB) / UB. steps / UB and steps / LB: "
+           "per map the mean over its successful episodes, then the mean over maps with a t "
+           "interval; the planner takes between steps / UB and steps / LB times the optimum "
+           "(always in steps).\n";
+    if (limited) {
+      out << "\n(limited): maps whose optimum ran into its time limit (optimum_time_limit); "
+             "their bracket is wider than it could be, and may differ on another machine.\n";
+    }
+  }
   return out.str();
 }
 
@@ -369,7 +458,8 @@ std::string reportCsv(const Report& r) {
   out << "map_set,map_group,width,height,planner,planned,episodes,failed,maps,mu,sigma,mu_se,"
          "mu_lo,mu_hi,steps_to_90,steps_to_95,steps_to_99,decisions,wall_ms,baseline,pairs,s,"
          "s_se,s_lo,s_hi,diff_mean,diff_lo,diff_hi,wilcoxon_w_plus,wilcoxon_n,wilcoxon_p,"
-         "wilcoxon_exact,level\n";
+         "wilcoxon_exact,level,opt_maps,opt_lb,opt_ub,opt_gap,steps_over_ub,steps_over_ub_lo,"
+         "steps_over_ub_hi,steps_over_lb,steps_over_lb_lo,steps_over_lb_hi\n";
   const auto num = [](double v) {
     if (!std::isfinite(v)) return std::string();
     char buffer[64];
@@ -389,7 +479,15 @@ std::string reportCsv(const Report& r) {
         << (cmp ? num(g.difference.mean) : "") << ',' << (cmp ? num(g.difference.lo) : "") << ','
         << (cmp ? num(g.difference.hi) : "") << ',' << (cmp ? num(g.wilcoxon.w_plus) : "") << ','
         << (cmp ? std::to_string(g.wilcoxon.n) : "") << ',' << (cmp ? num(g.wilcoxon.p) : "") << ','
-        << (cmp ? (g.wilcoxon.exact ? "1" : "0") : "") << ',' << num(r.level) << '\n';
+        << (cmp ? (g.wilcoxon.exact ? "1" : "0") : "") << ',' << num(r.level) << ',';
+    const OptimumRatios& o = g.optimum;
+    if (o.maps == 0) {
+      out << ",,,,,,,,,,\n";
+    } else {
+      out << o.maps << ',' << num(o.lb) << ',' << num(o.ub) << ',' << num(o.gap) << ','
+          << num(o.to_ub.mean) << ',' << num(o.to_ub.lo) << ',' << num(o.to_ub.hi) << ','
+          << num(o.to_lb.mean) << ',' << num(o.to_lb.lo) << ',' << num(o.to_lb.hi) << '\n';
+    }
   }
   return out.str();
 }
@@ -403,6 +501,7 @@ std::string reportJson(const Report& r) {
   j["metric"] = toString(r.metric);
   j["jobs"] = r.jobs;
   j["results"] = r.results;
+  j["optimum"] = r.has_optimum;
   Json rows = Json::array();
   for (const GroupStats& g : r.rows) {
     Json row;
@@ -438,6 +537,18 @@ std::string reportJson(const Report& r) {
                        {"zeros", g.wilcoxon.zeros},   {"z", number(g.wilcoxon.z)},
                        {"p", number(g.wilcoxon.p)},   {"exact", g.wilcoxon.exact}};
       row["comparison"] = c;
+    }
+    if (g.optimum.maps > 0) {
+      const OptimumRatios& o = g.optimum;
+      row["optimum"] = {{"maps", o.maps},
+                        {"limited", o.limited},
+                        {"lb", number(o.lb)},
+                        {"ub", number(o.ub)},
+                        {"gap", number(o.gap)},
+                        {"steps_over_ub", number(o.to_ub.mean)},
+                        {"steps_over_ub_interval", {number(o.to_ub.lo), number(o.to_ub.hi)}},
+                        {"steps_over_lb", number(o.to_lb.mean)},
+                        {"steps_over_lb_interval", {number(o.to_lb.lo), number(o.to_lb.hi)}}};
     }
     rows.push_back(row);
   }

@@ -19,6 +19,7 @@
 #include "scout/core/random.hpp"
 #include "scout/core/seed_rules.hpp"
 #include "scout/core/worker_pool.hpp"
+#include "scout/experiment/optimum_cache.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
@@ -228,6 +229,14 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
     if (!added.empty() && !options.dry_run) {
       store->addJobs(added, unionMeta(stored, meta));
     }
+  }
+
+  if (config.optimum.enabled && !options.dry_run) {
+    const OptimumSummary optima = computeOptima(config, jobs, *store, options.jobs,
+                                                options.shard_index, options.shard_count, log);
+    summary.optima_computed = optima.computed;
+    summary.optima_cached = optima.cached;
+    summary.optimum_s = optima.wall_s;
   }
 
   const std::unordered_set<std::string> finished =

@@ -483,6 +483,38 @@ struct ResultStore::Impl {
     upgraded = true;
   }
 
+  // The optimum cache (experiment/optimum_cache.hpp), made on first use.
+  void ensureOptimumTables() {
+    if (optimum_tables) return;
+    db.exec(R"sql(
+CREATE TABLE IF NOT EXISTS optimum(
+  map_fingerprint TEXT NOT NULL,
+  start_x INTEGER NOT NULL,
+  start_y INTEGER NOT NULL,
+  params_hash TEXT NOT NULL,
+  params TEXT NOT NULL,
+  feasible INTEGER NOT NULL,
+  coverable INTEGER NOT NULL,
+  lb INTEGER NOT NULL,
+  ub INTEGER NOT NULL,
+  lp_status TEXT NOT NULL,
+  greedy INTEGER NOT NULL,
+  limited INTEGER NOT NULL,
+  lb_seconds REAL NOT NULL,
+  ub_seconds REAL NOT NULL,
+  seconds REAL NOT NULL,
+  computed_at TEXT NOT NULL,
+  PRIMARY KEY (map_fingerprint, start_x, start_y, params_hash)) STRICT;
+CREATE TABLE IF NOT EXISTS map_fingerprints(
+  map_set TEXT NOT NULL,
+  map_group TEXT NOT NULL,
+  map_index INTEGER NOT NULL,
+  map_fingerprint TEXT NOT NULL,
+  PRIMARY KEY (map_set, map_group, map_index)) STRICT;
+)sql");
+    optimum_tables = true;
+  }
+
   std::string computeFingerprint() {
     std::vector<std::pair<std::string, std::string>> all;
     sql::Statement s(db, "SELECT job_key, params FROM jobs");
@@ -495,7 +527,36 @@ struct ResultStore::Impl {
   sql::Database db;
   std::unique_ptr<sql::Statement> insert;
   bool upgraded = false;
+  bool optimum_tables = false;
 };
+
+namespace {
+
+constexpr const char* kOptimumColumns =
+    "map_fingerprint, start_x, start_y, params_hash, params, feasible, coverable, lb, ub, "
+    "lp_status, greedy, limited, lb_seconds, ub_seconds, seconds";
+
+// Reads kOptimumColumns from column `first` on.
+OptimumRow readOptimum(const sql::Statement& s, int first) {
+  OptimumRow r;
+  r.map_fingerprint = s.text(first);
+  r.start = {static_cast<int>(s.integer(first + 1)), static_cast<int>(s.integer(first + 2))};
+  r.params_hash = s.text(first + 3);
+  r.params = s.text(first + 4);
+  r.feasible = s.integer(first + 5) != 0;
+  r.coverable = s.integer(first + 6);
+  r.lb = s.integer(first + 7);
+  r.ub = s.integer(first + 8);
+  r.lp_status = s.text(first + 9);
+  r.greedy = s.integer(first + 10);
+  r.limited = s.integer(first + 11) != 0;
+  r.lb_seconds = s.real(first + 12);
+  r.ub_seconds = s.real(first + 13);
+  r.seconds = s.real(first + 14);
+  return r;
+}
+
+}  // namespace
 
 ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) {
   if (mode != Mode::Create && !std::filesystem::is_regular_file(path)) {
@@ -626,6 +687,91 @@ std::vector<ResultRow> ResultStore::results() const {
   return rows;
 }
 
+void ResultStore::setMeta(const std::string& key, const std::string& value) {
+  impl_->setMeta(key, value);
+}
+
+std::optional<OptimumRow> ResultStore::optimum(const std::string& map_fingerprint, Cell start,
+                                               const std::string& params_hash) const {
+  if (!impl_->hasTable("optimum")) return std::nullopt;
+  sql::Statement s(impl_->db, std::string("SELECT ") + kOptimumColumns +
+                                  " FROM optimum WHERE map_fingerprint = ?1 AND start_x = ?2 "
+                                  "AND start_y = ?3 AND params_hash = ?4");
+  s.bind(1, map_fingerprint)
+      .bind(2, std::int64_t{start.x})
+      .bind(3, std::int64_t{start.y})
+      .bind(4, params_hash);
+  if (!s.step()) return std::nullopt;
+  return readOptimum(s, 0);
+}
+
+bool ResultStore::insertOptimum(const OptimumRow& r) {
+  impl_->ensureOptimumTables();
+  sql::Statement s(impl_->db, std::string("INSERT INTO optimum(") + kOptimumColumns +
+                                  ", computed_at) VALUES (" + placeholders(15) +
+                                  ", strftime('%Y-%m-%dT%H:%M:%fZ', 'now')) ON CONFLICT DO "
+                                  "NOTHING");
+  s.bind(1, r.map_fingerprint)
+      .bind(2, std::int64_t{r.start.x})
+      .bind(3, std::int64_t{r.start.y})
+      .bind(4, r.params_hash)
+      .bind(5, r.params)
+      .bind(6, std::int64_t{r.feasible ? 1 : 0})
+      .bind(7, r.coverable)
+      .bind(8, r.lb)
+      .bind(9, r.ub)
+      .bind(10, r.lp_status)
+      .bind(11, r.greedy)
+      .bind(12, std::int64_t{r.limited ? 1 : 0})
+      .bind(13, r.lb_seconds)
+      .bind(14, r.ub_seconds)
+      .bind(15, r.seconds);
+  s.run();
+  return sqlite3_changes(impl_->db.handle()) == 1;
+}
+
+void ResultStore::recordMapFingerprint(const std::string& map_set, const std::string& map_group,
+                                       int map_index, const std::string& map_fingerprint) {
+  impl_->ensureOptimumTables();
+  sql::Statement s(impl_->db,
+                   "INSERT INTO map_fingerprints VALUES (?1, ?2, ?3, ?4) ON CONFLICT DO NOTHING");
+  s.bind(1, map_set).bind(2, map_group).bind(3, std::int64_t{map_index}).bind(4, map_fingerprint);
+  s.run();
+}
+
+std::vector<MapOptimum> ResultStore::mapOptima(const std::string& params_hash) const {
+  std::vector<MapOptimum> out;
+  if (!impl_->hasTable("optimum") || !impl_->hasTable("map_fingerprints")) return out;
+  std::string columns;
+  for (const std::string c :
+       {"map_fingerprint", "start_x", "start_y", "params_hash", "params", "feasible", "coverable",
+        "lb", "ub", "lp_status", "greedy", "limited", "lb_seconds", "ub_seconds", "seconds"}) {
+    columns += ", o." + c;
+  }
+  sql::Statement s(impl_->db,
+                   "SELECT m.map_set, m.map_group, m.map_index" + columns +
+                       " FROM map_fingerprints m JOIN optimum o USING (map_fingerprint) "
+                       "WHERE o.params_hash = ?1 ORDER BY m.map_set, m.map_group, m.map_index, "
+                       "o.start_x, o.start_y");
+  s.bind(1, params_hash);
+  while (s.step()) {
+    MapOptimum m;
+    m.map_set = s.text(0);
+    m.map_group = s.text(1);
+    m.map_index = static_cast<int>(s.integer(2));
+    m.optimum = readOptimum(s, 3);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::size_t ResultStore::optimumCount() const {
+  if (!impl_->hasTable("optimum")) return 0;
+  sql::Statement s(impl_->db, "SELECT count(*) FROM optimum");
+  s.step();
+  return static_cast<std::size_t>(s.integer(0));
+}
+
 namespace {
 
 bool sameValue(sqlite3_value* a, sqlite3_value* b) {
@@ -743,6 +889,31 @@ ResultStore::MergeCounts ResultStore::mergeFrom(const std::vector<std::filesyste
       }
       existing.reset();
       ++counts.identical;
+    }
+    // The optimum cache: rows of a key already here are kept (they differ at
+    // most in their timings, or where a time limit bound).
+    if (sources[i].impl_->hasTable("optimum") && sources[i].impl_->hasTable("map_fingerprints")) {
+      impl_->ensureOptimumTables();
+      for (const char* table : {"optimum", "map_fingerprints"}) {
+        sql::Statement read_all(sources[i].impl_->db, std::string("SELECT * FROM ") + table);
+        const int columns = sqlite3_column_count(read_all.raw());
+        sql::Statement write(impl_->db, std::string("INSERT INTO ") + table + " VALUES (" +
+                                            placeholders(static_cast<std::size_t>(columns)) +
+                                            ") ON CONFLICT DO NOTHING");
+        while (read_all.step()) {
+          for (int c = 0; c < columns; ++c) {
+            if (sqlite3_bind_value(write.raw(), c + 1, sqlite3_column_value(read_all.raw(), c)) !=
+                SQLITE_OK) {
+              impl_->db.fail("merge " + std::string(table));
+            }
+          }
+          write.run();
+          write.reset();
+        }
+      }
+      if (const auto settings = sources[i].meta("optimum"); settings && !meta("optimum")) {
+        impl_->setMeta("optimum", *settings);
+      }
     }
   }
   t.commit();

@@ -10,6 +10,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   kill_test.cpp
   dataset_design_test.cpp
   generalize_test.cpp
+  optimum_cache_test.cpp
 )
 find_package(SQLite3 REQUIRED)
 target_link_libraries(scout_experiment_tests PRIVATE scout_experiment scout_experiment_learn SQLite::SQLite3
@@ -76,6 +77,19 @@ if(TARGET scout AND SCOUT_WITH_TORCH)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/floorplans_quick.cmake)
   set_tests_properties(scout_reproduce_quick_floorplans PROPERTIES
                        TIMEOUT 400 FIXTURES_REQUIRED reproduce_cache LABELS reproduce)
+endif()
+
+# How far from optimal (issue 24): configs/optimum.toml at 20 x 20, run twice
+# (the second run must find every optimum cached). Seconds; with or without
+# libtorch (without it, the paper's planner is left out).
+if(TARGET scout)
+  add_test(NAME scout_reproduce_quick_optimum
+           COMMAND ${CMAKE_COMMAND} -DSCOUT=$<TARGET_FILE:scout>
+                   -DCONFIG=${PROJECT_SOURCE_DIR}/configs/optimum.toml
+                   -DCACHE=${CMAKE_CURRENT_BINARY_DIR}/optimum-quick-cache
+                   -DWITH_TORCH=${SCOUT_WITH_TORCH}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/optimum_quick.cmake)
+  set_tests_properties(scout_reproduce_quick_optimum PROPERTIES TIMEOUT 120 LABELS reproduce)
 endif()
 
 # The shipped dataset design (configs/generalize_train.toml), one map per row.

@@ -551,5 +551,58 @@ TEST(ConfigTest, MapSetRestrictionsAreChecked) {
   EXPECT_THROW(parseExperimentConfig(bad_prior, "la.toml", "."), ParseError);
 }
 
+TEST(ConfigTest, OptimumKeys) {
+  const ExperimentConfig off = parseExperimentConfig(kValid, "exp.toml", ".");
+  EXPECT_FALSE(off.optimum.enabled);
+  const std::string on = std::string("optimum = true\noptimum_time_limit = 12.5\n") +
+                         "optimum_perturbations = 7\n" + kValid;
+  const ExperimentConfig c = parseExperimentConfig(on, "exp.toml", ".");
+  EXPECT_TRUE(c.optimum.enabled);
+  EXPECT_DOUBLE_EQ(c.optimum.time_limit_s, 12.5);
+  EXPECT_EQ(c.optimum.perturbations, 7);
+  // The round trip keeps them, and the optimum is no part of the jobs.
+  const ExperimentConfig back = parseExperimentConfig(configToToml(c), "back.toml", ".");
+  EXPECT_EQ(back.optimum, c.optimum);
+  const std::vector<Job> with = expandJobs(c);
+  const std::vector<Job> without = expandJobs(off);
+  ASSERT_EQ(with.size(), without.size());
+  for (std::size_t i = 0; i < with.size(); ++i) EXPECT_EQ(with[i].params, without[i].params);
+  // Defaults.
+  const ExperimentConfig d =
+      parseExperimentConfig(std::string("optimum = true\n") + kValid, "exp.toml", ".");
+  EXPECT_DOUBLE_EQ(d.optimum.time_limit_s, 60);
+  EXPECT_EQ(d.optimum.perturbations, 300);
+}
+
+TEST(ConfigTest, OptimumKeysRefuseBadValues) {
+  const auto message = [](const std::string& keys) { return parseFailure(keys + kValid); };
+  for (const char* bad : {"0", "-1", "3601", "1e9"}) {
+    const auto [line, what] =
+        message(std::string("optimum = true\noptimum_time_limit = ") + bad + "\n");
+    EXPECT_EQ(line, 2u) << bad;
+    EXPECT_NE(what.find("optimum_time_limit"), std::string::npos) << what;
+    EXPECT_NE(what.find("(0, 3600]"), std::string::npos) << what;
+  }
+  const auto [tl, type] = message("optimum = true\noptimum_time_limit = \"long\"\n");
+  EXPECT_NE(type.find("optimum_time_limit"), std::string::npos) << type;
+  const auto [pl, perturbations] = message("optimum = true\noptimum_perturbations = -1\n");
+  EXPECT_NE(perturbations.find("optimum_perturbations"), std::string::npos) << perturbations;
+  EXPECT_NE(perturbations.find("[0, 1000000]"), std::string::npos) << perturbations;
+  const auto [ol, not_bool] = message("optimum = 1\n");
+  EXPECT_NE(not_bool.find("optimum"), std::string::npos) << not_bool;
+  EXPECT_NE(not_bool.find("boolean"), std::string::npos) << not_bool;
+  const auto [nl, without] = message("optimum_time_limit = 30\n");
+  EXPECT_NE(without.find("applies only with optimum = true"), std::string::npos) << without;
+  // The struct's own check names the key too.
+  OptimumSettings s;
+  s.time_limit_s = 0;
+  try {
+    s.validate();
+    ADD_FAILURE() << "no ParameterError";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("optimum_time_limit"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace scout::experiment

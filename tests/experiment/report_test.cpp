@@ -124,6 +124,83 @@ TEST(ReportTest, MuSigmaSAndIntervalsByHand) {
   EXPECT_TRUE(swapped.rows[1].baseline.empty());
 }
 
+// The fixture with optima at the start (0, 0) of each map: map 0 LB 80 UB 90,
+// map 1 LB 160 UB 200, map 2 LB 200 UB 250 (and rows of other settings that
+// must not count).
+void addOptima(const fs::path& db) {
+  ResultStore store(db, ResultStore::Mode::Existing);
+  store.setMeta("optimum", R"({"params_hash":"h","params":{}})");
+  const std::int64_t lb[3] = {80, 160, 200};
+  const std::int64_t ub[3] = {90, 200, 250};
+  for (int map = 0; map < 3; ++map) {
+    const std::string fp = "f" + std::to_string(map);
+    store.recordMapFingerprint("s", "10x10", map, fp);
+    OptimumRow row;
+    row.map_fingerprint = fp;
+    row.start = Cell{0, 0};
+    row.params_hash = "h";
+    row.params = "{}";
+    row.feasible = true;
+    row.lb = lb[map];
+    row.ub = ub[map];
+    row.lp_status = "optimal";
+    row.limited = map == 2;
+    EXPECT_TRUE(store.insertOptimum(row));
+    EXPECT_FALSE(store.insertOptimum(row));  // kept, not duplicated
+    row.params_hash = "other";
+    row.lb = row.ub = 1;
+    EXPECT_TRUE(store.insertOptimum(row));
+  }
+}
+
+TEST(ReportTest, StepsOverTheOptimumByHand) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  {
+    const Report none = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly));
+    EXPECT_FALSE(none.has_optimum);
+    EXPECT_EQ(reportMarkdown(none).find("How far from optimal"), std::string::npos);
+  }
+  addOptima(dir / "r.sqlite");
+  const Report report = buildReport(ResultStore(dir / "r.sqlite", ResultStore::Mode::ReadOnly));
+  ASSERT_TRUE(report.has_optimum);
+  const OptimumRatios& b = report.rows[0].optimum;
+  const OptimumRatios& v = report.rows[1].optimum;
+  // b: steps / UB per map 100/90, (190 + 210)/2/200 = 1, 300/250 = 1.2;
+  // steps / LB 1.25, 1.25, 1.5.
+  EXPECT_EQ(b.maps, 3u);
+  EXPECT_EQ(b.limited, 1u);
+  EXPECT_NEAR(b.to_ub.mean, (100.0 / 90 + 1 + 1.2) / 3, 1e-12);
+  EXPECT_NEAR(b.to_lb.mean, 4.0 / 3, 1e-12);
+  const double sd_lb =
+      std::sqrt(((1.25 - 4.0 / 3) * (1.25 - 4.0 / 3) * 2 + (1.5 - 4.0 / 3) * (1.5 - 4.0 / 3)) / 2);
+  EXPECT_NEAR(b.to_lb.lo, 4.0 / 3 - 4.302652730 * sd_lb / std::sqrt(3.0), 1e-6);
+  EXPECT_NEAR(b.to_lb.hi, 4.0 / 3 + 4.302652730 * sd_lb / std::sqrt(3.0), 1e-6);
+  EXPECT_NEAR(b.lb, 440.0 / 3, 1e-12);
+  EXPECT_NEAR(b.ub, 180, 1e-12);
+  EXPECT_NEAR(b.gap, (10.0 / 90 + 0.2 + 0.2) / 3, 1e-12);
+  // v: the failed episode is left out: 90/90, 190/200, 270/250.
+  EXPECT_EQ(v.maps, 3u);
+  EXPECT_NEAR(v.to_ub.mean, (1 + 0.95 + 1.08) / 3, 1e-12);
+  EXPECT_NEAR(v.to_lb.mean, (90.0 / 80 + 190.0 / 160 + 270.0 / 200) / 3, 1e-12);
+
+  const std::string md = reportMarkdown(report);
+  EXPECT_NE(md.find("## How far from optimal"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s | 10x10 | b | 3 (1 limited) | 146.7 | 180.0 | 17.0 | 1.104 | ["),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 1.333 | [0.975, 1.692] |"), std::string::npos) << md;
+  const nlohmann::json j = nlohmann::json::parse(reportJson(report));
+  EXPECT_TRUE(j["optimum"].get<bool>());
+  EXPECT_NEAR(j["rows"][0]["optimum"]["steps_over_lb"].get<double>(), 4.0 / 3, 1e-12);
+  EXPECT_NEAR(j["rows"][0]["optimum"]["steps_over_lb_interval"][0].get<double>(), b.to_lb.lo,
+              1e-12);
+  EXPECT_NEAR(j["rows"][1]["optimum"]["steps_over_ub"].get<double>(), v.to_ub.mean, 1e-12);
+  EXPECT_EQ(j["rows"][0]["optimum"]["maps"].get<int>(), 3);
+  const std::string csv = reportCsv(report);
+  EXPECT_NE(csv.find(",opt_maps,opt_lb,opt_ub,opt_gap,steps_over_ub,"), std::string::npos);
+}
+
 TEST(ReportTest, TravelIsTheMetricWhenAsked) {
   TempFolder dir;
   makeFixture(dir / "r.sqlite");

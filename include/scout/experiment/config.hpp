@@ -110,12 +110,32 @@ struct PlannerSpec {
   }
 };
 
+/// The offline optimum of every map and start (issue 24, optimum/optimum.hpp):
+/// computed once with the world's sensor, motion and end rule, cached in the
+/// results database under the map's fingerprint (experiment/optimum_cache.hpp),
+/// and reported as steps / UB and steps / LB. Not in the job params: turning it
+/// on for a database adds its optima, never new jobs.
+struct OptimumSettings {
+  bool enabled = false;  ///< TOML `optimum`
+  /// Per map and start [s], (0, 3600] (`optimum_time_limit`): half for the UB's
+  /// local search, half for the LP of the LB. Within it the bracket is a pure
+  /// function of the map, the start and these settings; a row where it bound
+  /// says so (OptimumRow::limited).
+  double time_limit_s = 60;
+  /// UB perturbations per restart, 0 .. 10^6 (`optimum_perturbations`).
+  int perturbations = 300;
+  /// Throws ParameterError naming the TOML key and its range.
+  void validate() const;
+  friend bool operator==(const OptimumSettings&, const OptimumSettings&) = default;
+};
+
 struct ExperimentConfig {
   std::string name;
   int episodes = 10;  ///< episodes per map, 1 .. 100000 (a map set may override)
   WorldParams world;
   std::vector<MapSetSpec> map_sets;
   std::vector<PlannerSpec> planners;
+  OptimumSettings optimum;
   /// The file it was read from and its text (stored in the results database).
   std::string source_name;
   std::string source_text;

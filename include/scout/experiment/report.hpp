@@ -42,6 +42,23 @@ struct ReportOptions {
   void validate() const;
 };
 
+/// How many times the offline optimum a planner takes (issue 24), from the
+/// optimum cache of a database made with `optimum = true`. Per successful
+/// episode steps / UB and steps / LB of its map and start (always steps, also
+/// under ReportMetric::Travel; LB bounds travel too, so steps / LB <= travel /
+/// LB), averaged per map, then a mean over maps with a t interval
+/// (meanInterval), as mu. Maps whose optimum is infeasible, unknown or 0 are
+/// left out of that ratio.
+struct OptimumRatios {
+  std::size_t maps = 0;     ///< maps with an optimum and a successful episode
+  MeanInterval to_ub;       ///< steps / UB (>= OPT / UB, so at least ~1 in practice)
+  MeanInterval to_lb;       ///< steps / LB (an upper bound on steps / OPT)
+  double lb = 0;            ///< [steps] mean over those maps of LB
+  double ub = 0;            ///< [steps] mean over those maps of UB
+  double gap = 0;           ///< mean over those maps of (UB - LB) / UB
+  std::size_t limited = 0;  ///< of those maps, with a time limit that bound
+};
+
 /// One row: a planner on one group of maps (a map set at one size).
 struct GroupStats {
   std::string map_set;
@@ -68,6 +85,7 @@ struct GroupStats {
   Improvement improvement;  ///< S [%] and its interval
   MeanInterval difference;  ///< per-map mu_b - mu_v [steps]
   WilcoxonResult wilcoxon;  ///< on the per-map means, baseline minus variant
+  OptimumRatios optimum;    ///< maps = 0 when the database holds no optima
 };
 
 /// Coverage-vs-step band of a planner on a group: at each sampled step, the
@@ -91,6 +109,7 @@ struct Report {
   ReportMetric metric = ReportMetric::Steps;  ///< what mu and S are of
   std::size_t jobs = 0;
   std::size_t results = 0;
+  bool has_optimum = false;      ///< some row has OptimumRatios
   std::vector<GroupStats> rows;  ///< by map set, group, planner in config order
   std::vector<CoverageBand> bands;
 };

@@ -68,15 +68,20 @@ struct RunSummary {
   double wall_s = 0;             ///< [s] from the first job to the last commit
   double episode_s = 0;          ///< [s] summed wall time of the episodes run
   double write_s = 0;            ///< [s] spent inserting and committing results
+  /// With `optimum = true` (experiment/optimum_cache.hpp): map starts whose
+  /// optimum was computed now, found in the cache, and the time it took [s].
+  std::size_t optima_computed = 0;
+  std::size_t optima_cached = 0;
+  double optimum_s = 0;
   [[nodiscard]] double episodesPerSecond() const noexcept {
     return wall_s > 0 ? static_cast<double>(ran) / wall_s : 0;
   }
 };
 
-/// Runs the config's unfinished jobs of the shard. Throws scout::Error when the
-/// database belongs to another job list (see the file comment), for a job that
-/// cannot run (an unreadable map file) and for database errors; results
-/// already committed stay.
+/// Runs the config's unfinished jobs of the shard; with `optimum = true`, first
+/// computes the optima of its maps that the database lacks (computeOptima). Throws scout::Error
+/// when the database belongs to another job list (see the file comment), for a job that cannot run
+/// (an unreadable map file) and for database errors; results already committed stay.
 RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& options);
 
 /// label -> hash of the probe episode of each planner of the config.

@@ -12,6 +12,15 @@
 ///                                    are declared once, in store.cpp, and listed
 ///                                    by resultColumns()
 ///   episodes                         a view: results joined with jobs.params
+///   optimum(map_fingerprint, start_x, start_y, params_hash, ...)
+///                                    the offline optimum's bracket LB <= OPT <= UB
+///                                    of a map and start (experiment/optimum_cache.hpp),
+///                                    a cache keyed by the map's content, not its job
+///   map_fingerprints(map_set, map_group, map_index, map_fingerprint)
+///                                    which map content each map of the jobs is
+/// The last two are made when an experiment with `optimum = true` first runs
+/// (no schema version: a build that does not know them reads the rest as
+/// before); meta key "optimum" then holds the settings' params_hash and JSON.
 ///
 /// Every finished episode is one INSERT in its own transaction and job_key is
 /// the primary key, so a crash (SIGKILL included) loses at most the episodes
@@ -101,6 +110,34 @@ struct ResultRow {
   [[nodiscard]] bool sameOutcome(const ResultRow& other) const;
 };
 
+/// One cached optimum (the table optimum).
+struct OptimumRow {
+  std::string map_fingerprint;  ///< mapFingerprint of the truth map
+  Cell start;
+  std::string params_hash;     ///< optimumParamsHash of the settings and world
+  std::string params;          ///< their canonical JSON
+  bool feasible = false;       ///< some walk meets the end rule
+  std::int64_t coverable = 0;  ///< |C| [cells]
+  std::int64_t lb = 0;         ///< lower bound [steps]
+  std::int64_t ub = 0;         ///< feasible walk [steps]
+  std::string lp_status;       ///< LpStatus of the LB's LP
+  std::int64_t greedy = 0;     ///< the greedy walk before local search [steps]
+  /// A time limit bound (the LP's or the UB's): the row may differ on a
+  /// faster or less loaded machine.
+  bool limited = false;
+  double lb_seconds = 0;  ///< [s]
+  double ub_seconds = 0;  ///< [s]
+  double seconds = 0;     ///< everything [s]
+};
+
+/// A map of the jobs with its optimum (map_fingerprints joined with optimum).
+struct MapOptimum {
+  std::string map_set;
+  std::string map_group;
+  int map_index = 0;
+  OptimumRow optimum;
+};
+
 /// What the store knows about the experiment beyond its jobs.
 struct StoreMeta {
   std::string config_name;
@@ -150,6 +187,23 @@ class ResultStore {
               const EpisodeRecord& record);
   /// All rows, ordered by job key.
   [[nodiscard]] std::vector<ResultRow> results() const;
+
+  /// Sets one meta value (e.g. "optimum") in its own transaction.
+  void setMeta(const std::string& key, const std::string& value);
+  /// The cached optimum of a map content, start and settings, if any.
+  [[nodiscard]] std::optional<OptimumRow> optimum(const std::string& map_fingerprint, Cell start,
+                                                  const std::string& params_hash) const;
+  /// Stores an optimum (one transaction; an existing row is kept). Returns
+  /// whether it was new.
+  bool insertOptimum(const OptimumRow& row);
+  /// Records the content of a map of the jobs (kept when already recorded).
+  void recordMapFingerprint(const std::string& map_set, const std::string& map_group, int map_index,
+                            const std::string& map_fingerprint);
+  /// The maps of the jobs with every optimum of theirs under `params_hash`,
+  /// ordered by map set, group, index and start; empty without the tables.
+  [[nodiscard]] std::vector<MapOptimum> mapOptima(const std::string& params_hash) const;
+  /// Rows of the optimum table.
+  [[nodiscard]] std::size_t optimumCount() const;
 
   /// Outcome of mergeFrom.
   struct MergeCounts {
