@@ -242,6 +242,7 @@ target_link_libraries(scout_paper PUBLIC scout_experiment scout_experiment_learn
 # model rule, summary.json, pictures), shared by the CLI and the Python package. ----
 add_library(scout_run
   src/run/map_request.cpp
+  src/run/run_map.cpp
   src/run/run_params.cpp
   src/run/episode_output.cpp
 )

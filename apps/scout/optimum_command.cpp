@@ -15,6 +15,7 @@
 #include "scout/optimum/optimum.hpp"
 #include "scout/optimum/optimum_json.hpp"
 #include "scout/run/episode_output.hpp"
+#include "scout/run/run_map.hpp"
 #include "scout/run/run_params.hpp"
 #include "scout/viz/image.hpp"
 #include "world_options.hpp"
@@ -59,22 +60,11 @@ void writeWalkFiles(const std::filesystem::path& dir, const OccupancyGrid& truth
 }
 
 void runOptimum(const OptimumOptions& o, int& exit_code) {
-  OccupancyGrid truth;
-  nlohmann::ordered_json map_json;
-  double map_resolution = 0;
-  std::optional<Cell> marked;
-  if (!o.map_file.empty()) {
-    const io::MapFile file = io::readMap(o.map_file, o.read);
-    truth = io::toTruth(file.cells);
-    marked = file.start;
-    const std::string ext = std::filesystem::path(o.map_file).extension().string();
-    if (ext == ".yaml" || ext == ".yml" || ext == ".json") map_resolution = file.ros.resolution;
-    map_json["file"] = o.map_file;
-  } else {
-    const MapGeneratorParams generator = toGeneratorParams(o.map);
-    truth = generateMap(generator, o.world.seed);
-    map_json = mapGeneratorJson(generator);
-  }
+  run::RunMap world = run::loadRunMap(o.map_file, o.read, o.map, o.world.seed);
+  const OccupancyGrid& truth = world.truth;
+  nlohmann::ordered_json& map_json = world.description;
+  const double map_resolution = world.resolution;
+  const std::optional<Cell>& marked = world.marked;
   map_json["seed"] = std::to_string(o.world.seed);
   map_json["width"] = truth.width();
   map_json["height"] = truth.height();

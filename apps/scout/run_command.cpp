@@ -22,6 +22,7 @@
 #include "scout/planner/planner_registry.hpp"
 #include "scout/rollout/planner_factory.hpp"
 #include "scout/run/episode_output.hpp"
+#include "scout/run/run_map.hpp"
 #include "scout/run/run_params.hpp"
 #include "scout/viz/episode_frame.hpp"
 #include "scout/world/sensor_json.hpp"
@@ -152,27 +153,11 @@ void run(const RunOptions& o, int& exit_code) {
   run::RunParams params = o.params;
   if (o.episode_seed_given) params.episode_seed = o.episode_seed;
   // The world.
-  OccupancyGrid truth;
-  nlohmann::ordered_json map_json;
-  double map_resolution = 0;  // [m / cell], 0 when the map has none
-  std::optional<Cell> marked;
-  if (!o.map_file.empty()) {
-    const io::MapFile file = io::readMap(o.map_file, o.read);
-    truth = io::toTruth(file.cells);
-    marked = file.start;
-    const std::string ext = std::filesystem::path(o.map_file).extension().string();
-    if (ext == ".yaml" || ext == ".yml" || ext == ".json") map_resolution = file.ros.resolution;
-    map_json["file"] = o.map_file;
-    if (map_resolution != 0) map_json["resolution"] = map_resolution;
-    if (o.read.image_rule != io::ImageRule::Automatic) {
-      map_json["image_rule"] = io::toString(o.read.image_rule);
-    }
-    if (o.read.downsample != 1) map_json["downsample"] = o.read.downsample;
-  } else {
-    const MapGeneratorParams generator = toGeneratorParams(o.map);
-    truth = generateMap(generator, params.seed);
-    map_json = mapGeneratorJson(generator);
-  }
+  run::RunMap world = run::loadRunMap(o.map_file, o.read, o.map, params.seed);
+  const OccupancyGrid& truth = world.truth;
+  nlohmann::ordered_json& map_json = world.description;
+  const double map_resolution = world.resolution;  // [m / cell], 0 when the map has none
+  const std::optional<Cell>& marked = world.marked;
   const std::optional<Cell> given = parseCellOption("--start", o.start);
   const Cell start = run::runStart(truth, given, params.seed, marked);
 
