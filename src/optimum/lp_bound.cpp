@@ -108,6 +108,15 @@ LpBound lpBound(const CoverageProblem& problem, const LpBoundParams& params) {
   result.columns = static_cast<std::size_t>(col);
   result.nonzeros = ar.size() - 1;
 
+  // GLPK keeps an environment per thread and frees it only when asked: a
+  // worker thread that solved an LP would leak it when it exits. Declared
+  // before the problem, so freed after it.
+  struct GlpkEnvironment {
+    GlpkEnvironment() = default;
+    GlpkEnvironment(const GlpkEnvironment&) = delete;
+    GlpkEnvironment& operator=(const GlpkEnvironment&) = delete;
+    ~GlpkEnvironment() { glp_free_env(); }
+  } environment;
   std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), &glp_delete_prob);
   glp_set_obj_dir(lp.get(), GLP_MIN);
   glp_add_rows(lp.get(), rows);
