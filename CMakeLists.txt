@@ -74,6 +74,7 @@ add_library(scout_core
   src/search/passability.cpp
   src/search/astar.cpp
   src/search/multi_goal.cpp
+  src/search/nearest_goal.cpp
   src/search/scenario.cpp
   src/frontier/frontier.cpp
   src/frontier/sampling.cpp

@@ -135,7 +135,8 @@ std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorMo
                          "a planner built by makeExplorationPlanner (it simulates rollouts)");
   }
   if (config.name == "nearest") {
-    return std::make_unique<NearestFrontierPlanner>(config.frontier.evaluator.connectivity);
+    return std::make_unique<NearestFrontierPlanner>(config.frontier.evaluator.connectivity,
+                                                    config.frontier.reference);
   }
   if (config.name == "explore-lite") {
     return std::make_unique<ExploreLitePlanner>(config.explore_lite,
