@@ -5,9 +5,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <unordered_map>
 
 #include "scout/core/error.hpp"
+
+#if __has_include(<sys/mman.h>)
+#include <sys/mman.h>
+#endif
 
 namespace scout {
 namespace {
@@ -62,7 +67,10 @@ void OccludedSweep::buildBeamTrees() {
         std::vector<Cell>& cells = beam_cells[h].emplace_back();
         for (std::uint32_t i = rays.begin[b]; i < rays.begin[b + 1]; ++i) {
           const Footprint::RayCell& rc = rays.cells[i];
-          if (!(rc.distance > range)) cells.push_back(rc.offset);
+          // Entry distances grow along a beam: the rest of it is out of range
+          // too, and a node no beam enters within range is never seen.
+          if (rc.distance > range) break;
+          cells.push_back(rc.offset);
           const std::int64_t key = (static_cast<std::int64_t>(node) + 1) * side * side +
                                    static_cast<std::int64_t>(rc.offset.y + reach_) * side +
                                    (rc.offset.x + reach_);
@@ -71,10 +79,6 @@ void OccludedSweep::buildBeamTrees() {
           if (fresh) {
             tree.offset.push_back(rc.offset);
             tree.parent.push_back(node);
-            tree.distance.push_back(rc.distance);
-          } else {
-            float& d = tree.distance[static_cast<std::size_t>(it->second)];
-            d = std::min(d, rc.distance);
           }
           node = it->second;
         }
@@ -92,6 +96,123 @@ void OccludedSweep::buildBeamTrees() {
   for (std::size_t h = 0; h < 9; ++h) {
     slot_of_[h] = h == 4 || beam_cells[h] == beam_cells[5] ? 5 : h;
   }
+  for (std::size_t h = 0; h < 9; ++h) {
+    if (h == 4) continue;
+    if (slot_of_[h] == h) {
+      toPreorder(beam_trees_[h]);
+    } else {
+      beam_trees_[h] = BeamTree{};  // never cast: its heading uses east's
+    }
+  }
+}
+
+// Renumbers the nodes in depth-first preorder and records each node's subtree
+// end, so that a cast skips the whole subtree of a node that no beam gets past
+// (blocked, beyond the range, or off the grid) in one jump.
+void OccludedSweep::toPreorder(BeamTree& tree) const {
+  const std::size_t nodes = tree.offset.size();
+  std::vector<std::vector<std::int32_t>> children(nodes);
+  std::vector<std::int32_t> roots;
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const std::int32_t parent = tree.parent[i];
+    (parent < 0 ? roots : children[static_cast<std::size_t>(parent)])
+        .push_back(static_cast<std::int32_t>(i));
+  }
+  std::vector<std::int32_t> order;  // old index of each new node
+  order.reserve(nodes);
+  std::vector<std::int32_t> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty()) {
+    const std::int32_t v = stack.back();
+    stack.pop_back();
+    order.push_back(v);
+    const auto& kids = children[static_cast<std::size_t>(v)];
+    stack.insert(stack.end(), kids.rbegin(), kids.rend());
+  }
+  std::vector<std::int32_t> new_of(nodes);
+  for (std::size_t k = 0; k < nodes; ++k)
+    new_of[static_cast<std::size_t>(order[k])] = static_cast<std::int32_t>(k);
+  BeamTree out;
+  out.offset.resize(nodes);
+  out.parent.resize(nodes);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    const auto old = static_cast<std::size_t>(order[k]);
+    out.offset[k] = tree.offset[old];
+    out.parent[k] = tree.parent[old] < 0 ? -1 : new_of[static_cast<std::size_t>(tree.parent[old])];
+  }
+  // A subtree is contiguous in preorder, so it ends one past its last
+  // descendant: children come after their parent, hence bottom-up.
+  out.subtree_end.resize(nodes);
+  for (std::size_t k = 0; k < nodes; ++k) out.subtree_end[k] = static_cast<std::uint32_t>(k + 1);
+  for (std::size_t k = nodes; k-- > 0;) {
+    const std::int32_t parent = out.parent[k];
+    if (parent >= 0) {
+      auto& e = out.subtree_end[static_cast<std::size_t>(parent)];
+      e = std::max(e, out.subtree_end[k]);
+    }
+  }
+  out.box.resize(nodes);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    const auto x = static_cast<std::int16_t>(out.offset[k].x);
+    const auto y = static_cast<std::int16_t>(out.offset[k].y);
+    out.box[k] = {x, y, x, y};
+  }
+  for (std::size_t k = nodes; k-- > 0;) {
+    const std::int32_t parent = out.parent[k];
+    if (parent < 0) continue;
+    auto& b = out.box[static_cast<std::size_t>(parent)];
+    const auto& c = out.box[k];
+    b = {std::min(b[0], c[0]), std::min(b[1], c[1]), std::max(b[2], c[2]), std::max(b[3], c[3])};
+  }
+  // Where the box test pays: at a subtree of kPruneNodes nodes or more that
+  // starts a branch, and every kPruneNodes nodes down a chain (most nodes lie
+  // on single beams, whose boxes shrink slowly).
+  out.prune_check.assign(nodes, 0);
+  std::vector<std::uint32_t> depth(nodes, 0), child_count(nodes, 0);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    const std::int32_t parent = out.parent[k];
+    if (parent >= 0) {
+      depth[k] = depth[static_cast<std::size_t>(parent)] + 1;
+      ++child_count[static_cast<std::size_t>(parent)];
+    }
+  }
+  // The boundary test needs beams that step from a cell to a neighbour.
+  bool neighbours = true;
+  for (std::size_t k = 0; k < nodes; ++k) {
+    const std::int32_t parent = out.parent[k];
+    const Cell from = parent < 0 ? Cell{0, 0} : out.offset[static_cast<std::size_t>(parent)];
+    neighbours = neighbours && std::abs(out.offset[k].x - from.x) <= 1 &&
+                 std::abs(out.offset[k].y - from.y) <= 1;
+  }
+  for (std::size_t k = 0; k < nodes && neighbours; ++k) {
+    const std::int32_t parent = out.parent[k];
+    const bool branch = parent < 0 || child_count[static_cast<std::size_t>(parent)] > 1;
+    out.prune_check[k] =
+        out.subtree_end[k] - k >= kPruneNodes && (branch || depth[k] % kPruneNodes == 0) ? 1 : 0;
+  }
+  // Each tested node's subtree as box words, merged (a cast that finds the
+  // subtree's box all unknown marks them at once).
+  out.bulk_begin.assign(nodes + 1, 0);
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> words;
+  for (std::size_t k = 0; k < nodes; ++k) {
+    out.bulk_begin[k] = static_cast<std::uint32_t>(out.bulk_word.size());
+    if (out.prune_check[k] == 0) continue;
+    words.clear();
+    for (std::size_t d = k; d < out.subtree_end[k]; ++d) {
+      std::uint64_t bit = 0;
+      words.emplace_back(static_cast<std::uint32_t>(boxWord(out.offset[d], bit)), bit);
+    }
+    std::sort(words.begin(), words.end());
+    for (std::size_t a = 0; a < words.size();) {
+      std::uint64_t mask = 0;
+      std::size_t b = a;
+      for (; b < words.size() && words[b].first == words[a].first; ++b) mask |= words[b].second;
+      out.bulk_word.push_back(words[a].first);
+      out.bulk_mask.push_back(mask);
+      a = b;
+    }
+  }
+  out.bulk_begin[nodes] = static_cast<std::uint32_t>(out.bulk_word.size());
+  tree = std::move(out);
 }
 
 void OccludedSweep::buildRayTree() {
@@ -159,12 +280,41 @@ void OccludedSweep::buildRayTree() {
   }
 }
 
+std::size_t OccludedSweep::chunkWords() const noexcept {
+  const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
+  return set_words * std::max<std::size_t>(1, kChunkBytes / (set_words * sizeof(std::uint64_t)));
+}
+
+// Chunks of whole huge pages, asked for as such: a range-80 laser caches tens
+// of megabytes of sets in an episode, and faulting them in 4 KiB pages cost a
+// sixth of a decision (perf, 640 x 480 DungeonMap).
+void OccludedSweep::allocateChunk() {
+  constexpr std::size_t kPage = std::size_t{2} << 20;
+  const std::size_t bytes = (chunkWords() * sizeof(std::uint64_t) + kPage - 1) / kPage * kPage;
+  void* memory = std::aligned_alloc(kPage, bytes);
+  if (memory == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(memory, bytes, MADV_HUGEPAGE);  // advice only: without it, small pages
+#endif
+  chunks_.emplace_back(static_cast<std::uint64_t*>(memory));
+}
+
 void OccludedSweep::prepareWidth(int width) {
   if (width_ == width) return;
   for (BeamTree& tree : beam_trees_) {
-    tree.index.resize(tree.offset.size());
+    tree.cast.resize(tree.offset.size());
     for (std::size_t i = 0; i < tree.offset.size(); ++i) {
-      tree.index[i] = static_cast<std::ptrdiff_t>(tree.offset[i].y) * width + tree.offset[i].x;
+      CastNode& node = tree.cast[i];
+      node.index = tree.offset[i].y * width + tree.offset[i].x;
+      node.subtree_end = tree.subtree_end[i];
+      std::uint64_t bit = 0;
+      node.word = static_cast<std::uint32_t>(boxWord(tree.offset[i], bit));
+      node.bit = static_cast<std::uint8_t>(std::countr_zero(bit));
+      node.prune = tree.prune_check[i];
+      node.parent_explored_at =
+          tree.parent[i] < 0 ? 0
+                             : tree.offset[static_cast<std::size_t>(tree.parent[i])].y * width +
+                                   tree.offset[static_cast<std::size_t>(tree.parent[i])].x;
     }
   }
   ray_index_.resize(ray_cells_.size());
@@ -184,7 +334,8 @@ void OccludedSweep::resetCache(const Belief& belief) {
   map_width_ = mask.width();
   map_height_ = mask.height();
   sets_.clear();
-  words_.clear();
+  // The chunks stay: their pages are already mapped (see allocateChunk).
+  words_used_ = 0;
   blocks_x_ = (mask.width() + kBlock - 1) / kBlock;
   const int blocks_y = (mask.height() + kBlock - 1) / kBlock;
   blocker_version_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
@@ -192,8 +343,54 @@ void OccludedSweep::resetCache(const Belief& belief) {
   version_ = 1;
   identity_ = belief.identity();
   log_position_ = belief.exploredLog().size();
+  boundary_position_ = log_position_;
   union_words_ = (mask.width() + 128) / 64 + row_words_ + 1;
   union_.assign(static_cast<std::size_t>(mask.height()) * union_words_, 0);
+  if (!beam_trees_.empty()) {
+    boundary_.assign(mask.size(), 0);
+    for (const std::uint32_t i : belief.exploredLog()) markBoundary(belief, i);
+    countPrefixes(mask);
+  }
+}
+
+void OccludedSweep::markBoundary(const Belief& belief, std::uint32_t i) {
+  const Mask& mask = belief.mask();
+  const int w = mask.width();
+  const int h = mask.height();
+  boundary_[i] = 0;
+  if (belief.map()[i] == CellState::Occupied) return;
+  const int x = static_cast<int>(i % static_cast<std::uint32_t>(w));
+  const int y = static_cast<int>(i / static_cast<std::uint32_t>(w));
+  for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+      const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
+      if (mask[n] == 0) boundary_[n] = 1;
+    }
+  }
+}
+
+void OccludedSweep::countPrefixes(const Mask& mask) {
+  const auto width = static_cast<std::size_t>(mask.width());
+  const auto height = static_cast<std::size_t>(mask.height());
+  const std::size_t stride = width + 1;
+  // Interleaved per corner: [boundary, unknown], read together by a cast.
+  prefixes_.resize(2 * stride * (height + 1));
+  std::fill(prefixes_.begin(), prefixes_.begin() + static_cast<std::ptrdiff_t>(2 * stride), 0);
+  for (std::size_t y = 0; y < height; ++y) {
+    const std::uint32_t* above = prefixes_.data() + 2 * y * stride;
+    std::uint32_t* row = prefixes_.data() + 2 * (y + 1) * stride;
+    const std::uint8_t* flags = boundary_.data() + y * width;
+    const std::uint8_t* explored = mask.data() + y * width;
+    std::uint32_t boundary_run = 0;
+    std::uint32_t unknown_run = 0;
+    row[0] = row[1] = 0;
+    for (std::size_t x = 0; x < width; ++x) {
+      boundary_run += flags[x];
+      unknown_run += explored[x] == 0 ? 1 : 0;
+      row[2 * (x + 1)] = above[2 * (x + 1)] + boundary_run;
+      row[2 * (x + 1) + 1] = above[2 * (x + 1) + 1] + unknown_run;
+    }
+  }
 }
 
 void OccludedSweep::update(const Belief& belief) {
@@ -202,7 +399,7 @@ void OccludedSweep::update(const Belief& belief) {
   if (map_width_ != mask.width() || map_height_ != mask.height() ||
       belief.identity() != identity_ || log.size() < log_position_ ||
       version_ == std::numeric_limits<std::uint32_t>::max() ||
-      words_.size() * sizeof(std::uint64_t) > kCacheBytes) {
+      words_used_ * sizeof(std::uint64_t) > kCacheBytes) {
     resetCache(belief);
     return;
   }
@@ -218,6 +415,13 @@ void OccludedSweep::update(const Belief& belief) {
     blocker_version_[block] = version_;
     block_blockers_[block].emplace_back(i, version_);
   }
+  if (!beam_trees_.empty() && boundary_position_ < log.size()) {
+    // The final mask decides, so the order of the log does not matter.
+    for (; boundary_position_ < log.size(); ++boundary_position_) {
+      markBoundary(belief, log[boundary_position_]);
+    }
+    countPrefixes(mask);
+  }
 }
 
 bool OccludedSweep::current(CachedSet& set, Cell at) {
@@ -225,7 +429,7 @@ bool OccludedSweep::current(CachedSet& set, Cell at) {
   const int by0 = std::max(0, at.y - reach_) / kBlock;
   const int bx1 = std::min(map_width_ - 1, at.x + reach_) / kBlock;
   const int by1 = std::min(map_height_ - 1, at.y + reach_) / kBlock;
-  std::uint64_t* bits = words_.data() + set.begin;
+  std::uint64_t* bits = wordsOf(set);
   const auto w = static_cast<std::uint32_t>(map_width_);
   const std::vector<Cell>& offsets = footprint_.offsets();
   for (int by = by0; by <= by1; ++by) {
@@ -293,23 +497,60 @@ void OccludedSweep::castBeamTree(const Belief& belief, Cell at, std::size_t slot
     }
   }
   const BeamTree& tree = beam_trees_[slot];
-  const std::size_t nodes = tree.offset.size();
-  if (ray_visible_.size() < nodes) ray_visible_.resize(nodes);
-  std::uint8_t* vis = ray_visible_.data();
-  const double range = footprint_.model().laser.range;
+  const auto nodes = static_cast<std::uint32_t>(tree.cast.size());
+  const CastNode* node = tree.cast.data();
   const bool inside = at.x >= reach_ && at.y >= reach_ && at.x + reach_ < w && at.y + reach_ < h;
-  for (std::size_t i = 0; i < nodes; ++i) {
-    const std::int32_t parent = tree.parent[i];
-    bool seen =
-        !(tree.distance[i] > range) &&
-        (parent < 0 || (vis[parent] != 0 && known[tree.index[static_cast<std::size_t>(parent)]] !=
-                                                CellState::Occupied));
-    if (seen && !inside) {
-      const Cell c = at + tree.offset[i];
-      seen = c.x >= 0 && c.y >= 0 && c.x < w && c.y < h;
+  const auto stride = static_cast<std::size_t>(w) + 1;
+  const std::uint32_t* prefix = prefixes_.data();
+  const std::uint32_t* bulk_begin = tree.bulk_begin.data();
+  const std::uint32_t* bulk_word = tree.bulk_word.data();
+  const std::uint64_t* bulk_mask = tree.bulk_mask.data();
+  // Preorder: a node is reached only when every ancestor was seen and does not
+  // block; one that is not seen (off the grid), or blocks, takes its subtree
+  // with it. So does a subtree entered from an explored cell whose box holds
+  // no boundary cell (see boundary_): its beams never leave the explored
+  // cells, so it would mark nothing (tested where prune says it pays).
+  for (std::uint32_t i = 0; i < nodes;) {
+    const CastNode& n = node[i];
+    if (n.prune != 0) {
+      const auto& b = tree.box[i];
+      const int bx0 = at.x + b[0], by0 = at.y + b[1], bx1 = at.x + b[2] + 1, by1 = at.y + b[3] + 1;
+      const auto x0 = static_cast<std::size_t>(std::max(0, bx0));
+      const auto y0 = static_cast<std::size_t>(std::max(0, by0));
+      const auto x1 = static_cast<std::size_t>(std::min(w, bx1));
+      const auto y1 = static_cast<std::size_t>(std::min(h, by1));
+      if (x0 >= x1 || y0 >= y1) {  // all off the grid
+        i = n.subtree_end;
+        continue;
+      }
+      const std::uint32_t* c00 = prefix + 2 * (y0 * stride + x0);
+      const std::uint32_t* c01 = prefix + 2 * (y0 * stride + x1);
+      const std::uint32_t* c10 = prefix + 2 * (y1 * stride + x0);
+      const std::uint32_t* c11 = prefix + 2 * (y1 * stride + x1);
+      if (explored[n.parent_explored_at] != 0 && c11[0] + c00[0] == c01[0] + c10[0]) {
+        i = n.subtree_end;  // no boundary cell: the beams stay on explored cells
+        continue;
+      }
+      // A box on the grid and all unknown: no cell blocks, every one is seen.
+      if (x0 == static_cast<std::size_t>(bx0) && y0 == static_cast<std::size_t>(by0) &&
+          x1 == static_cast<std::size_t>(bx1) && y1 == static_cast<std::size_t>(by1) &&
+          c11[1] + c00[1] - c01[1] - c10[1] == (x1 - x0) * (y1 - y0)) {
+        for (std::uint32_t k = bulk_begin[i]; k < bulk_begin[i + 1]; ++k) {
+          bits[bulk_word[k]] |= bulk_mask[k];
+        }
+        i = n.subtree_end;
+        continue;
+      }
     }
-    vis[i] = seen ? 1 : 0;
-    if (seen && explored[tree.index[i]] == 0) mark(tree.offset[i]);
+    if (!inside) {
+      const Cell c = at + tree.offset[i];
+      if (c.x < 0 || c.y < 0 || c.x >= w || c.y >= h) {
+        i = n.subtree_end;
+        continue;
+      }
+    }
+    if (explored[n.index] == 0) bits[n.word] |= std::uint64_t{1} << n.bit;
+    i = known[n.index] == CellState::Occupied ? n.subtree_end : i + 1;
   }
 }
 
@@ -324,16 +565,18 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
     sets = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
   }
   std::uint32_t& entry = sets[here];
-  if (entry != 0 && current(sets_[entry - 1], at)) return words_.data() + sets_[entry - 1].begin;
+  if (entry != 0 && current(sets_[entry - 1], at)) return wordsOf(sets_[entry - 1]);
   ++computations_;
   if (entry == 0) {
-    sets_.push_back({words_.size(), version_});
-    words_.resize(words_.size() + set_words);
+    // Whole chunks of sets: growing one array would move every set cached so far.
+    if (words_used_ == chunks_.size() * chunkWords()) allocateChunk();
+    sets_.push_back({words_used_, version_});
+    words_used_ += set_words;
     entry = static_cast<std::uint32_t>(sets_.size());
   }
   CachedSet& set = sets_[entry - 1];
   set.version = version_;
-  std::uint64_t* bits = words_.data() + set.begin;
+  std::uint64_t* bits = wordsOf(set);
   std::fill(bits, bits + set_words, std::uint64_t{0});
   if (laser_) {
     if (beam_trees_.empty()) {

@@ -23,14 +23,22 @@
 /// - The laser's scan also depends on the heading (the step's direction), so
 ///   its sets are kept per cell and heading. Without range noise its beams
 ///   form a tree per heading as well (beams share their first cells: at range
-///   25, 360 beams cross about 9000 cells, the tree has far fewer nodes), each
-///   node keeping the smallest distance at which a beam through it enters its
-///   cell; with noise every beam has its own range, so they are cast one by one
-///   (Footprint::forEachVisible).
+///   25, 360 beams cross about 9000 cells, the tree has far fewer nodes), cut
+///   where the beams pass the range; with noise every beam has its own range,
+///   so they are cast one by one (Footprint::forEachVisible).
+/// - The beam tree is walked in depth-first preorder, so a cast skips the
+///   whole subtree of a node that blocks or lies off the grid in one jump, and
+///   also a subtree that cannot reach an unknown cell: one entered from an
+///   explored cell whose bounding box holds no boundary cell (an unknown cell
+///   next to an explored free one), counted in O(1) from prefix sums kept per
+///   update(). On a 640 x 480 DungeonMap with a range-80 laser this halves
+///   the nodes a cast visits.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -64,7 +72,7 @@ class OccludedSweep {
 
  private:
   struct CachedSet {
-    std::size_t begin = 0;      ///< first word in words_
+    std::size_t begin = 0;      ///< first word, counting the chunks' words in order
     std::uint32_t version = 0;  ///< the update() it was computed at
   };
   static constexpr int kBlock = 8;  ///< side of the blocks that record discoveries [cells]
@@ -111,16 +119,47 @@ class OccludedSweep {
   std::vector<std::ptrdiff_t> parent_index_;
   std::vector<std::ptrdiff_t> ray_index_;
   int width_ = -1;
-  // The laser's beam trees (no noise), one per heading slot, nodes parents
-  // first: the cell, the parent node (-1: the agent's cell), the smallest
-  // entry distance of the beams through the node, and the cell as an index
-  // offset for a grid width_ wide.
+  // The laser's beam trees (no noise), one per heading slot, nodes in
+  // depth-first preorder: the cell, the parent node (-1: the agent's cell).
+  /// What a cast reads of a node, in one place: the cell as an index offset
+  /// for a grid width_ wide, one past its subtree, its bit in the box bitset,
+  /// whether to test the subtree's box, and its parent's index offset.
+  struct CastNode {
+    std::int32_t index = 0;
+    std::uint32_t subtree_end = 0;
+    std::uint32_t word = 0;
+    std::uint8_t bit = 0;
+    std::uint8_t prune = 0;
+    std::int32_t parent_explored_at = 0;
+  };
   struct BeamTree {
     std::vector<Cell> offset;
     std::vector<std::int32_t> parent;
-    std::vector<float> distance;
-    std::vector<std::ptrdiff_t> index;
+    std::vector<std::uint32_t> subtree_end;  ///< one past the node's last descendant
+    /// The box of the node's subtree's offsets: min x, min y, max x, max y.
+    std::vector<std::array<std::int16_t, 4>> box;
+    std::vector<std::uint8_t> prune_check;  ///< whether a cast tests the box at the node
+    std::vector<CastNode> cast;             ///< for the grid width of prepareWidth()
+    /// Tested node k's subtree as box words and masks:
+    /// bulk_word/mask[bulk_begin[k] .. bulk_begin[k + 1]).
+    std::vector<std::uint32_t> bulk_begin;
+    std::vector<std::uint32_t> bulk_word;
+    std::vector<std::uint64_t> bulk_mask;
   };
+  static constexpr std::uint32_t kPruneNodes = 16;
+  /// Boundary cells: unknown cells next to (8-neighbours of) an explored cell
+  /// that is not occupied. A beam steps from cell to neighbouring cell, so the
+  /// first unknown cell it enters from explored ones is a boundary cell.
+  /// markBoundary brings the flags around newly explored cell i up to date;
+  /// countPrefixes makes prefixes_, per corner of a (W + 1) x (H + 1) grid the
+  /// counts of boundary cells and of unknown cells above and left of it, so
+  /// that a box's counts take four reads.
+  void markBoundary(const Belief& belief, std::uint32_t i);
+  void countPrefixes(const Mask& mask);
+  std::vector<std::uint8_t> boundary_;
+  std::vector<std::uint32_t> prefixes_;
+  std::size_t boundary_position_ = 0;  ///< explored log entries boundary_ has seen
+  void toPreorder(BeamTree& tree) const;
   std::vector<BeamTree> beam_trees_;
   /// Cache slot and tree of each heading slot: its own, or east's when its
   /// beams are the same cells (identity with noise, where each beam's range
@@ -147,7 +186,20 @@ class OccludedSweep {
   std::vector<Grid<std::uint32_t>> set_of_;
   int map_width_ = -1, map_height_ = -1;
   std::vector<CachedSet> sets_;
-  std::vector<std::uint64_t> words_;
+  static constexpr std::size_t kChunkBytes = std::size_t{4} << 20;
+  struct FreeChunk {
+    void operator()(std::uint64_t* words) const noexcept { std::free(words); }
+  };
+  /// The sets' words, in chunks of chunkWords() (whole sets, about kChunkBytes)
+  /// that are never moved, so a new set does not copy the cached ones.
+  std::vector<std::unique_ptr<std::uint64_t[], FreeChunk>> chunks_;
+  std::size_t words_used_ = 0;
+  [[nodiscard]] std::size_t chunkWords() const noexcept;
+  void allocateChunk();
+  [[nodiscard]] std::uint64_t* wordsOf(const CachedSet& set) const noexcept {
+    const std::size_t chunk_words = chunkWords();
+    return chunks_[set.begin / chunk_words].get() + set.begin % chunk_words;
+  }
   std::vector<std::uint32_t>
       blocker_version_;  ///< per block: update() of its last discovered obstacle
   /// Per block: the obstacles discovered in it (cell index, update()), in order.
