@@ -1,5 +1,8 @@
 #include "scout/frontier/frontier_tracker.hpp"
 
+#include <cstddef>
+#include <cstdint>
+
 namespace scout {
 namespace {
 
@@ -14,6 +17,14 @@ bool isSobelFrontier(const Belief& belief, Cell c) {
   const Mask& m = belief.mask();
   const int x = c.x;
   const int y = c.y;
+  if (x > 0 && y > 0 && x + 1 < m.width() && y + 1 < m.height()) {
+    // Inside the border: the window without bounds tests.
+    const auto w = static_cast<std::ptrdiff_t>(m.width());
+    const std::uint8_t* p = m.data() + static_cast<std::ptrdiff_t>(y) * w + x;
+    const int a = p[-w - 1], b = p[-w], cc = p[-w + 1], d = p[-1], f = p[1];
+    const int g = p[w - 1], h = p[w], k = p[w + 1];
+    return (cc + 2 * f + k) - (a + 2 * d + g) != 0 || (g + 2 * h + k) - (a + 2 * b + cc) != 0;
+  }
   const int a = maskAt(m, x - 1, y - 1), b = maskAt(m, x, y - 1), cc = maskAt(m, x + 1, y - 1);
   const int d = maskAt(m, x - 1, y), f = maskAt(m, x + 1, y);
   const int g = maskAt(m, x - 1, y + 1), h = maskAt(m, x, y + 1), k = maskAt(m, x + 1, y + 1);

@@ -57,20 +57,20 @@ void sampleFrontier(std::vector<Cell>& frontier, Cell agent, const SamplingParam
   }
 }
 
-void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const SamplingParams& params,
-                          Rng& rng, std::vector<Cell>& chosen) {
+namespace {
+
+// selectFrontierSample on keys whose order is distance then row-major
+// position; cellOf(key) gives the key's cell. Buffers are kept per thread and
+// per key type: a decision allocates nothing here.
+template <typename Key, typename CellOf>
+void selectWithKeys(std::vector<Key>& keys, const SamplingParams& params, Rng& rng,
+                    std::vector<Cell>& chosen, const CellOf& cellOf) {
   const auto n = static_cast<std::size_t>(params.n);
   const auto k = static_cast<std::size_t>(params.k);
-  thread_local std::vector<DistanceKey> keys;
-  keys.clear();
-  for (const Cell c : frontier) keys.push_back(distanceKey(c, agent));
-  const auto cell = [](const DistanceKey& key) {
-    return Cell{static_cast<int>(key.second & 0xFFFFFFFFu), static_cast<int>(key.second >> 32)};
-  };
   chosen.clear();
   if (keys.size() <= n) {
     std::sort(keys.begin(), keys.end());
-    for (const DistanceKey& key : keys) chosen.push_back(cell(key));
+    for (const Key& key : keys) chosen.push_back(cellOf(key));
     return;
   }
   // The reference shuffles the rest (ranks k .. size - 1 in distance order)
@@ -78,14 +78,18 @@ void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const Samp
   // are replayed on ranks first: slot i of the rest holds rank k + i until a
   // swap moves another rank there (the few moved slots are kept in `moved`).
   const std::size_t rest = keys.size() - k;
-  std::vector<std::pair<std::size_t, std::size_t>> moved;  // (slot, rank), a handful
-  const auto rankAt = [&moved](std::size_t slot) {
+  thread_local std::vector<std::pair<std::size_t, std::size_t>> moved;  // (slot, rank), a handful
+  thread_local std::vector<std::size_t> drawn;  // ranks within the rest, in the order drawn
+  thread_local std::vector<std::size_t> needed;
+  moved.clear();
+  drawn.clear();
+  const auto rankAt = [](std::size_t slot) {
     for (const auto& [s, r] : moved) {
       if (s == slot) return r;
     }
     return slot;
   };
-  const auto put = [&moved](std::size_t slot, std::size_t rank) {
+  const auto put = [](std::size_t slot, std::size_t rank) {
     for (auto& [s, r] : moved) {
       if (s == slot) {
         r = rank;
@@ -94,7 +98,6 @@ void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const Samp
     }
     moved.emplace_back(slot, rank);
   };
-  std::vector<std::size_t> drawn;  // ranks within the rest, in the order drawn
   for (std::size_t i = 0; i < n - k; ++i) {
     const std::size_t j = i + rng.index(rest - i);
     const std::size_t at_i = rankAt(i);
@@ -105,7 +108,7 @@ void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const Samp
   }
   // Select every needed rank: the k nearest and the drawn ones, largest first,
   // each selection narrowing the range of the next.
-  std::vector<std::size_t> needed(drawn.size());
+  needed.resize(drawn.size());
   for (std::size_t d = 0; d < drawn.size(); ++d) needed[d] = k + drawn[d];
   std::sort(needed.begin(), needed.end());
   auto end = keys.end();
@@ -119,8 +122,49 @@ void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const Samp
     if (kth < end) std::nth_element(keys.begin(), kth, end);
     std::sort(keys.begin(), kth);
   }
-  for (std::size_t i = 0; i < k; ++i) chosen.push_back(cell(keys[i]));
-  for (const std::size_t r : drawn) chosen.push_back(cell(keys[k + r]));
+  for (std::size_t i = 0; i < k; ++i) chosen.push_back(cellOf(keys[i]));
+  for (const std::size_t r : drawn) chosen.push_back(cellOf(keys[k + r]));
+}
+
+// Coordinates below 2^15 fit distance and position in one word:
+// squared distance << 32 | y << 16 | x, in the same order as DistanceKey but
+// compared in one instruction.
+constexpr int kPackedLimit = 1 << 15;
+
+}  // namespace
+
+void selectFrontierSample(std::span<const Cell> frontier, Cell agent, const SamplingParams& params,
+                          Rng& rng, std::vector<Cell>& chosen) {
+  const auto inPackedRange = [](Cell c) {
+    return c.x >= 0 && c.y >= 0 && c.x < kPackedLimit && c.y < kPackedLimit;
+  };
+  bool packed = inPackedRange(agent);
+  if (packed) {
+    thread_local std::vector<std::uint64_t> words;
+    words.clear();
+    for (const Cell c : frontier) {
+      if (!inPackedRange(c)) {
+        packed = false;
+        break;
+      }
+      const auto dx = static_cast<std::int64_t>(c.x - agent.x);
+      const auto dy = static_cast<std::int64_t>(c.y - agent.y);
+      words.push_back((static_cast<std::uint64_t>(dx * dx + dy * dy) << 32) |
+                      (static_cast<std::uint64_t>(c.y) << 16) | static_cast<std::uint64_t>(c.x));
+    }
+    if (packed) {
+      selectWithKeys(words, params, rng, chosen, [](std::uint64_t word) {
+        return Cell{static_cast<int>(word & 0xFFFFu), static_cast<int>((word >> 16) & 0xFFFFu)};
+      });
+      return;
+    }
+  }
+  thread_local std::vector<DistanceKey> keys;
+  keys.clear();
+  for (const Cell c : frontier) keys.push_back(distanceKey(c, agent));
+  selectWithKeys(keys, params, rng, chosen, [](const DistanceKey& key) {
+    return Cell{static_cast<int>(key.second & 0xFFFFFFFFu), static_cast<int>(key.second >> 32)};
+  });
 }
 
 std::vector<Cell> sampleFrontier(std::vector<Cell>& frontier, Cell agent,

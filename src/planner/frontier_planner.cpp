@@ -23,7 +23,8 @@ FrontierPlanner::FrontierPlanner(std::string name, const FrontierPlannerParams& 
   params_.validate();
   if (h3_ != nullptr) h3_->setSensor(sensor);
   if (params_.sampling.with_nearest) {
-    nearest_ = std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity);
+    nearest_ = std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity,
+                                                        params_.reference);
   }
 }
 
@@ -41,6 +42,7 @@ int FrontierPlanner::evaluate(const PlanningContext& context, std::span<const Ce
     return evaluateReference(params_.evaluator, footprint_, h3_, context.belief, context.agent,
                              points, out);
   }
+  if (context.best_only) return evaluator_.evaluateBest(context.belief, context.agent, points, out);
   return evaluator_.evaluate(context.belief, context.agent, points, out);
 }
 

@@ -52,7 +52,7 @@ RolloutEvaluator::Trace RolloutEvaluator::trace(const RolloutMap& world, const B
   Rng rng(rollout_seed);
   if (!path.empty()) run.follow(path, cap);
   while (!run.done() && run.steps() < cap) {
-    w.planner->decide(PlanningContext{run.belief(), run.agent(), rng}, w.decision);
+    w.planner->decide(PlanningContext{run.belief(), run.agent(), rng, !plain_}, w.decision);
     ++w.decisions;
     const Candidate* best = w.decision.best();
     if (best == nullptr) break;  // stuck: extrapolated like a cut rollout

@@ -32,11 +32,23 @@ void MultiGoalSearch::beginRun(std::size_t cells) {
     settled_stamp_ = 1;
   }
   if (options_.connectivity == Connectivity::Four) {
-    if (dist_four_.size() != cells) {
-      dist_four_.resize(cells);
+    // Labels live on the padded layout of runFour's open cells (a blocked
+    // border around the grid), so that the search indexes one array.
+    const std::size_t padded_cells = static_cast<std::size_t>(passable_->width() + 2) *
+                                     static_cast<std::size_t>(passable_->height() + 2);
+    if (label_four_.size() != padded_cells) {
+      label_four_.assign(padded_cells, 0);
       queue_.resize(cells);
-      queue_x_.resize(cells);
+      label_base_ = 0;
     }
+    // Labels of earlier runs stay below the new base: base + distance < base +
+    // cells + 1. Near the top of the range the labels are cleared instead.
+    const auto span = static_cast<std::uint32_t>(cells) + 1;
+    if (label_base_ >= std::numeric_limits<std::uint32_t>::max() - 2 * span) {
+      std::fill(label_four_.begin(), label_four_.end(), 0);
+      label_base_ = 0;
+    }
+    label_base_ += span;
   } else if (dist_eight_.size() != cells) {
     dist_eight_.resize(cells);
   }
@@ -49,6 +61,19 @@ void MultiGoalSearch::beginRun(std::size_t cells) {
 
 std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
                                  std::span<const Cell> goals) {
+  return runWith(passable, start, goals, nullptr);
+}
+
+std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
+                                 std::span<const Cell> goals, GoalListener& listener) {
+  if (options_.connectivity != Connectivity::Four) {
+    throw ParameterError("connectivity", "8", "4 for a search with a goal listener");
+  }
+  return runWith(passable, start, goals, &listener);
+}
+
+std::size_t MultiGoalSearch::runWith(const PassabilityGrid& passable, Cell start,
+                                     std::span<const Cell> goals, GoalListener* listener) {
   if (passable.size() >= std::numeric_limits<std::uint32_t>::max()) {
     throw ParameterError("grid cells", std::to_string(passable.size()), "fewer than 2^32 - 1");
   }
@@ -81,9 +106,13 @@ std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
     }
   }
   far_.clear();
+  if (listener != nullptr && std::find(goals_.begin(), goals_.end(), start) != goals_.end()) {
+    label_four_[padded(start_index)] = label_base_;
+    listener->goalSettled(start_index, 0);
+  }
   if (remaining > 0) {
     if (options_.connectivity == Connectivity::Four) {
-      if (runFour(start_index, remaining)) {
+      if (runFour(start_index, remaining, listener)) {
         // Stopped early: AStar for each goal left (once per distinct cell).
         for (const std::uint32_t g : distinct_goals_) {
           const std::size_t index = passable.index(goals_[g]);
@@ -97,10 +126,10 @@ std::size_t MultiGoalSearch::run(const PassabilityGrid& passable, Cell start,
       runEight(start_index, remaining);
     }
   } else {
-    stamp_[start_index] = settled_stamp_;
     if (options_.connectivity == Connectivity::Four) {
-      dist_four_[start_index] = 0;
+      label_four_[padded(start_index)] = label_base_;
     } else {
+      stamp_[start_index] = settled_stamp_;
       dist_eight_[start_index] = 0.0;
     }
   }
@@ -121,37 +150,47 @@ const PathResult* MultiGoalSearch::farResult(std::size_t cell_index) const noexc
   return nullptr;
 }
 
-bool MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) {
+bool MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining,
+                              GoalListener* listener) {
   const PassabilityGrid& passable = *passable_;
   const auto width = static_cast<std::uint32_t>(passable.width());
   const auto height = static_cast<std::uint32_t>(passable.height());
+  // The open cells in a copy with a blocked border: one load tells whether a
+  // neighbour is inside, passable and not yet discovered (it is closed on
+  // discovery), and whether it is a goal, with no bounds test.
+  const std::uint32_t pw = width + 2;
+  open_.resize(static_cast<std::size_t>(pw) * (height + 2));
+  std::uint8_t* open = open_.data();
+  std::fill(open, open + pw, 0);
+  std::fill(open + static_cast<std::size_t>(pw) * (height + 1),
+            open + static_cast<std::size_t>(pw) * (height + 2), 0);
   const std::uint8_t* p = passable.data();
-  const std::uint8_t* is_goal = is_goal_.data();
-  std::uint32_t* stamp = stamp_.data();
-  std::uint32_t* dist = dist_four_.data();
+  for (std::uint32_t y = 0; y < height; ++y) {
+    std::uint8_t* row = open + static_cast<std::size_t>(y + 1) * pw;
+    row[0] = 0;
+    std::copy(p + static_cast<std::size_t>(y) * width, p + static_cast<std::size_t>(y + 1) * width,
+              row + 1);
+    row[width + 1] = 0;
+  }
+  constexpr std::uint8_t kGoal = 2;
+  const auto padded = [pw, width](std::uint32_t i) { return i + pw + 1 + 2 * (i / width); };
+  for (const std::uint32_t g : distinct_goals_) {
+    open[padded(static_cast<std::uint32_t>(passable.index(goals_[g])))] = kGoal;
+  }
+  // Both indexed by the padded layout.
+  std::uint32_t* label = label_four_.data();
   std::uint32_t* queue = queue_.data();
-  std::uint32_t* queue_x = queue_x_.data();
-  const std::uint32_t cells = width * height;
-  const std::uint32_t settled_value = settled_stamp_;
+  const std::uint32_t base = label_base_;
 
-  // Breadth-first: a distance is final when first assigned, so a cell counts as
-  // settled on discovery and the run can stop at the last goal's discovery; every
-  // cell nearer than that goal has been discovered by then.
+  // Breadth-first, one layer at a time: a distance is final when first
+  // assigned, so a cell counts as settled on discovery and the run can stop at
+  // the last goal's discovery; every cell nearer than that goal has been
+  // discovered by then.
   std::size_t head = 0;
   std::size_t tail = 0;
-  dist[start_index] = 0;
-  stamp[start_index] = settled_value;
-  queue_x[tail] = start_index % width;
-  queue[tail++] = start_index;
-  std::size_t expanded = 0;
-  const auto visit = [&](std::uint32_t n, std::uint32_t nx, std::uint32_t dn) {
-    if (stamp[n] == settled_value) return false;
-    stamp[n] = settled_value;
-    dist[n] = dn;
-    queue_x[tail] = nx;
-    queue[tail++] = n;
-    return is_goal[n] != 0 && --remaining == 0;
-  };
+  label[padded(start_index)] = base;
+  open[padded(start_index)] = 0;
+  queue[tail++] = padded(start_index);
   // Whether every goal left is more than twice `radius` away: then one A* each
   // costs less than flooding on to them (checked every 16 layers from 32 on).
   const auto sx = static_cast<std::int64_t>(start_.x);
@@ -159,32 +198,48 @@ bool MultiGoalSearch::runFour(std::uint32_t start_index, std::size_t remaining) 
   const auto onlyFarGoalsLeft = [&](std::uint32_t radius) {
     for (const std::uint32_t g : distinct_goals_) {
       const Cell goal = goals_[g];
-      if (stamp[passable.index(goal)] == settled_value) continue;
+      if (label[padded(static_cast<std::uint32_t>(passable.index(goal)))] - base < label_span()) {
+        continue;
+      }
       if (std::abs(goal.x - sx) + std::abs(goal.y - sy) <= 2 * static_cast<std::int64_t>(radius)) {
         return false;
       }
     }
     return true;
   };
-  std::uint32_t layer = 0;
-  while (head < tail) {
-    const std::uint32_t x = queue_x[head];
-    const std::uint32_t i = queue[head++];
-    if (dist[i] != layer) {
-      layer = dist[i];
-      if (layer >= 32 && layer % 16 == 0 && onlyFarGoalsLeft(layer)) {
-        expansions_ = expanded;
-        return true;
+  bool all_found = false;
+  for (std::uint32_t layer = 0; head < tail && !all_found; ++layer) {
+    if (listener != nullptr) {
+      if (!listener->wantsDistance(layer + 1)) break;
+    } else if (layer >= 32 && layer % 16 == 0 && onlyFarGoalsLeft(layer)) {
+      expansions_ = head;
+      return true;
+    }
+    const std::uint32_t next_label = base + layer + 1;
+    const std::size_t layer_end = tail;
+    const auto visit = [&](std::uint32_t pn) {
+      const std::uint8_t state = open[pn];
+      if (state == 0) return false;
+      open[pn] = 0;
+      label[pn] = next_label;
+      queue[tail++] = pn;
+      if (state != kGoal) return false;
+      if (listener != nullptr) {
+        const std::uint32_t y = pn / pw - 1;
+        listener->goalSettled(static_cast<std::size_t>(y) * width + (pn - (y + 1) * pw - 1),
+                              layer + 1);
+      }
+      return --remaining == 0;
+    };
+    while (head < layer_end) {
+      const std::uint32_t pi = queue[head++];
+      if (visit(pi - pw) || visit(pi - 1) || visit(pi + 1) || visit(pi + pw)) {
+        all_found = true;
+        break;
       }
     }
-    ++expanded;
-    const std::uint32_t dn = dist[i] + 1;
-    if (i >= width && p[i - width] && visit(i - width, x, dn)) break;
-    if (x > 0 && p[i - 1] && visit(i - 1, x - 1, dn)) break;
-    if (x + 1 < width && p[i + 1] && visit(i + 1, x + 1, dn)) break;
-    if (i + width < cells && p[i + width] && visit(i + width, x, dn)) break;
   }
-  expansions_ = expanded;
+  expansions_ = head;
   return false;
 }
 
@@ -292,7 +347,9 @@ double MultiGoalSearch::distance(Cell cell) const noexcept {
     return far->status == SearchStatus::Found ? far->length : -1.0;
   }
   if (index >= stamp_.size() || !settled(index)) return -1.0;
-  if (options_.connectivity == Connectivity::Four) return static_cast<double>(dist_four_[index]);
+  if (options_.connectivity == Connectivity::Four) {
+    return static_cast<double>(label_four_[padded(index)] - label_base_);
+  }
   return dist_eight_[index];
 }
 
@@ -305,24 +362,55 @@ void MultiGoalSearch::appendPath(Cell goal, std::vector<Cell>& out) const {
     out.insert(out.end(), far->path.begin(), far->path.end());
     return;
   }
+  if (options_.connectivity == Connectivity::Four) {
+    walkBackFour(goal, out);
+    return;
+  }
   const std::uint32_t* stamp = stamp_.data();
   const std::uint32_t settled_value = settled_stamp_;
-  if (options_.connectivity == Connectivity::Four) {
-    const std::uint32_t* dist = dist_four_.data();
-    detail::walkBack(*passable_, Connectivity::Four, start_, goal, out,
-                     [stamp, dist, settled_value](std::size_t n, std::size_t current, int) {
-                       return stamp[n] == settled_value && dist[n] + 1 == dist[current];
-                     });
-  } else {
-    const double* dist = dist_eight_.data();
-    detail::walkBack(*passable_, Connectivity::Eight, start_, goal, out,
-                     [stamp, dist, settled_value](std::size_t n, std::size_t current, int k) {
-                       return stamp[n] == settled_value &&
-                              std::abs(dist[n] +
-                                       stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
-                                       dist[current]) <= detail::kLengthEpsilon;
-                     });
+  const double* dist = dist_eight_.data();
+  detail::walkBack(*passable_, Connectivity::Eight, start_, goal, out,
+                   [stamp, dist, settled_value](std::size_t n, std::size_t current, int k) {
+                     return stamp[n] == settled_value &&
+                            std::abs(dist[n] +
+                                     stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
+                                     dist[current]) <= detail::kLengthEpsilon;
+                   });
+}
+
+void MultiGoalSearch::walkBackFour(Cell goal, std::vector<Cell>& out) const {
+  // detail::walkBack's rule for 4-connected steps: the first neighbour in
+  // kNeighbourOffsets order one step nearer. A neighbour labelled one less than
+  // the current cell was discovered this run (labels of earlier runs lie below
+  // the base, and the current cell is not the start), so it is passable and in
+  // the grid. The labels' padded border is never labelled, so no bounds test.
+  const PassabilityGrid& passable = *passable_;
+  const auto pw = static_cast<std::size_t>(passable.width()) + 2;
+  const std::uint32_t* label = label_four_.data();
+  const std::size_t first = out.size();
+  Cell current = goal;
+  std::size_t index = padded(passable.index(goal));
+  while (!(current == start_)) {
+    out.push_back(current);
+    const std::uint32_t wanted = label[index] - 1;
+    if (label[index - pw] == wanted) {
+      --current.y;
+      index -= pw;
+    } else if (label[index - 1] == wanted) {
+      --current.x;
+      --index;
+    } else if (label[index + 1] == wanted) {
+      ++current.x;
+      ++index;
+    } else if (label[index + pw] == wanted) {
+      ++current.y;
+      index += pw;
+    } else {
+      throw Error("search: no predecessor while walking back from " + std::to_string(goal.x) +
+                  ", " + std::to_string(goal.y));
+    }
   }
+  std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
 }  // namespace scout::search

@@ -1,5 +1,8 @@
 #include "scout/world/coverage.hpp"
 
+#include <cstddef>
+#include <cstdint>
+
 #include "scout/grid/components.hpp"
 #include "scout/grid/motion.hpp"
 
@@ -11,10 +14,21 @@ CoverageTarget coverageTarget(const OccupancyGrid& truth, Cell start, Connectivi
   target.done_unexplored = done_unexplored;
   target.reachable = reachableFrom(truth, start, connectivity);
   target.coverable = target.reachable;
+  const int w = truth.width();
+  const int h = truth.height();
+  const auto stride = static_cast<std::ptrdiff_t>(w);
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (!target.reachable[i]) continue;
     ++target.reachable_count;
     const Cell cell = truth.cell(i);
+    if (cell.x > 0 && cell.y > 0 && cell.x + 1 < w && cell.y + 1 < h) {
+      // Inside the border: the 3 x 3 block by index, no bounds tests.
+      std::uint8_t* centre = target.coverable.data() + i;
+      for (const std::ptrdiff_t row : {-stride, std::ptrdiff_t{0}, stride}) {
+        centre[row - 1] = centre[row] = centre[row + 1] = 1;
+      }
+      continue;
+    }
     for (const Cell offset : kNeighbourOffsets) {
       const Cell n = cell + offset;
       if (truth.contains(n)) target.coverable(n) = 1;

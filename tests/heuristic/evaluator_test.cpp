@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 #include "scout/core/error.hpp"
 #include "scout/episode/episode.hpp"
 #include "scout/episode/exploration.hpp"
@@ -9,6 +12,7 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/rooms_generator.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/io/map_file.hpp"
 #include "scout/planner/planner_registry.hpp"
 #include "scout/search/astar.hpp"
 #include "scout/search/passability.hpp"
@@ -121,6 +125,7 @@ class CompareWithReference final : public EpisodeObserver {
   void onDecision(const Decision& decision, const Belief& belief, Cell agent,
                   std::int64_t) override {
     if (decision.exhaustive) return;  // compared by the whole-episode test
+    if (seen_++ % every != 0) return;
     std::vector<Candidate> ref;
     const int chosen =
         evaluateReference(params_, footprint_, h3_, belief, agent, decision.sampled, ref);
@@ -141,8 +146,10 @@ class CompareWithReference final : public EpisodeObserver {
     }
   }
   int decisions = 0;
+  int every = 1;  ///< compares every this many decisions (the reference can be slow)
 
  private:
+  int seen_ = 0;
   EvaluatorParams params_;
   Footprint footprint_;
   FutureReturnModel* h3_;
@@ -335,9 +342,79 @@ INSTANTIATE_TEST_SUITE_P(
       return s;
     });
 
+// The literature's setting (issue 25): a published 640 x 480 DungeonMap, a
+// 360-degree laser of range 80 with 720 beams, cost-utility's weights. Casts
+// there skip the beam tree's blocked and fully explored subtrees, which small
+// maps rarely exercise; every other decision of a whole episode is checked
+// against the reference's scans one by one.
+TEST(Evaluator, LaserRange80OnADungeonMapEqualsTheReference) {
+  const io::MapFile file =
+      io::readMap(std::filesystem::path(SCOUT_DATA_DIR) / "dungeon/train/103.png");
+  ASSERT_TRUE(file.start.has_value());
+  const OccupancyGrid truth = io::toTruth(file.cells);
+  SensorModel sensor(SensorShape::Laser, 1);
+  sensor.laser.range = 80;
+  sensor.laser.beams = 720;
+  PlannerConfig config = defaultPlannerConfig("cost-utility");
+  auto planner = makePlanner(config, sensor, nullptr);
+  EpisodeParams ep;
+  ep.sensor = sensor;
+  ep.done_unexplored = 250;
+  CompareWithReference compare(config.frontier.evaluator, sensor, nullptr);
+  compare.every = 2;
+  const EpisodeRecord fast = runEpisode(truth, *file.start, *planner, ep, &compare);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_TRUE(fast.success()) << fast.failure;
+  EXPECT_GE(compare.decisions, 8);
+}
+
 // H1 predicts the laser's real scans: on a map with no obstacles (so treating
 // unknown as free is the truth), following a candidate's path explores
 // exactly the cells the candidate listed, heading along each step.
+// The baselines' weights (no H3, no H4: the sweep writes no stamps) with the
+// square footprint's word-at-a-time sweep at radii whose segments span one,
+// two and three 64-bit words, on maps that are not square and whose rows do
+// not start on a word boundary, and with a circle (the cell-by-cell sweep).
+TEST(Evaluator, CostUtilityWeightsFastEqualsReference) {
+  struct Case {
+    SensorModel sensor;
+    Connectivity connectivity;
+    int width, height;
+  };
+  const Case cases[] = {
+      {{SensorShape::Square, 3, false}, Connectivity::Four, 37, 23},
+      {{SensorShape::Square, 3, false}, Connectivity::Eight, 23, 37},
+      {{SensorShape::Square, 1, false}, Connectivity::Four, 30, 30},
+      {{SensorShape::Square, 40, false}, Connectivity::Four, 101, 67},
+      {{SensorShape::Circle, 3, false}, Connectivity::Four, 37, 23},
+  };
+  for (const Case& k : cases) {
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      RandomRectanglesParams p;
+      p.width = k.width;
+      p.height = k.height;
+      const OccupancyGrid truth = generateRandomRectangles(p, seed);
+      const Cell start = *drawStartCell(truth, seed);
+      PlannerConfig config = defaultPlannerConfig("cost-utility");
+      config.frontier.evaluator.connectivity = k.connectivity;
+      auto planner = makePlanner(config, k.sensor);
+      EpisodeParams ep;
+      ep.sensor = k.sensor;
+      ep.connectivity = k.connectivity;
+      ep.seed = seed;
+      CompareWithReference compare(config.frontier.evaluator, k.sensor, nullptr);
+      const EpisodeRecord fast = runEpisode(truth, start, *planner, ep, &compare);
+      if (::testing::Test::HasFatalFailure()) return;
+      EXPECT_TRUE(fast.success()) << fast.failure;
+      EXPECT_GT(compare.decisions, 0);
+      config.frontier.reference = true;
+      auto reference = makePlanner(config, k.sensor);
+      EXPECT_EQ(fast.trajectory, runEpisode(truth, start, *reference, ep).trajectory)
+          << "r " << k.sensor.radius << " seed " << seed;
+    }
+  }
+}
+
 TEST(Evaluator, LaserPredictionEqualsTheRealScansAlongThePath) {
   const OccupancyGrid truth(30, 24, CellState::Free);
   const CoverageTarget target = coverageTarget(truth, Cell{4, 5}, Connectivity::Four);
@@ -397,5 +474,76 @@ TEST(Evaluator, PathLengthsEqualPerCandidateAStar) {
   }
 }
 
+// evaluateBest (for callers that read only the choice) against evaluate() on
+// the decisions of whole episodes: the same best point, path and score, with
+// no more candidates than evaluate() lists; and some decisions must be pruned,
+// or the bound would be untested.
+class CompareBestOnly final : public EpisodeObserver {
+ public:
+  CompareBestOnly(const EvaluatorParams& params, const SensorModel& sensor)
+      : footprint_(sensor), best_only_(params, footprint_) {}
+  void onDecision(const Decision& d, const Belief& belief, Cell agent, std::int64_t) override {
+    const int chosen = best_only_.evaluateBest(belief, agent, d.sampled, out_);
+    ++decisions;
+    if (d.exhaustive) return;  // evaluated on the whole frontier, not on d.sampled
+    const Candidate* best = d.best();
+    ASSERT_EQ(chosen < 0, best == nullptr);
+    if (best == nullptr) return;
+    const Candidate& c = out_[static_cast<std::size_t>(chosen)];
+    EXPECT_EQ(c.point, best->point);
+    EXPECT_EQ(c.path, best->path);
+    EXPECT_EQ(c.score, best->score);
+    EXPECT_EQ(c.newly_explored, best->newly_explored);
+    EXPECT_LE(out_.size(), d.candidates.size());
+    pruned += out_.size() < d.candidates.size();
+  }
+  int decisions = 0;
+  int pruned = 0;
+
+ private:
+  Footprint footprint_;
+  CandidateEvaluator best_only_;
+  std::vector<Candidate> out_;
+};
+
+TEST(Evaluator, BestOnlyChoosesAsTheFullEvaluation) {
+  struct Case {
+    const char* planner;
+    SensorModel sensor;
+    Connectivity connectivity;
+    bool prunes;
+  };
+  const Case cases[] = {
+      {"cost-utility", {SensorShape::Square, 3, false}, Connectivity::Four, true},
+      {"cost-utility", {SensorShape::Square, 3, false}, Connectivity::Eight, true},
+      {"cost-utility", {SensorShape::Circle, 4, false}, Connectivity::Four, true},
+      {"cost-utility", {SensorShape::Square, 3, true}, Connectivity::Four, false},  // rays
+      {"max-gain", {SensorShape::Square, 3, false}, Connectivity::Four, false},
+      {"paper", {SensorShape::Square, 3, false}, Connectivity::Four, false},  // H4
+  };
+  for (const Case& k : cases) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(std::string(k.planner) + " seed " + std::to_string(seed));
+      const OccupancyGrid truth = generateRandomRectangles(RandomRectanglesParams{}, seed);
+      const Cell start = *drawStartCell(truth, seed);
+      PlannerConfig config = defaultPlannerConfig(k.planner);
+      config.frontier.evaluator.connectivity = k.connectivity;
+      auto planner = makePlanner(config, k.sensor);
+      EpisodeParams ep;
+      ep.sensor = k.sensor;
+      ep.connectivity = k.connectivity;
+      ep.seed = seed;
+      CompareBestOnly compare(config.frontier.evaluator, k.sensor);
+      runEpisode(truth, start, *planner, ep, &compare);
+      if (::testing::Test::HasFatalFailure()) return;
+      EXPECT_GT(compare.decisions, 10);
+      if (k.prunes) {
+        EXPECT_GT(compare.pruned, compare.decisions / 2);
+      } else {
+        EXPECT_EQ(compare.pruned, 0);
+      }
+    }
+  }
+}
 }  // namespace
 }  // namespace scout

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
@@ -189,6 +191,49 @@ TEST(RolloutEvaluator, CostsDoNotDependOnThreads) {
   for (std::size_t i = 0; i < runs[0].size(); ++i) {
     EXPECT_EQ(runs[0][i].cost, runs[1][i].cost);
     EXPECT_EQ(runs[0][i].cost, runs[2][i].cost);
+  }
+}
+
+// The default rollouts ask the base policy for its choice only
+// (PlanningContext::best_only); the plain ones evaluate every candidate. Both
+// must give the same costs and simulated steps, for base policies the bound
+// prunes (cost-utility, 4- and 8-connected), one it cannot prune (max-gain)
+// and one it leaves to the full evaluation (paper, H4).
+TEST(RolloutEvaluator, BestOnlyRolloutsEqualPlainOnes) {
+  struct Case {
+    const char* planner;
+    Connectivity connectivity;
+  };
+  for (const Case& k :
+       {Case{"cost-utility", Connectivity::Four}, Case{"cost-utility", Connectivity::Eight},
+        Case{"max-gain", Connectivity::Four}, Case{"paper", Connectivity::Four}}) {
+    PlannerConfig base = defaultPlannerConfig(k.planner);
+    base.frontier.evaluator.connectivity = k.connectivity;
+    for (const auto& [seed, decisions] : {std::pair{1, 2}, std::pair{2, 8}, std::pair{3, 20}}) {
+      SCOPED_TRACE(std::string(k.planner) + " connectivity " +
+                   std::to_string(static_cast<int>(k.connectivity)) + " seed " +
+                   std::to_string(seed) + " after " + std::to_string(decisions));
+      const DecisionState s = stateAfter(50, static_cast<std::uint64_t>(seed), decisions);
+      ASSERT_GE(s.decision.candidates.size(), 2u);
+      const CoverageTarget target = coverageTarget(s.truth, s.agent, k.connectivity);
+      std::vector<std::vector<RolloutCost>> runs;
+      std::vector<std::uint64_t> simulated;
+      for (const bool plain : {true, false}) {
+        RolloutEvaluator rollouts(base, SensorModel{}, 0, 2, 1);
+        rollouts.setPlain(plain);
+        EXPECT_EQ(rollouts.plain(), plain);
+        auto& costs = runs.emplace_back(s.decision.candidates.size());
+        rollouts.evaluate(RolloutMap{s.truth, target}, s.belief, s.agent, s.decision.candidates,
+                          static_cast<std::uint64_t>(seed) * 7, costs);
+        simulated.push_back(rollouts.simulatedDecisions());
+      }
+      EXPECT_EQ(simulated[0], simulated[1]);
+      for (std::size_t i = 0; i < runs[0].size(); ++i) {
+        EXPECT_EQ(runs[0][i].cost, runs[1][i].cost) << "candidate " << i;
+        EXPECT_EQ(runs[0][i].steps, runs[1][i].steps) << "candidate " << i;
+        EXPECT_EQ(runs[0][i].cut, runs[1][i].cut) << "candidate " << i;
+      }
+    }
   }
 }
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
+#include "scout/core/random.hpp"
+#include "scout/grid/random_rectangles.hpp"
 #include "support/ascii_grid.hpp"
 
 namespace scout {
@@ -39,6 +43,43 @@ TEST(PredictScan, MarksTheFootprintOnACopy) {
   EXPECT_EQ(predictScan(temp, belief.map(), Cell{0, 0}, kInitialHeading, fp), 4u);
   EXPECT_EQ(predictScan(temp, belief.map(), Cell{1, 0}, {1, 0}, fp), 2u);
   EXPECT_EQ(belief.exploredCount(), 0u);
+}
+
+// scanSquareEdge (the leading edge only) against the full scan on random walks
+// of every step direction, borders included: the same new cells, in the same
+// order, and the same belief.
+TEST(Belief, SquareEdgeScanEqualsTheFullScan) {
+  for (const int radius : {1, 3, 5}) {
+    const SensorModel sensor(SensorShape::Square, radius);
+    const Footprint footprint(sensor);
+    const OccupancyGrid truth = generateRandomRectangles(RandomRectanglesParams{}, 7);
+    Belief full(truth.width(), truth.height());
+    Belief edge(truth.width(), truth.height());
+    Cell agent{truth.width() / 2, truth.height() / 2};
+    full.scan(truth, agent, footprint);
+    edge.scan(truth, agent, footprint);
+    Rng rng(static_cast<std::uint64_t>(radius));
+    for (int step = 0; step < 400; ++step) {
+      Cell d{0, 0};
+      while (d == Cell{0, 0}) {
+        d = Cell{static_cast<int>(rng.index(3)) - 1, static_cast<int>(rng.index(3)) - 1};
+      }
+      const Cell next = agent + d;
+      if (!truth.contains(next)) continue;
+      agent = next;
+      std::vector<Cell> seen_full, seen_edge;
+      const std::size_t fresh_full =
+          full.scan(truth, agent, d, footprint, [&](Cell c) { seen_full.push_back(c); });
+      const std::size_t fresh_edge =
+          edge.scanSquareEdge(truth, agent, d, radius, [&](Cell c) { seen_edge.push_back(c); });
+      ASSERT_EQ(fresh_full, fresh_edge) << "radius " << radius << " step " << step;
+      ASSERT_EQ(seen_full, seen_edge) << "radius " << radius << " step " << step;
+    }
+    EXPECT_EQ(full.exploredLog(), edge.exploredLog());
+    EXPECT_EQ(full.map(), edge.map());
+    EXPECT_EQ(full.exploredCount(), edge.exploredCount());
+    EXPECT_GT(full.exploredCount(), 200u);
+  }
 }
 
 }  // namespace

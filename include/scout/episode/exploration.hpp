@@ -96,6 +96,11 @@ class Exploration {
   std::size_t covered_free_ = 0;
   std::int64_t steps_ = 0;
   std::int64_t diagonal_steps_ = 0;
+  /// Square footprint without occlusion: scans after a step look at the
+  /// step's leading edge only, once the square around the agent is known to
+  /// be explored (after the first full scan).
+  bool square_edges_ = false;
+  bool square_explored_ = false;
 };
 
 }  // namespace scout

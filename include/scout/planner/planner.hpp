@@ -17,6 +17,11 @@ struct PlanningContext {
   const Belief& belief;
   Cell agent;
   Rng& rng;  ///< the episode's RNG: the only source of randomness
+  /// Only decision.best() will be read (a rollout's base policy): the planner
+  /// may then leave out of the decision's candidates those that provably cannot
+  /// be chosen, and their work. The choice, its path and the RNG draws are the
+  /// same either way.
+  bool best_only = false;
 };
 
 /// The outcome of a decision (an expected outcome, not an error: `chosen` is -1

@@ -79,6 +79,12 @@ class RolloutEvaluator {
                      std::span<const Cell> path, std::uint64_t rollout_seed, std::size_t worker = 0,
                      std::int64_t* simulated_steps = nullptr);
 
+  /// Plain rollouts: the base policy evaluates every candidate of every
+  /// decision, as in an episode. By default it is asked for its choice only
+  /// (PlanningContext::best_only), which gives the same rollouts faster; the
+  /// plain ones are the reference that tests compare them with.
+  void setPlain(bool plain) noexcept { plain_ = plain; }
+  [[nodiscard]] bool plain() const noexcept { return plain_; }
   void setTerminal(RolloutTerminal terminal) noexcept { terminal_ = terminal; }
   [[nodiscard]] RolloutTerminal terminal() const noexcept { return terminal_; }
   [[nodiscard]] int horizon() const noexcept { return horizon_; }
@@ -95,6 +101,7 @@ class RolloutEvaluator {
   int seeds_;
   int threads_;
   RolloutTerminal terminal_ = RolloutTerminal::OwnRate;
+  bool plain_ = false;
   std::vector<std::unique_ptr<Worker>> workers_;
   /// What one rollout reached: its steps, and for a stopped one the cells of C
   /// still unexplored and those gained on the way.

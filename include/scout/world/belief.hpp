@@ -1,6 +1,7 @@
 #pragma once
 /// The agent's belief: the mask of explored cells and the map it has seen.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -63,6 +64,39 @@ class Belief {
   std::size_t scan(const OccupancyGrid& truth, Cell agent, Cell heading,
                    const Footprint& footprint) {
     return scan(truth, agent, heading, footprint, [](Cell) {});
+  }
+  /// scan() for a square footprint without occlusion (`radius` r) after a
+  /// unit step along `step` onto `agent`, when the whole square around the
+  /// previous cell is explored: only the step's leading edge (a row and/or a
+  /// column of the square) can hold new cells, so only it is looked at. The
+  /// same cells, in the same order (row-major), as scan() finds.
+  template <typename OnNew>
+  std::size_t scanSquareEdge(const OccupancyGrid& truth, Cell agent, Cell step, int radius,
+                             const OnNew& on_new) {
+    std::size_t fresh = 0;
+    const auto look = [&](int x, int y) {
+      if (x < 0 || x >= width()) return;
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width()) +
+                            static_cast<std::size_t>(x);
+      if (mask_[i] != 0) return;
+      mask_[i] = 1;
+      map_[i] = truth[i];
+      log_.push_back(static_cast<std::uint32_t>(i));
+      ++fresh;
+      on_new(Cell{x, y});
+    };
+    const int edge_row = agent.y + step.y * radius;
+    const int edge_column = agent.x + step.x * radius;
+    for (int y = std::max(agent.y - radius, 0); y <= std::min(agent.y + radius, height() - 1);
+         ++y) {
+      if (step.y != 0 && y == edge_row) {
+        for (int x = agent.x - radius; x <= agent.x + radius; ++x) look(x, y);
+      } else if (step.x != 0) {
+        look(edge_column, y);
+      }
+    }
+    explored_count_ += fresh;
+    return fresh;
   }
   /// A scan with kInitialHeading (the first scan of an episode).
   std::size_t scan(const OccupancyGrid& truth, Cell agent, const Footprint& footprint) {
