@@ -6,7 +6,7 @@
 # cost-utility, the learned planner and the nearest frontier, and the nearest frontier
 # against cost-utility on the ROS maps.
 # Usage: bench/large_maps.sh BUILD_DIR [all]   ("all" adds warehouse and Levine,
-# which take minutes). BUILD_DIR/scout is the binary timed, so a saved binary of
+# which take minutes, and the basement). BUILD_DIR/scout is the binary timed, so a saved binary of
 # another commit can be timed in a folder of its own.
 set -euo pipefail
 build=${1:?usage: bench/large_maps.sh BUILD_DIR [all]}
@@ -42,8 +42,8 @@ run 'nearest frontier' nearest "${dungeon[@]}"
 echo
 echo '| ROS map, r = 3 | planner | decisions | mean decision | episode | peak memory |'
 echo '|---|---|---:|---:|---:|---:|'
-ros=(willow-2010-02-18-0.10.yaml depot.yaml tb3_sandbox.yaml basement_fixed.map.yaml)
-if [[ ${2:-} == all ]]; then ros+=(warehouse.yaml levine.yaml); fi
+ros=(willow-2010-02-18-0.10.yaml depot.yaml tb3_sandbox.yaml)
+if [[ ${2:-} == all ]]; then ros+=(basement_fixed.map.yaml warehouse.yaml levine.yaml); fi
 for map in "${ros[@]}"; do
   for planner in nearest cost-utility; do
     run "${map%%.*} | $planner" "$planner" --map "$data/rosmaps/$map"
