@@ -30,7 +30,9 @@ def test_ctrl_c_stops_a_long_episode_within_a_second():
 
 
 def test_the_gil_is_released_while_an_episode_runs():
-    grid = scout.generate(size=120, seed=2)
+    # Large enough that the episode takes a while however fast decisions get
+    # (120 x 120 took under 50 ms after issue 25's speed work).
+    grid = scout.generate(size=250, seed=2)
     ticks = []
     stop = threading.Event()
 

@@ -280,23 +280,36 @@ void OccludedSweep::buildRayTree() {
   }
 }
 
-std::size_t OccludedSweep::chunkWords() const noexcept {
-  const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
-  return set_words * std::max<std::size_t>(1, kChunkBytes / (set_words * sizeof(std::uint64_t)));
+std::uint64_t* OccludedSweep::allocateWords(std::size_t count) {
+  if (chunk_ < chunks_.size() && chunk_used_ + count > chunk_words_[chunk_]) {
+    ++chunk_;
+    chunk_used_ = 0;
+  }
+  while (chunk_ < chunks_.size() && count > chunk_words_[chunk_]) ++chunk_;  // too small
+  if (chunk_ >= chunks_.size()) {
+    allocateChunk(std::max(count, kChunkBytes / sizeof(std::uint64_t)));
+    chunk_ = chunks_.size() - 1;
+    chunk_used_ = 0;
+  }
+  std::uint64_t* words = chunks_[chunk_].get() + chunk_used_;
+  chunk_used_ += count;
+  words_used_ += count;
+  return words;
 }
 
 // Chunks of whole huge pages, asked for as such: a range-80 laser caches tens
 // of megabytes of sets in an episode, and faulting them in 4 KiB pages cost a
 // sixth of a decision (perf, 640 x 480 DungeonMap).
-void OccludedSweep::allocateChunk() {
+void OccludedSweep::allocateChunk(std::size_t words) {
   constexpr std::size_t kPage = std::size_t{2} << 20;
-  const std::size_t bytes = (chunkWords() * sizeof(std::uint64_t) + kPage - 1) / kPage * kPage;
+  const std::size_t bytes = (words * sizeof(std::uint64_t) + kPage - 1) / kPage * kPage;
   void* memory = std::aligned_alloc(kPage, bytes);
   if (memory == nullptr) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
   madvise(memory, bytes, MADV_HUGEPAGE);  // advice only: without it, small pages
 #endif
   chunks_.emplace_back(static_cast<std::uint64_t*>(memory));
+  chunk_words_.push_back(bytes / sizeof(std::uint64_t));
 }
 
 void OccludedSweep::prepareWidth(int width) {
@@ -336,6 +349,8 @@ void OccludedSweep::resetCache(const Belief& belief) {
   sets_.clear();
   // The chunks stay: their pages are already mapped (see allocateChunk).
   words_used_ = 0;
+  chunk_ = 0;
+  chunk_used_ = 0;
   blocks_x_ = (mask.width() + kBlock - 1) / kBlock;
   const int blocks_y = (mask.height() + kBlock - 1) / kBlock;
   blocker_version_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
@@ -429,7 +444,6 @@ bool OccludedSweep::current(CachedSet& set, Cell at) {
   const int by0 = std::max(0, at.y - reach_) / kBlock;
   const int bx1 = std::min(map_width_ - 1, at.x + reach_) / kBlock;
   const int by1 = std::min(map_height_ - 1, at.y + reach_) / kBlock;
-  std::uint64_t* bits = wordsOf(set);
   const auto w = static_cast<std::uint32_t>(map_width_);
   const std::vector<Cell>& offsets = footprint_.offsets();
   for (int by = by0; by <= by1; ++by) {
@@ -443,7 +457,8 @@ bool OccludedSweep::current(CachedSet& set, Cell at) {
         if (std::abs(dx) > reach_ || std::abs(dy) > reach_) continue;
         std::uint64_t bit = 0;
         if (laser_) {
-          if (bits[boxWord({dx, dy}, bit)] & bit) return false;
+          const std::uint64_t* word = setWord(set, {dx, dy}, bit);
+          if (word != nullptr && (*word & bit) != 0) return false;
           continue;
         }
         // Lines of sight: the obstacle hides exactly the offsets whose line
@@ -451,8 +466,7 @@ bool OccludedSweep::current(CachedSet& set, Cell at) {
         const std::size_t cell =
             static_cast<std::size_t>(dy + reach_) * rows_ + static_cast<std::size_t>(dx + reach_);
         for (std::uint32_t k = shadow_begin_[cell]; k < shadow_begin_[cell + 1]; ++k) {
-          const std::size_t word = boxWord(offsets[shadowed_[k]], bit);
-          bits[word] &= ~bit;
+          if (std::uint64_t* word = setWord(set, offsets[shadowed_[k]], bit)) *word &= ~bit;
         }
       }
     }
@@ -554,10 +568,9 @@ void OccludedSweep::castBeamTree(const Belief& belief, Cell at, std::size_t slot
   }
 }
 
-const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, Cell heading) {
+OccludedSweep::SetView OccludedSweep::visibleFrom(const Belief& belief, Cell at, Cell heading) {
   const Mask& mask = belief.mask();
   const std::size_t here = mask.index(at);
-  const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
   const std::size_t slot =
       laser_ ? slot_of_[static_cast<std::size_t>((heading.y + 1) * 3 + heading.x + 1)] : 0;
   Grid<std::uint32_t>& sets = set_of_[slot];
@@ -565,26 +578,62 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
     sets = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
   }
   std::uint32_t& entry = sets[here];
-  if (entry != 0 && current(sets_[entry - 1], at)) return wordsOf(sets_[entry - 1]);
+  if (entry != 0 && current(sets_[entry - 1], at)) return view(sets_[entry - 1]);
   ++computations_;
   if (entry == 0) {
-    // Whole chunks of sets: growing one array would move every set cached so far.
-    if (words_used_ == chunks_.size() * chunkWords()) allocateChunk();
-    sets_.push_back({words_used_, version_});
-    words_used_ += set_words;
+    sets_.emplace_back();
     entry = static_cast<std::uint32_t>(sets_.size());
   }
+  const std::size_t set_words = static_cast<std::size_t>(rows_) * row_words_;
+  if (scratch_.size() != set_words) scratch_.assign(set_words, 0);
+  computeSet(belief, at, heading, slot, scratch_.data());
   CachedSet& set = sets_[entry - 1];
+  store(set);
   set.version = version_;
-  std::uint64_t* bits = wordsOf(set);
-  std::fill(bits, bits + set_words, std::uint64_t{0});
+  return view(set);
+}
+
+// Keeps only the rows and words of the box that hold bits (a cell in a room
+// sees far less than the range's square), and clears the scratch box.
+void OccludedSweep::store(CachedSet& set) {
+  std::uint64_t* bits = scratch_.data();
+  const auto row_words = static_cast<std::size_t>(row_words_);
+  int r0 = rows_, r1 = -1, k0 = row_words_, k1 = -1;
+  for (int r = 0; r < rows_; ++r) {
+    const std::uint64_t* row = bits + static_cast<std::size_t>(r) * row_words;
+    for (int k = 0; k < row_words_; ++k) {
+      if (row[k] == 0) continue;
+      r0 = std::min(r0, r);
+      r1 = r;
+      k0 = std::min(k0, k);
+      k1 = std::max(k1, k);
+    }
+  }
+  set = CachedSet{};
+  if (r1 < 0) return;  // sees no unknown cell
+  set.row0 = static_cast<std::uint16_t>(r0);
+  set.rows = static_cast<std::uint16_t>(r1 - r0 + 1);
+  set.word0 = static_cast<std::uint16_t>(k0);
+  set.row_words = static_cast<std::uint16_t>(k1 - k0 + 1);
+  set.words = allocateWords(static_cast<std::size_t>(set.rows) * set.row_words);
+  for (int r = r0; r <= r1; ++r) {
+    std::uint64_t* row = bits + static_cast<std::size_t>(r) * row_words;
+    std::copy(row + k0, row + k1 + 1, set.words + static_cast<std::size_t>(r - r0) * set.row_words);
+    std::fill(row + k0, row + k1 + 1, std::uint64_t{0});
+  }
+}
+
+void OccludedSweep::computeSet(const Belief& belief, Cell at, Cell heading, std::size_t slot,
+                               std::uint64_t* bits) {
+  const Mask& mask = belief.mask();
+  const std::size_t here = mask.index(at);
   if (laser_) {
     if (beam_trees_.empty()) {
       castLaser(belief, at, heading, bits);
     } else {
       castBeamTree(belief, at, slot, bits);
     }
-    return bits;
+    return;
   }
 
   const int w = mask.width();
@@ -612,7 +661,7 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
       ++p;
     }
   }
-  if (unknown_.empty()) return bits;
+  if (unknown_.empty()) return;
   const CellState* known = belief.map().data() + here;
   const std::int32_t* parent = ray_parent_.data();
   const std::ptrdiff_t* parent_index = parent_index_.data();
@@ -657,7 +706,6 @@ const std::uint64_t* OccludedSweep::visibleFrom(const Belief& belief, Cell at, C
     std::uint64_t bit = 0;
     bits[boxWord(offsets[i], bit)] |= bit;
   }
-  return bits;
 }
 
 void OccludedSweep::sweep(const Belief& belief, Cell agent, std::span<const Cell> path,
@@ -680,18 +728,18 @@ void OccludedSweep::sweep(const Belief& belief, Cell agent, std::span<const Cell
   for (std::size_t s = 0; s < path.size(); ++s) {
     const Cell at = path[s];
     // The heading at a step is the step's direction, as in the real scan.
-    const std::uint64_t* bits = visibleFrom(belief, at, at - (s == 0 ? agent : path[s - 1]));
+    const SetView set = visibleFrom(belief, at, at - (s == 0 ? agent : path[s - 1]));
     const bool last = last_only != nullptr && s + 1 == path.size();
-    for (int dy = -reach_; dy <= reach_; ++dy) {
-      const int y = at.y + dy;
+    for (int r = 0; r < set.rows; ++r) {
+      const int y = at.y + set.row0 + r - reach_;
       if (y < 0 || y >= h) continue;
       std::uint64_t* row = union_.data() + static_cast<std::size_t>(y) * words;
       std::uint64_t* last_row = last ? last_.data() + static_cast<std::size_t>(y) * words : nullptr;
-      const std::uint64_t* box_row = bits + static_cast<std::size_t>(dy + reach_) * row_words_;
-      for (int k = 0; k < row_words_; ++k) {
+      const std::uint64_t* box_row = set.words + static_cast<std::size_t>(r) * set.row_words;
+      for (int k = 0; k < set.row_words; ++k) {
         const std::uint64_t v = box_row[k];
         if (v == 0) continue;
-        const int bit = at.x - reach_ + 64 + 64 * k;
+        const int bit = at.x - reach_ + 64 + 64 * (set.word0 + k);
         const auto g = static_cast<std::size_t>(bit >> 6);
         const int shift = bit & 63;
         const std::uint64_t lo = v << shift;

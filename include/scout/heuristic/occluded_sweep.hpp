@@ -71,10 +71,31 @@ class OccludedSweep {
   [[nodiscard]] std::size_t computations() const noexcept { return computations_; }
 
  private:
+  /// A cell's set: the rows row0 .. row0 + rows of its box, and in each the
+  /// words word0 .. word0 + row_words, that hold bits (none: rows = 0).
   struct CachedSet {
-    std::size_t begin = 0;      ///< first word, counting the chunks' words in order
-    std::uint32_t version = 0;  ///< the update() it was computed at
+    std::uint64_t* words = nullptr;  ///< rows x row_words, in a chunk that never moves
+    std::uint32_t version = 0;       ///< the update() it was computed at
+    std::uint16_t row0 = 0, rows = 0, word0 = 0, row_words = 0;
   };
+  struct SetView {
+    const std::uint64_t* words;
+    int row0, rows, word0, row_words;
+  };
+  [[nodiscard]] static SetView view(const CachedSet& s) noexcept {
+    return {s.words, s.row0, s.rows, s.word0, s.row_words};
+  }
+  /// The word of `set` holding offset o, with `bit` its bit; null when the
+  /// set keeps no word there (the bit is clear).
+  [[nodiscard]] std::uint64_t* setWord(const CachedSet& set, Cell o,
+                                       std::uint64_t& bit) const noexcept {
+    const int r = o.y + reach_ - set.row0;
+    const int b = o.x + reach_;
+    const int k = (b >> 6) - set.word0;
+    if (r < 0 || r >= set.rows || k < 0 || k >= set.row_words) return nullptr;
+    bit = std::uint64_t{1} << (b & 63);
+    return set.words + static_cast<std::size_t>(r) * set.row_words + static_cast<std::size_t>(k);
+  }
   static constexpr int kBlock = 8;  ///< side of the blocks that record discoveries [cells]
 
   void buildRayTree();
@@ -88,7 +109,13 @@ class OccludedSweep {
   void prepareWidth(int width);
   /// The bitset of unknown cells visible from `at` (rows_ x row_words_ words),
   /// heading along `heading` (the laser only).
-  const std::uint64_t* visibleFrom(const Belief& belief, Cell at, Cell heading);
+  SetView visibleFrom(const Belief& belief, Cell at, Cell heading);
+  /// Computes the set into `bits` (the whole box, zero on entry).
+  void computeSet(const Belief& belief, Cell at, Cell heading, std::size_t slot,
+                  std::uint64_t* bits);
+  /// Moves scratch_'s set into `set`'s own words, leaving scratch_ zero.
+  void store(CachedSet& set);
+  std::vector<std::uint64_t> scratch_;  ///< one box, all zero between computations
   /// The same, computed by casting the laser's beams into `bits`.
   void castLaser(const Belief& belief, Cell at, Cell heading, std::uint64_t* bits) const;
   /// The same through the beam tree of heading slot `slot` (no range noise).
@@ -190,16 +217,16 @@ class OccludedSweep {
   struct FreeChunk {
     void operator()(std::uint64_t* words) const noexcept { std::free(words); }
   };
-  /// The sets' words, in chunks of chunkWords() (whole sets, about kChunkBytes)
-  /// that are never moved, so a new set does not copy the cached ones.
+  /// The sets' words, in chunks (about kChunkBytes each) that never move, so a
+  /// new set does not copy the cached ones; allocateWords hands them out in
+  /// order (a recomputed set gets new words: the old ones wait for the reset).
   std::vector<std::unique_ptr<std::uint64_t[], FreeChunk>> chunks_;
-  std::size_t words_used_ = 0;
-  [[nodiscard]] std::size_t chunkWords() const noexcept;
-  void allocateChunk();
-  [[nodiscard]] std::uint64_t* wordsOf(const CachedSet& set) const noexcept {
-    const std::size_t chunk_words = chunkWords();
-    return chunks_[set.begin / chunk_words].get() + set.begin % chunk_words;
-  }
+  std::vector<std::size_t> chunk_words_;  ///< each chunk's size [words]
+  std::size_t chunk_ = 0;                 ///< the chunk handed out from
+  std::size_t chunk_used_ = 0;            ///< its words handed out
+  std::size_t words_used_ = 0;            ///< all words handed out since the reset
+  std::uint64_t* allocateWords(std::size_t count);
+  void allocateChunk(std::size_t words);
   std::vector<std::uint32_t>
       blocker_version_;  ///< per block: update() of its last discovered obstacle
   /// Per block: the obstacles discovered in it (cell index, update()), in order.
