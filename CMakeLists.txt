@@ -80,6 +80,7 @@ add_library(scout_core
   src/frontier/sampling.cpp
   src/frontier/frontier_tracker.cpp
   src/frontier/frontier_clusters.cpp
+  src/heuristic/belief_passability.cpp
   src/heuristic/evaluator.cpp
   src/heuristic/occluded_sweep.cpp
   src/heuristic/pocket_filter.cpp

@@ -111,22 +111,6 @@ CandidateEvaluator::CandidateEvaluator(const EvaluatorParams& params, const Foot
   }
 }
 
-void CandidateEvaluator::updatePassability(const Belief& belief) {
-  const auto& log = belief.exploredLog();
-  if (belief.identity() != passable_identity_ || log.size() < passable_log_position_ ||
-      passable_.width() != belief.width() || passable_.height() != belief.height()) {
-    passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);
-    passable_identity_ = belief.identity();
-    passable_log_position_ = log.size();
-    return;
-  }
-  const Grid<CellState>& known = belief.map();
-  for (; passable_log_position_ < log.size(); ++passable_log_position_) {
-    const std::uint32_t i = log[passable_log_position_];
-    passable_[i] = known[i] != CellState::Occupied;
-  }
-}
-
 void CandidateEvaluator::updateExploredBits(const Belief& belief) {
   const auto& log = belief.exploredLog();
   const Mask& mask = belief.mask();
@@ -445,7 +429,7 @@ std::size_t CandidateEvaluator::sweepEdges(const Belief& belief, Cell agent,
 
 void CandidateEvaluator::prepare(const Belief& belief) {
   const Mask& mask = belief.mask();
-  updatePassability(belief);
+  passable_.update(belief);
   if (stamp_.width() != mask.width() || stamp_.height() != mask.height()) {
     stamp_ = Grid<std::uint32_t>(mask.width(), mask.height(), 0);
     point_stamp_ = stamp_;
@@ -519,7 +503,7 @@ int CandidateEvaluator::evaluate(const Belief& belief, Cell agent, std::span<con
   prepare(belief);
   agent_square_explored_ = square_edges_ && belief.mask().contains(agent) &&
                            unexploredSeenFrom(belief.mask(), agent) == 0;
-  search_.run(passable_, agent, points);
+  search_.run(passable_.grid(), agent, points);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (search_.length(i) < 0) continue;
     if (used == out.size()) out.emplace_back();
@@ -597,11 +581,11 @@ int CandidateEvaluator::evaluateBest(const Belief& belief, Cell agent, std::span
         return !(ScoreBound::below(here, best) && bound.at(distance + 1.0) <= here);
       }
     } listener(bound, best, scoreAt);
-    search_.run(passable_, agent, points, listener);
+    search_.run(passable_.grid(), agent, points, listener);
   } else {
     // The whole search, then the points by decreasing bound (ties by index)
     // until the bound falls below the best score.
-    search_.run(passable_, agent, points);
+    search_.run(passable_.grid(), agent, points);
     std::vector<std::pair<double, std::size_t>>& order = bound_order_;
     order.clear();
     for (std::size_t i = 0; i < points.size(); ++i) {

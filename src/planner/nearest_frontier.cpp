@@ -20,24 +20,6 @@ NearestFrontierPlanner::NearestFrontierPlanner(Connectivity connectivity, bool r
       search_(search::SearchOptions{connectivity}),
       nearest_(search::SearchOptions{connectivity}) {}
 
-void NearestFrontierPlanner::updatePassability(const Belief& belief) {
-  const auto& log = belief.exploredLog();
-  if (belief.identity() != passable_identity_ || log.size() < passable_log_position_ ||
-      passable_.width() != belief.width() || passable_.height() != belief.height()) {
-    passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);
-    passable_identity_ = belief.identity();
-    passable_log_position_ = log.size();
-    return;
-  }
-  // Only explored cells change state; makePassability's rule (unknown as free,
-  // anything but Free and Unknown blocked) for each.
-  const Grid<CellState>& known = belief.map();
-  for (; passable_log_position_ < log.size(); ++passable_log_position_) {
-    const std::uint32_t i = log[passable_log_position_];
-    passable_[i] = known[i] == CellState::Free || known[i] == CellState::Unknown ? 1 : 0;
-  }
-}
-
 void NearestFrontierPlanner::decide(const PlanningContext& context, Decision& decision) {
   if (reference_) {
     decideReference(context, decision);
@@ -56,8 +38,7 @@ void NearestFrontierPlanner::decide(const PlanningContext& context, Decision& de
     decision.candidates.clear();
     return;
   }
-  updatePassability(belief);
-  decision.expansions = nearest_.run(passable_, a, decision.frontier);
+  decision.expansions = nearest_.run(passable_.update(belief), a, decision.frontier);
   const std::vector<Cell>& nearest = nearest_.nearest();
   if (nearest.empty()) {
     decision.candidates.clear();
@@ -104,8 +85,8 @@ void NearestFrontierPlanner::decideReference(const PlanningContext& context, Dec
   const Cell a = context.agent;
   std::stable_sort(decision.frontier.begin(), decision.frontier.end(),
                    [a](Cell p, Cell q) { return squaredDistance(p, a) < squaredDistance(q, a); });
-  passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);
-  decision.expansions = search_.run(passable_, a, decision.frontier);
+  reference_passable_ = search::makePassability(belief.map(), search::UnknownPolicy::Free);
+  decision.expansions = search_.run(reference_passable_, a, decision.frontier);
   int best = -1;
   for (std::size_t i = 0; i < decision.frontier.size(); ++i) {
     const double length = search_.length(i);

@@ -1,1 +1,2 @@
-scout_add_test_module(scout_heuristic_tests evaluator_test.cpp pocket_filter_test.cpp)
+scout_add_test_module(scout_heuristic_tests belief_passability_test.cpp evaluator_test.cpp
+                      pocket_filter_test.cpp)

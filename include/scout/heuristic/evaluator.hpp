@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "scout/heuristic/belief_passability.hpp"
 #include "scout/heuristic/candidate.hpp"
 #include "scout/heuristic/future_return.hpp"
 #include "scout/heuristic/occluded_sweep.hpp"
@@ -76,7 +77,6 @@ class CandidateEvaluator {
   /// Path, H2, the sweep (H1) and H4 of candidate `c` for `point`, which the
   /// last search settled.
   void fill(const Belief& belief, Cell agent, Cell point, Candidate& c);
-  void updatePassability(const Belief& belief);
   void sweepPath(const Belief& belief, Cell agent, Candidate& c, std::uint32_t generation,
                  bool mark_last);
   std::size_t sweepEdges(const Belief& belief, Cell agent, const std::vector<Cell>& path,
@@ -92,11 +92,7 @@ class CandidateEvaluator {
   Footprint footprint_;
   FutureReturnModel* h3_;
   search::MultiGoalSearch search_;
-  // Passability of the belief (unknown as free), kept up to date from the
-  // belief's explored log rather than rebuilt per decision.
-  search::PassabilityGrid passable_;
-  std::uint64_t passable_identity_ = 0;
-  std::size_t passable_log_position_ = 0;
+  BeliefPassability passable_;
   Grid<std::uint32_t> stamp_;
   // Cells first seen from a candidate's own point (for temp-without-point).
   Grid<std::uint32_t> point_stamp_;

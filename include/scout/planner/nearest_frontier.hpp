@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "scout/frontier/frontier_tracker.hpp"
+#include "scout/heuristic/belief_passability.hpp"
 #include "scout/planner/planner.hpp"
 #include "scout/search/multi_goal.hpp"
 #include "scout/search/nearest_goal.hpp"
@@ -32,16 +33,13 @@ class NearestFrontierPlanner final : public Planner {
 
  private:
   void decideReference(const PlanningContext& context, Decision& decision);
-  /// Brings passable_ up to date with the cells explored since the last call.
-  void updatePassability(const Belief& belief);
 
   bool reference_;
   search::MultiGoalSearch search_;  // the reference path's
   search::NearestGoalSearch nearest_;
   FrontierTracker tracker_;
-  search::PassabilityGrid passable_;
-  std::uint64_t passable_identity_ = 0;
-  std::size_t passable_log_position_ = 0;
+  BeliefPassability passable_;
+  search::PassabilityGrid reference_passable_;
 };
 
 }  // namespace scout
