@@ -23,8 +23,8 @@ FrontierPlanner::FrontierPlanner(std::string name, const FrontierPlannerParams& 
   params_.validate();
   if (h3_ != nullptr) h3_->setSensor(sensor);
   if (params_.sampling.with_nearest) {
-    nearest_ = std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity,
-                                                        params_.reference);
+    nearest_ =
+        std::make_unique<NearestFrontierPlanner>(params_.evaluator.connectivity, params_.reference);
   }
 }
 
