@@ -109,9 +109,7 @@ void AStar::find(const PassabilityGrid& passable, Cell start, Cell goal, PathRes
     detail::walkBack(passable, Connectivity::Eight, start, goal, result.path,
                      [node, closed](std::size_t n, std::size_t current, int k) {
                        return node[n].stamp == closed &&
-                              std::abs(node[n].g +
-                                       stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
-                                       node[current].g) <= detail::kLengthEpsilon;
+                              detail::octileStepBefore(node[n].g, k, node[current].g);
                      });
   }
 }

@@ -372,9 +372,7 @@ void MultiGoalSearch::appendPath(Cell goal, std::vector<Cell>& out) const {
   detail::walkBack(*passable_, Connectivity::Eight, start_, goal, out,
                    [stamp, dist, settled_value](std::size_t n, std::size_t current, int k) {
                      return stamp[n] == settled_value &&
-                            std::abs(dist[n] +
-                                     stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) -
-                                     dist[current]) <= detail::kLengthEpsilon;
+                            detail::octileStepBefore(dist[n], k, dist[current]);
                    });
 }
 

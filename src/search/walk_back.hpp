@@ -3,6 +3,7 @@
 // path for the same distances, so the rule lives in one place (see astar.hpp).
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -18,6 +19,13 @@ namespace scout::search::detail {
 /// grids up to ~10^6 steps differ by more than 1e-7, and rounding along a path
 /// stays far below 1e-9, so comparisons within this tolerance are exact.
 inline constexpr double kLengthEpsilon = 1e-9;
+
+/// The octile predecessor rule: whether a cell at distance `from` lies one
+/// step along kNeighbourOffsets[k] short of a cell at distance `to`.
+inline bool octileStepBefore(double from, int k, double to) {
+  return std::abs(from + stepCost(kNeighbourOffsets[static_cast<std::size_t>(k)]) - to) <=
+         kLengthEpsilon;
+}
 
 /// Appends the path from `start` (excluded) to `goal` (included) to `out`.
 /// `is_predecessor(n, cur, k)` says whether the neighbour n = cur +
