@@ -12,6 +12,7 @@
 #include "scout/learn/pooled_state.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace {
 
@@ -147,7 +148,7 @@ void BM_DecisionWithH3(benchmark::State& state) {
   const Cell start = *drawStartCell(truth, 1);
   PlannerConfig config = defaultPlannerConfig("paper");
   config.frontier.evaluator.weights.gamma = h3 ? 1 : 0;
-  auto planner = makePlanner(config, SensorModel{}, model.get());
+  auto planner = makePlanner(config, SensorModel{}, {.h3 = model.get()});
   std::uint64_t seed = 0;
   std::int64_t decisions = 0;
   double decision_time = 0;

@@ -8,6 +8,7 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace {
 

@@ -92,7 +92,7 @@ void BM_Decision(benchmark::State& state) {
   } else if (state.range(0) == 2) {
     config = defaultPlannerConfig("bound");
   }
-  auto planner = makeExplorationPlanner(config, SensorModel{}, {model.get(), &e.truth});
+  auto planner = makePlanner(config, SensorModel{}, {model.get(), &e.truth});
   std::uint64_t seed = 0;
   std::int64_t decisions = 0;
   double decision_time = 0;
@@ -147,7 +147,7 @@ void BM_DungeonDecision(benchmark::State& state) {
   ep.sensor.laser.range = full ? 80 : 20;
   ep.sensor.laser.beams = full ? 720 : 360;
   ep.done_unexplored = full ? 250 : 16;
-  auto planner = makeExplorationPlanner(config, ep.sensor, {model.get(), &truth});
+  auto planner = makePlanner(config, ep.sensor, {model.get(), &truth});
   std::int64_t decisions = 0;
   double decision_time = 0;
   for (auto _ : state) {
@@ -183,7 +183,7 @@ void BM_CostToGoPredict(benchmark::State& state) {
   PlannerConfig config = defaultPlannerConfig("learned");
   config.frontier.sampling.n = 30;
   config.frontier.sampling.k = 24;
-  auto planner = makeExplorationPlanner(config, SensorModel{}, {model.get(), &e.truth});
+  auto planner = makePlanner(config, SensorModel{}, {model.get(), &e.truth});
   Recorder recorder;
   runEpisode(e.truth, e.start, *planner, EpisodeParams{}, &recorder);
   std::vector<double> h3;

@@ -176,8 +176,8 @@ void run(const RunOptions& o, int& exit_code) {
   const bool live = !o.quiet && isatty(STDERR_FILENO);
   bool all_succeeded = true;
   for (PlannedRun& r : runs) {
-    auto planner = makeExplorationPlanner(
-        r.config, ep.sensor, PlannerResources{model.model.get(), &truth, ep.done_unexplored});
+    auto planner = makePlanner(r.config, ep.sensor,
+                               PlannerResources{model.model.get(), &truth, ep.done_unexplored});
     r.observer = std::make_unique<RunObserver>(r.config.name, live);
     r.record = runEpisode(truth, start, *planner, ep, r.observer.get());
     if (!o.quiet) printSummary(r.config.name, r.record);

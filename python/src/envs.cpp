@@ -16,6 +16,7 @@
 #include "scout/core/worker_pool.hpp"
 #include "scout/episode/stepper.hpp"
 #include "scout/io/map_file.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/run/map_request.hpp"
 #include "setup.hpp"
 
@@ -163,8 +164,7 @@ class EnvCore {
 
  private:
   [[nodiscard]] std::int64_t cap() const {
-    const std::int64_t max_steps = setup_->episode.max_steps;
-    return max_steps != 0 ? max_steps : std::int64_t{20} * width_ * height_;
+    return stepCap(setup_->episode.max_steps, width_, height_);
   }
 
   // Runs the next decision (the observation's candidates) unless the episode
@@ -229,10 +229,8 @@ EnvOptions takeEnvOptions(py::dict& kwargs, const std::shared_ptr<PlannerSetup>&
     o.step_cost = kwargs["step_cost"].cast<double>();
     PyDict_DelItemString(kwargs.ptr(), "step_cost");
   }
-  o.max_candidates = setup->config.name == "nearest" ? 1 : setup->config.frontier.sampling.n;
   // A look-ahead planner's candidates are its base policy's.
-  if (setup->config.isLookahead() && setup->config.lookahead.base == "nearest")
-    o.max_candidates = 1;
+  o.max_candidates = setup->config.singleCandidate() ? 1 : setup->config.frontier.sampling.n;
   if (kwargs.contains("max_candidates")) {
     o.max_candidates = kwargs["max_candidates"].cast<int>();
     PyDict_DelItemString(kwargs.ptr(), "max_candidates");

@@ -47,8 +47,8 @@ int PlannerSetup::modelD() const {
 }
 
 std::unique_ptr<Planner> PlannerSetup::makePlanner(const OccupancyGrid& truth) const {
-  return makeExplorationPlanner(config, episode.sensor,
-                                PlannerResources{h3(), &truth, episode.done_unexplored});
+  return scout::makePlanner(config, episode.sensor,
+                            PlannerResources{h3(), &truth, episode.done_unexplored});
 }
 
 void refuseUnknown(const py::dict& kwargs, const char* function, const char* accepted) {

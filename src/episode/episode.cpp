@@ -1,14 +1,13 @@
 #include "scout/episode/episode.hpp"
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
 #include "scout/core/error.hpp"
 #include "scout/episode/episode_start.hpp"
-#include "scout/episode/exploration.hpp"
+#include "scout/episode/stepper.hpp"
 
 namespace scout {
 
@@ -78,82 +77,15 @@ void EpisodeParams::validate() const {
   requireInRange<std::int64_t>("done_unexplored", done_unexplored, 0, std::int64_t{1} << 40);
 }
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-}  // namespace
-
 EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planner,
                          const EpisodeParams& params, EpisodeObserver* observer) {
-  params.validate();
-  checkEpisodeStart(truth, start);
-  const auto t0 = Clock::now();
-  EpisodeRecord record;
-  const CoverageTarget target = coverageTarget(truth, start, params.connectivity,
-                                               static_cast<std::size_t>(params.done_unexplored));
-  record.coverable = target.coverable_count;
-  record.reachable = target.reachable_count;
-  std::array<std::size_t, 4> milestone{};
-  for (std::size_t m = 0; m < milestone.size(); ++m) {
-    milestone[m] = static_cast<std::size_t>(
-        std::ceil(kCoverageMilestones[m] * static_cast<double>(target.coverable_count) - 1e-9));
+  EpisodeStepper stepper(truth, start, planner, params, observer);
+  while (!stepper.done()) {
+    const Decision& decision = stepper.decide();
+    if (stepper.done()) break;
+    stepper.follow(static_cast<std::size_t>(decision.chosen));
   }
-  const std::int64_t cap =
-      params.max_steps != 0 ? params.max_steps : std::int64_t{20} * truth.width() * truth.height();
-
-  const Footprint footprint(params.sensor);
-  Exploration world(truth, target, footprint, start);
-  Rng rng(params.seed);
-  record.trajectory.push_back(start);
-  const auto note = [&](const Exploration& at) {
-    record.covered.push_back(static_cast<std::uint32_t>(at.covered()));
-    for (std::size_t m = 0; m < milestone.size(); ++m) {
-      if (record.steps_to[m] < 0 && at.covered() >= milestone[m]) record.steps_to[m] = at.steps();
-    }
-    if (observer) {
-      observer->onStep(at.belief(), at.agent(), at.steps(), at.covered(), target.coverable_count);
-    }
-  };
-  note(world);
-  const auto onStep = [&](const Exploration& at) {
-    record.steps = at.steps();
-    record.diagonal_steps = at.diagonalSteps();
-    record.trajectory.push_back(at.agent());
-    note(at);
-  };
-
-  Decision decision;
-  while (!world.done()) {
-    if (world.steps() >= cap) {
-      failAtStepCap(record, cap);
-      break;
-    }
-    const auto td = Clock::now();
-    planner.decide(PlanningContext{world.belief(), world.agent(), rng}, decision);
-    record.decision_time_s += secondsSince(td);
-    ++record.decisions;
-    record.fallbacks += decision.fallback;
-    record.exhaustive += decision.exhaustive;
-    record.expansions += static_cast<std::int64_t>(decision.expansions);
-    if (observer) observer->onDecision(decision, world.belief(), world.agent(), world.steps());
-    const Candidate* best = decision.best();
-    if (best == nullptr) {
-      failWithoutFrontier(record, world.covered(), target.coverable_count);
-      break;
-    }
-    const PathEnd end =
-        world.follow(best->path, cap, params.mode == ExecutionMode::RecedingHorizon, onStep);
-    record.replans += end == PathEnd::Blocked;
-  }
-  if (world.done()) record.status = EpisodeStatus::Success;
-  record.wall_time_s = secondsSince(t0);
-  if (observer) observer->onEnd(world.belief(), world.agent(), record);
-  return record;
+  return stepper.releaseRecord();
 }
 
 }  // namespace scout

@@ -7,8 +7,8 @@
 #include "scout/episode/episode_start.hpp"
 #include "scout/search/passability.hpp"
 
-// The bookkeeping below is runEpisode's (episode.cpp), split at the decision;
-// the stepper tests run both and compare the records.
+// The one episode loop's bookkeeping: runEpisode (episode.cpp) is this
+// stepper following the planner's choice at every decision.
 
 namespace scout {
 
@@ -28,16 +28,17 @@ const OccupancyGrid& checkedStart(const OccupancyGrid& truth, Cell start,
 }  // namespace
 
 EpisodeStepper::EpisodeStepper(const OccupancyGrid& truth, Cell start, Planner& planner,
-                               const EpisodeParams& params)
-    : truth_(checkedStart(truth, start, params)),
+                               const EpisodeParams& params, EpisodeObserver* observer)
+    : started_s_(nowSeconds()),
+      truth_(checkedStart(truth, start, params)),
       planner_(planner),
+      observer_(observer),
       params_(params),
       target_(coverageTarget(truth_, start, params.connectivity,
                              static_cast<std::size_t>(params.done_unexplored))),
       footprint_(params.sensor),
       rng_(params.seed),
       astar_(search::SearchOptions{params.connectivity}) {
-  started_s_ = nowSeconds();
   world_.emplace(truth_, target_, footprint_, start);
   record_.coverable = target_.coverable_count;
   record_.reachable = target_.reachable_count;
@@ -45,8 +46,7 @@ EpisodeStepper::EpisodeStepper(const OccupancyGrid& truth, Cell start, Planner& 
     milestone_[m] = static_cast<std::size_t>(
         std::ceil(kCoverageMilestones[m] * static_cast<double>(target_.coverable_count) - 1e-9));
   }
-  cap_ = params.max_steps != 0 ? params.max_steps
-                               : std::int64_t{20} * truth_.width() * truth_.height();
+  cap_ = stepCap(params.max_steps, truth_.width(), truth_.height());
   record_.trajectory.push_back(start);
   note();
   if (world_->done()) finish();
@@ -59,6 +59,10 @@ void EpisodeStepper::note() {
       record_.steps_to[m] = world_->steps();
     }
   }
+  if (observer_ != nullptr) {
+    observer_->onStep(world_->belief(), world_->agent(), world_->steps(), world_->covered(),
+                      target_.coverable_count);
+  }
 }
 
 void EpisodeStepper::finish() {
@@ -66,6 +70,7 @@ void EpisodeStepper::finish() {
   pending_ = false;
   if (world_->done()) record_.status = EpisodeStatus::Success;
   record_.wall_time_s = nowSeconds() - started_s_;
+  if (observer_ != nullptr) observer_->onEnd(world_->belief(), world_->agent(), record_);
 }
 
 const Decision& EpisodeStepper::decide() {
@@ -85,6 +90,9 @@ const Decision& EpisodeStepper::decide() {
   record_.fallbacks += decision_.fallback;
   record_.exhaustive += decision_.exhaustive;
   record_.expansions += static_cast<std::int64_t>(decision_.expansions);
+  if (observer_ != nullptr) {
+    observer_->onDecision(decision_, world_->belief(), world_->agent(), world_->steps());
+  }
   if (decision_.best() == nullptr) {
     failWithoutFrontier(record_, world_->covered(), target_.coverable_count);
     finish();

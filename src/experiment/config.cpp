@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scout/core/data_dir.hpp"
 #include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
@@ -463,8 +464,7 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   if (auto v = r.number("budget_ms")) l.budget_ms = *v;
   l.threads = r.integerIn("rollout_threads", l.threads, 1, 256);
   ExploreLiteParams& el = spec.config.explore_lite;
-  const bool explore_lite =
-      planner == "explore-lite" || (spec.config.isLookahead() && l.base == "explore-lite");
+  const bool explore_lite = spec.config.usesExploreLiteParams();
   for (const char* key : {"potential_scale", "gain_scale", "min_frontier_size", "resolution"}) {
     if (!explore_lite && r.has(key)) {
       r.fail(key, "applies only to planner = \"explore-lite\" (or base = \"explore-lite\")");
@@ -489,12 +489,18 @@ PlannerSpec readPlanner(TableReader& r, Connectivity connectivity,
   } catch (const ParameterError& e) {
     r.rethrow(e, {});
   }
-  if (!spec.config.usesFrontierParams() && !spec.model.path.empty()) {
+  if (!spec.config.takesModel() && !spec.model.path.empty()) {
     r.fail("model", "the \"" + planner + "\" planner has no H3, so no model");
   }
-  if (planner == "learned" && spec.model.path.empty()) {
-    r.fail("model", "the learned planner needs a cost-to-go model (model = \"models/" +
-                        std::string("ctg.json") + "\")");
+  const PlannerTraits& traits = spec.config.traits();
+  if (traits.model == PlannerModel::CostToGo && spec.model.path.empty()) {
+    // As the CLI does: the shipped model unless one is named.
+    const std::optional<std::filesystem::path> shipped = shippedFile(traits.shipped_model);
+    if (!shipped) {
+      r.fail("model", "the \"" + planner + "\" planner needs a cost-to-go model, and the shipped " +
+                          traits.shipped_model + " is not there (name one: model = \"...\")");
+    }
+    spec.model.path = shipped->lexically_normal();
   }
   if (spec.config.usesFrontierParams() && w.gamma != 0 && spec.model.path.empty()) {
     r.fail("gamma", "expected 0 without an H3 model (add model = \"models/h3_d40_T1.pt\")");

@@ -45,12 +45,15 @@ Recipe readRecipe(TableReader& r, Recipe out, const fs::path& base_dir) {
     }
     out.planner = *v;
   }
-  if ((out.planner == "learned") != !out.model.empty()) {
+  const PlannerTraits& traits = plannerTraits(out.planner);
+  if ((traits.model == PlannerModel::CostToGo) != !out.model.empty()) {
     r.failHere(out.model.empty()
-                   ? "planner = \"learned\" collects with a cost-to-go model: give its file as "
-                     "model = \"...\""
+                   ? "planner = \"" + out.planner +
+                         "\" collects with a cost-to-go model: give its file as model = \"" +
+                         traits.shipped_model + "\" (the shipped one) or another"
                    : "model = \"" + out.model.string() +
-                         "\" is for planner = \"learned\" (the planner is " + out.planner + ")");
+                         "\" is for a planner that takes a cost-to-go model (the planner is " +
+                         out.planner + ")");
   }
   if (auto v = r.number("alpha")) out.alpha = *v;
   if (auto v = r.number("beta")) out.beta = *v;

@@ -54,7 +54,7 @@ Json plannerJson(const PlannerSpec& p) {
   j.update(plannerConfigJson(p.config));
   // The file's name and content hash, not its folder: moving a checkout
   // keeps the jobs, retraining the model changes them.
-  if (p.config.name != "nearest" && !p.model.path.empty()) {
+  if (p.config.takesModel() && !p.model.path.empty()) {
     j["h3_model"] = {
         {"file", p.model.path.filename().string()}, {"d", p.model.d}, {"fnv1a64", p.model.hash}};
   }

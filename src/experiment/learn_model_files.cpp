@@ -13,7 +13,7 @@ class LearnModelFiles final : public ModelFiles {
   void check(PlannerSpec& planner) const override {
     if (planner.model.path.empty()) return;
     const bool cost_to_go = learn::isCostToGoModelFile(planner.model.path);
-    if (cost_to_go != (planner.config.name == "learned")) {
+    if (cost_to_go != (planner.config.traits().model == PlannerModel::CostToGo)) {
       throw Error("planner " + planner.label + ": the model " + planner.model.path.string() +
                   (cost_to_go ? " is a cost-to-go model, which only the learned planner takes"
                               : " is an H3 model; the learned planner takes a cost-to-go model"));
@@ -34,7 +34,9 @@ class LearnModelFiles final : public ModelFiles {
 
   [[nodiscard]] std::unique_ptr<FutureReturnModel> load(const PlannerSpec& planner) const override {
     if (planner.model.path.empty()) return nullptr;
-    if (planner.config.name == "learned") return learn::CostToGoModel::load(planner.model.path);
+    if (planner.config.traits().model == PlannerModel::CostToGo) {
+      return learn::CostToGoModel::load(planner.model.path);
+    }
     return learn::loadModel(planner.model.path, {planner.model.d, 1});
   }
 };

@@ -187,8 +187,8 @@ std::map<std::string, std::string> plannerBehaviour(const ExperimentConfig& conf
   for (const PlannerSpec& p : config.planners) {
     const std::unique_ptr<FutureReturnModel> model = models.load(p);
     const auto planner =
-        makeExplorationPlanner(p.config, config.world.sensor,
-                               PlannerResources{model.get(), &map, config.world.done_unexplored});
+        makePlanner(p.config, config.world.sensor,
+                    PlannerResources{model.get(), &map, config.world.done_unexplored});
     const EpisodeRecord r = runEpisode(map, *start, *planner, params);
     std::uint64_t hash = fnv1a64(std::to_string(r.steps) + "/" + std::to_string(r.decisions));
     for (const Cell c : r.trajectory) {
@@ -301,9 +301,9 @@ RunSummary runExperiment(const ExperimentConfig& config, const RunOptions& optio
         if (done.start) {
           // The runner hands every planner the true map; only "bound" uses it.
           const auto planner =
-              makeExplorationPlanner(config.planners[job.planner_index].config, config.world.sensor,
-                                     PlannerResources{models[worker][job.planner_index].get(),
-                                                      &cache.grid, config.world.done_unexplored});
+              makePlanner(config.planners[job.planner_index].config, config.world.sensor,
+                          PlannerResources{models[worker][job.planner_index].get(), &cache.grid,
+                                           config.world.done_unexplored});
           done.record =
               runEpisode(cache.grid, *done.start, *planner, jobEpisodeParams(config, job));
         } else {

@@ -145,7 +145,7 @@ Json paramsJson(const DatasetParams& p) {
                   {"N", p.planner.frontier.sampling.n},
                   {"k", p.planner.frontier.sampling.k}};
   if (p.planner.frontier.sampling.with_nearest) j["planner"]["with_nearest"] = true;
-  if (p.planner.name == "explore-lite") exploreLiteJson(p.planner.explore_lite, j["planner"]);
+  if (p.planner.usesExploreLiteParams()) exploreLiteJson(p.planner.explore_lite, j["planner"]);
   j["subsample"] = {{"every", p.every}, {"rule", "decisions q with q % every == 0"}};
   if (p.label == DatasetLabel::CostToGo) {
     // Cost-to-go datasets have their own keys; future-return cards are unchanged.
@@ -171,7 +171,7 @@ Json paramsJson(const DatasetParams& p) {
     if (p.rollout_terminal != RolloutTerminal::OwnRate) {
       j["rollout"]["terminal"] = rolloutTerminalName(p.rollout_terminal);
     }
-    if (p.rollout_base.name == "explore-lite") {
+    if (p.rollout_base.usesExploreLiteParams()) {
       j["rollout"]["explore_lite"] = Json::object();
       exploreLiteJson(p.rollout_base.explore_lite, j["rollout"]["explore_lite"]);
     }
@@ -357,8 +357,8 @@ DatasetMapReport generateShard(const DatasetParams& p, int j, const fs::path& sh
       const std::unique_ptr<CostToGoModel> model =
           p.planner_model.empty() ? nullptr : CostToGoModel::load(p.planner_model);
       for (int e = 0; e < p.episodes; ++e) {
-        auto planner = makeExplorationPlanner(
-            config, ep.sensor, PlannerResources{model.get(), &truth, p.done_unexplored});
+        auto planner = makePlanner(config, ep.sensor,
+                                   PlannerResources{model.get(), &truth, p.done_unexplored});
         ep.seed = episodeSeedOf(e);
         CostToGoRecorder recorder(p, rollouts, world, ep.seed, arrays, report);
         const EpisodeRecord r = runEpisode(truth, *start, *planner, ep, &recorder);
@@ -562,7 +562,7 @@ void DatasetParams::validate() const {
   planner.validate();
   requireInRange<std::int64_t>("done unexplored", done_unexplored, 0, std::int64_t{1} << 40);
   if (label == DatasetLabel::FutureReturn &&
-      (!planner.usesFrontierParams() || planner.name == "learned" || planner.isLookahead())) {
+      (plannerKind(planner.name) != PlannerKind::Classic || !planner.usesFrontierParams())) {
     throw ParameterError("planner", planner.name,
                          "a frontier planner (paper, cost-utility, max-gain)");
   }
@@ -573,7 +573,7 @@ void DatasetParams::validate() const {
     }
     requireInRange("rollout horizon", rollout_horizon, 0, 1 << 30);
     requireInRange("rollout seeds", rollout_seeds, 1, 64);
-    if ((planner.name == "learned") != !planner_model.empty()) {
+    if ((planner.traits().model == PlannerModel::CostToGo) != !planner_model.empty()) {
       throw ParameterError("planner model", planner_model.empty() ? "none" : planner_model.string(),
                            "a cost-to-go model exactly when the collecting planner is learned");
     }

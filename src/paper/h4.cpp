@@ -12,6 +12,7 @@
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/learn_model_files.hpp"
 #include "scout/paper/published.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout::paper {
 
@@ -281,7 +282,7 @@ std::map<std::string, H4FireStats> measureFireRates(
   std::vector<Job> jobs;
   for (Job& job : expandJobs(config)) {
     const PlannerSpec& p = config.planners[job.planner_index];
-    if (job.episode == 0 && p.config.name != "nearest" &&
+    if (job.episode == 0 && p.config.usesFrontierParams() &&
         p.config.frontier.evaluator.weights.delta > 0 && (!which || which(p))) {
       jobs.push_back(std::move(job));
     }
@@ -314,7 +315,7 @@ std::map<std::string, H4FireStats> measureFireRates(
         if (!start) continue;
         auto& model = models[job.planner_index];
         if (!model) model = loadPlannerModel(p);
-        const auto planner = makePlanner(p.config, config.world.sensor, model.get());
+        const auto planner = makePlanner(p.config, config.world.sensor, {.h3 = model.get()});
         H4FireObserver observer(p.config.frontier.evaluator.weights);
         runEpisode(map, *start, *planner, jobEpisodeParams(config, job), &observer);
         const std::lock_guard lock(mutex);

@@ -11,30 +11,143 @@ namespace scout {
 
 namespace {
 
-// The one table of planners. `model_gamma`: the H3 weight a planner takes when
-// it is given a model and no explicit gamma; this is where "the paper's planner
-// with a model means gamma = 1" is stated, for configs, the CLI and Python.
-struct PlannerEntry {
-  const char* name;
-  PlannerKind kind;
-  HeuristicWeights weights;  // alpha : beta : gamma : delta
-  double model_gamma;
-  bool frontier_params = true;  // reads FrontierPlannerParams (weights, sampling, H4)
-};
-constexpr PlannerEntry kPlanners[] = {
-    {"paper", PlannerKind::Classic, {1, 12, 0, 20}, 1},
-    {"cost-utility", PlannerKind::Classic, {1, 15, 0, 0}, 0},
-    {"max-gain", PlannerKind::Classic, {1, 0, 0, 0}, 0},
-    {"cost-utility-footprint", PlannerKind::Classic, {1, 15, 0, 0}, 0},    // beta per 7 x 7
-    {"nearest", PlannerKind::Classic, HeuristicWeights{}, 0, false},       // weights unused
-    {"explore-lite", PlannerKind::Classic, HeuristicWeights{}, 0, false},  // ExploreLiteParams
-    {"bound", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
-    {"rollout", PlannerKind::Lookahead, {1, 15, 0, 0}, 0},
-    {"learned", PlannerKind::Learned, {0, 0, 1, 0}, 1},
+std::unique_ptr<Planner> makeFrontierPlanner(const PlannerConfig& config, const SensorModel& sensor,
+                                             const PlannerResources& resources) {
+  if (config.traits().model == PlannerModel::CostToGo && resources.h3 == nullptr) {
+    throw ParameterError("planner", config.name, "a planner given a cost-to-go model");
+  }
+  return std::make_unique<FrontierPlanner>(config.name, config.frontier, sensor, resources.h3);
+}
+
+std::unique_ptr<Planner> makeFootprintPlanner(const PlannerConfig& config,
+                                              const SensorModel& sensor,
+                                              const PlannerResources& resources) {
+  FrontierPlannerParams scaled = config.frontier;
+  scaled.evaluator.weights.beta *= footprintBetaScale(sensor);
+  return std::make_unique<FrontierPlanner>(config.name, scaled, sensor, resources.h3);
+}
+
+std::unique_ptr<Planner> makeNearestPlanner(const PlannerConfig& config, const SensorModel&,
+                                            const PlannerResources&) {
+  return std::make_unique<NearestFrontierPlanner>(config.frontier.evaluator.connectivity,
+                                                  config.frontier.reference);
+}
+
+std::unique_ptr<Planner> makeExploreLitePlanner(const PlannerConfig& config, const SensorModel&,
+                                                const PlannerResources&) {
+  return std::make_unique<ExploreLitePlanner>(config.explore_lite,
+                                              config.frontier.evaluator.connectivity);
+}
+
+using K = PlannerKind;
+using P = PlannerParamBlock;
+using M = PlannerModel;
+
+// The one table of planners. Columns: name, summary, source, kind, parameter
+// block, weights alpha : beta : gamma : delta, the gamma it takes with a model,
+// the model and its shipped default, needs the true map, one candidate per
+// decision, look-ahead on prior maps, factory.
+PlannerTraits kPlanners[] = {
+    {"paper",
+     "the paper's planner: alpha H1 - beta H2 + gamma H3 + delta H4",
+     "Tangri, Joshi, Nayak: Auxiliary Heuristics for Frontier Based Planners",
+     K::Classic,
+     P::Frontier,
+     {1, 12, 0, 20},
+     1,
+     M::H3,
+     "models/h3_d40_T1.pt",
+     false,
+     false,
+     false,
+     makeFrontierPlanner},
+    {"cost-utility",
+     "cost-utility: alpha H1 - beta H2 (the paper's baseline)",
+     "Simmons et al.; Moorehead et al.",
+     K::Classic,
+     P::Frontier,
+     {1, 15, 0, 0},
+     0,
+     M::H3,
+     nullptr,
+     false,
+     false,
+     false,
+     makeFrontierPlanner},
+    {"max-gain",
+     "maximum information gain: H1 only",
+     "the classic gain-only baseline",
+     K::Classic,
+     P::Frontier,
+     {1, 0, 0, 0},
+     0,
+     M::H3,
+     nullptr,
+     false,
+     false,
+     false,
+     makeFrontierPlanner},
+    {"cost-utility-footprint",
+     "cost-utility with beta scaled to the sensor's footprint (x A / 49, A its area in cells)",
+     "scout: the paper's 1 : 15 per 7 x 7 footprint",
+     K::Classic,
+     P::Frontier,
+     {1, 15, 0, 0},
+     0,
+     M::H3,
+     nullptr,
+     false,
+     false,
+     false,
+     makeFootprintPlanner},
+    {"nearest", "the nearest frontier by path length", "Yamauchi 1997", K::Classic, P::None,
+     HeuristicWeights{}, 0, M::None, nullptr, false, true, false, makeNearestPlanner},
+    {"explore-lite", "ROS explore_lite's frontier cost (potential, gain, minimum size)",
+     "ROS m-explore explore_lite; planner/explore_lite.hpp", K::Classic, P::ExploreLite,
+     HeuristicWeights{}, 0, M::None, nullptr, false, false, false, makeExploreLitePlanner},
+    {"bound",
+     "one-step rollout over a base policy on the true map (a clairvoyant bound)",
+     "Bertsekas' rollout; rollout/clairvoyant_planner.hpp",
+     K::Lookahead,
+     P::Frontier,
+     {1, 15, 0, 0},
+     0,
+     M::H3,
+     nullptr,
+     true,
+     false,
+     false,
+     nullptr},
+    {"rollout",
+     "the same rollout on maps hypothesised from a prior",
+     "Bertsekas' rollout; rollout/rollout_planner.hpp",
+     K::Lookahead,
+     P::Frontier,
+     {1, 15, 0, 0},
+     0,
+     M::H3,
+     nullptr,
+     false,
+     false,
+     true,
+     nullptr},
+    {"learned",
+     "the frontier planner ranking candidates by a learned cost-to-go",
+     "scout: learn/cost_to_go_model.hpp",
+     K::Learned,
+     P::Frontier,
+     {0, 0, 1, 0},
+     1,
+     M::CostToGo,
+     "models/cost_to_go.json",
+     false,
+     false,
+     false,
+     makeFrontierPlanner},
 };
 
-const PlannerEntry* findPlanner(const std::string& name) {
-  for (const PlannerEntry& e : kPlanners) {
+const PlannerTraits* findPlanner(const std::string& name) {
+  for (const PlannerTraits& e : kPlanners) {
     if (name == e.name) return &e;
   }
   return nullptr;
@@ -42,9 +155,27 @@ const PlannerEntry* findPlanner(const std::string& name) {
 
 }  // namespace
 
+std::span<const PlannerTraits> plannerTable() { return kPlanners; }
+
+const PlannerTraits& plannerTraits(const std::string& name) {
+  const PlannerTraits* e = findPlanner(name);
+  if (e == nullptr) throw ParameterError("planner", name, "one of the registered planners");
+  return *e;
+}
+
+void registerPlannerFactory(const std::string& name, PlannerFactory factory) {
+  for (PlannerTraits& e : kPlanners) {
+    if (name == e.name) {
+      e.factory = factory;
+      return;
+    }
+  }
+  throw ParameterError("planner", name, "one of the registered planners");
+}
+
 std::vector<std::string> classicPlannerNames() {
   std::vector<std::string> names;
-  for (const PlannerEntry& e : kPlanners) {
+  for (const PlannerTraits& e : kPlanners) {
     if (e.kind == PlannerKind::Classic) names.emplace_back(e.name);
   }
   return names;
@@ -52,15 +183,11 @@ std::vector<std::string> classicPlannerNames() {
 
 std::vector<std::string> plannerNames() {
   std::vector<std::string> names;
-  for (const PlannerEntry& e : kPlanners) names.emplace_back(e.name);
+  for (const PlannerTraits& e : kPlanners) names.emplace_back(e.name);
   return names;
 }
 
-PlannerKind plannerKind(const std::string& name) {
-  const PlannerEntry* e = findPlanner(name);
-  if (e == nullptr) throw ParameterError("planner", name, "one of the registered planners");
-  return e->kind;
-}
+PlannerKind plannerKind(const std::string& name) { return plannerTraits(name).kind; }
 
 namespace {
 
@@ -89,29 +216,51 @@ void LookaheadParams::validate() const {
 void PlannerConfig::validate() const {
   requireOneOf("planner", name, plannerNames());
   if (usesFrontierParams()) frontier.validate();
-  if (name == "explore-lite") explore_lite.validate();
+  if (traits().params == PlannerParamBlock::ExploreLite) explore_lite.validate();
   if (isLookahead()) lookahead.validate();
 }
 
 bool PlannerConfig::usesFrontierParams() const noexcept {
-  const PlannerEntry* e = findPlanner(name);
-  return e == nullptr || e->frontier_params;
+  const PlannerTraits* e = findPlanner(name);
+  return e == nullptr || e->params == PlannerParamBlock::Frontier;
+}
+
+bool PlannerConfig::usesExploreLiteParams() const noexcept {
+  const PlannerTraits* e = findPlanner(name);
+  if (e == nullptr) return false;
+  if (e->params == PlannerParamBlock::ExploreLite) return true;
+  const PlannerTraits* base = findPlanner(lookahead.base);
+  return e->kind == PlannerKind::Lookahead && base != nullptr &&
+         base->params == PlannerParamBlock::ExploreLite;
+}
+
+bool PlannerConfig::takesModel() const noexcept {
+  const PlannerTraits* e = findPlanner(name);
+  return e != nullptr && e->model != PlannerModel::None;
 }
 
 bool PlannerConfig::isLookahead() const noexcept {
-  const PlannerEntry* e = findPlanner(name);
+  const PlannerTraits* e = findPlanner(name);
   return e != nullptr && e->kind == PlannerKind::Lookahead;
 }
 
 bool PlannerConfig::needsModel() const noexcept {
-  const PlannerEntry* e = findPlanner(name);
-  if (e != nullptr && e->kind == PlannerKind::Learned) return true;
-  return usesFrontierParams() && frontier.evaluator.weights.gamma > 0;
+  const PlannerTraits* e = findPlanner(name);
+  if (e != nullptr && e->model == PlannerModel::CostToGo) return true;
+  return takesModel() && frontier.evaluator.weights.gamma > 0;
+}
+
+bool PlannerConfig::singleCandidate() const noexcept {
+  const PlannerTraits* e = findPlanner(name);
+  if (e == nullptr) return false;
+  if (e->kind != PlannerKind::Lookahead) return e->single_candidate;
+  const PlannerTraits* base = findPlanner(lookahead.base);
+  return base != nullptr && base->single_candidate;
 }
 
 PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model) {
   requireOneOf("planner", name, plannerNames());
-  const PlannerEntry& e = *findPlanner(name);
+  const PlannerTraits& e = plannerTraits(name);
   PlannerConfig config;
   config.name = name;
   config.frontier.evaluator.weights = e.weights;
@@ -125,32 +274,6 @@ double footprintBetaScale(const SensorModel& sensor) {
     return std::numbers::pi * l.range * l.range * (l.fov / 360.0) / 49.0;
   }
   return static_cast<double>(Footprint(sensor).offsets().size()) / 49.0;
-}
-
-std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorModel& sensor,
-                                     FutureReturnModel* h3) {
-  config.validate();
-  if (config.isLookahead()) {
-    throw ParameterError("planner", config.name,
-                         "a planner built by makeExplorationPlanner (it simulates rollouts)");
-  }
-  if (config.name == "nearest") {
-    return std::make_unique<NearestFrontierPlanner>(config.frontier.evaluator.connectivity,
-                                                    config.frontier.reference);
-  }
-  if (config.name == "explore-lite") {
-    return std::make_unique<ExploreLitePlanner>(config.explore_lite,
-                                                config.frontier.evaluator.connectivity);
-  }
-  if (config.name == "cost-utility-footprint") {
-    FrontierPlannerParams scaled = config.frontier;
-    scaled.evaluator.weights.beta *= footprintBetaScale(sensor);
-    return std::make_unique<FrontierPlanner>(config.name, scaled, sensor, h3);
-  }
-  if (config.name == "learned" && h3 == nullptr) {
-    throw ParameterError("planner", "learned", "a planner given a cost-to-go model");
-  }
-  return std::make_unique<FrontierPlanner>(config.name, config.frontier, sensor, h3);
 }
 
 }  // namespace scout

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "scout/core/error.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout {
 

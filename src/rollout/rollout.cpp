@@ -6,7 +6,9 @@
 #include "scout/core/error.hpp"
 #include "scout/core/random.hpp"
 #include "scout/core/worker_pool.hpp"
+#include "scout/episode/episode.hpp"
 #include "scout/episode/exploration.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout {
 
@@ -47,8 +49,7 @@ RolloutEvaluator::Trace RolloutEvaluator::trace(const RolloutMap& world, const B
   Worker& w = *workers_.at(worker);
   Exploration run(world.map, world.target, footprint_, belief, agent);
   const std::size_t covered_at_start = run.covered();
-  const std::int64_t cap =
-      horizon_ > 0 ? horizon_ : std::int64_t{20} * world.map.width() * world.map.height();
+  const std::int64_t cap = stepCap(horizon_, world.map.width(), world.map.height());
   Rng rng(rollout_seed);
   if (!path.empty()) run.follow(path, cap);
   while (!run.done() && run.steps() < cap) {

@@ -6,6 +6,7 @@
 #include "scout/core/random.hpp"
 #include "scout/grid/map_generator.hpp"
 #include "scout/rollout/clairvoyant_planner.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout {
 

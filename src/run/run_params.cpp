@@ -76,18 +76,26 @@ EpisodeParams episodeParams(const RunParams& o, double map_resolution) {
 }
 
 RunModel loadRunModel(const RunParams& o, const std::vector<std::string>& planners) {
-  const auto named = [&planners](const char* name) {
-    return std::find(planners.begin(), planners.end(), name) != planners.end();
-  };
-  const bool learned = named("learned");
+  // The planner whose shipped model (core/data_dir.hpp) a run without
+  // --model takes: a cost-to-go planner's always; an H3 planner's only without
+  // --no-model and an explicit gamma.
+  const PlannerTraits* cost_to_go = nullptr;
+  const PlannerTraits* shipped_h3 = nullptr;
+  for (const std::string& name : planners) {
+    const PlannerTraits& t = plannerTraits(name);
+    if (t.model == PlannerModel::CostToGo && cost_to_go == nullptr) cost_to_go = &t;
+    if (t.model == PlannerModel::H3 && t.shipped_model != nullptr && shipped_h3 == nullptr) {
+      shipped_h3 = &t;
+    }
+  }
+  const bool learned = cost_to_go != nullptr;
   RunModel out;
   out.path = o.model;
-  // The shipped models (core/data_dir.hpp), when they are there.
   if (out.path.empty() && learned) {
-    out.path = shippedFile("models/cost_to_go.json").value_or("").string();
+    out.path = shippedFile(cost_to_go->shipped_model).value_or("").string();
   }
-  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && named("paper")) {
-    out.path = shippedFile("models/h3_d40_T1.pt").value_or("").string();
+  if (out.path.empty() && !learned && !o.no_model && std::isnan(o.gamma) && shipped_h3 != nullptr) {
+    out.path = shippedFile(shipped_h3->shipped_model).value_or("").string();
   }
   if (out.path.empty()) return out;
   if (learned) {
@@ -116,7 +124,7 @@ PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int sc
 nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& model_path,
                                    int model_d) {
   nlohmann::ordered_json j = plannerConfigJson(c);
-  if (c.name != "nearest" && c.needsModel() && !model_path.empty()) {
+  if (c.takesModel() && c.needsModel() && !model_path.empty()) {
     j["h3_model"] = model_path;
     if (model_d != 0) j["h3_model_d"] = model_d;
   }
@@ -140,8 +148,7 @@ nlohmann::ordered_json runParametersJson(nlohmann::ordered_json map_json, const 
   params["sensor"] = sensorJson(ep.sensor);
   params["connectivity"] = o.connectivity;
   params["replan"] = toString(ep.mode);
-  params["max_steps"] =
-      ep.max_steps != 0 ? ep.max_steps : std::int64_t{20} * truth.width() * truth.height();
+  params["max_steps"] = stepCap(ep.max_steps, truth.width(), truth.height());
   params["done_unexplored"] = ep.done_unexplored;
   return params;
 }

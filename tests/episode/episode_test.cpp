@@ -11,7 +11,9 @@
 #include "scout/grid/rooms_generator.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "support/ascii_grid.hpp"
+#include "support/window_model.hpp"
 
 namespace scout {
 namespace {
@@ -38,10 +40,17 @@ OccupancyGrid mapFor(int family, std::uint64_t seed) {
   }
 }
 
+// `complete`: the episode must cover C; else it may end without a reachable
+// frontier after covering at least 99 % of it.
 void expectValidEpisode(const OccupancyGrid& truth, const EpisodeRecord& r,
-                        Connectivity connectivity) {
-  ASSERT_TRUE(r.success()) << r.failure;
-  EXPECT_EQ(r.coverage(), 1.0);
+                        Connectivity connectivity, bool complete = true) {
+  if (complete) {
+    ASSERT_TRUE(r.success()) << r.failure;
+    EXPECT_EQ(r.coverage(), 1.0);
+  } else {
+    ASSERT_TRUE(r.success() || r.status == EpisodeStatus::NoReachableFrontier) << r.failure;
+    EXPECT_GE(r.coverage(), 0.99);
+  }
   ASSERT_EQ(static_cast<std::size_t>(r.steps) + 1, r.trajectory.size());
   ASSERT_EQ(r.covered.size(), r.trajectory.size());
   for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
@@ -61,6 +70,7 @@ void expectValidEpisode(const OccupancyGrid& truth, const EpisodeRecord& r,
     }
     ASSERT_GE(r.covered[i], r.covered[i - 1]);
   }
+  if (!complete) return;
   EXPECT_EQ(r.covered.back(), r.coverable);
   EXPECT_EQ(r.steps_to[3], r.steps);
   for (std::size_t m = 1; m < r.steps_to.size(); ++m) EXPECT_LE(r.steps_to[m - 1], r.steps_to[m]);
@@ -69,33 +79,53 @@ void expectValidEpisode(const OccupancyGrid& truth, const EpisodeRecord& r,
 class EveryPlanner : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryPlanner, CoversRandomAndStructuredMaps) {
+  const PlannerTraits& traits = plannerTraits(GetParam());
+  // The look-ahead planners simulate episodes per candidate: one seed, and
+  // rollouts cut at 30 steps.
+  const std::uint64_t seeds = traits.kind == PlannerKind::Lookahead ? 1 : 8;
+  testing::WindowModel model;  // stands in for a cost-to-go model where one is needed
   for (int family = 0; family < 3; ++family) {
-    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    for (std::uint64_t seed = 0; seed < seeds; ++seed) {
       const OccupancyGrid truth = mapFor(family, seed);
       const Cell start = *drawStartCell(truth, seed);
       for (Connectivity conn : {Connectivity::Four, Connectivity::Eight}) {
         PlannerConfig config = defaultPlannerConfig(GetParam());
         config.frontier.evaluator.connectivity = conn;
+        // explore_lite drops frontier clusters under its minimum size, and
+        // stops when only such are left: every cluster kept, it covers C.
+        config.explore_lite.min_frontier_size = 0;
+        config.lookahead.horizon = 30;
+        config.lookahead.samples = 2;
         EpisodeParams ep;
         ep.connectivity = conn;
         ep.seed = seed;
-        // Pure information gain ignores travel cost, so replanning every step lets
-        // it swing between equally good points for ever (the step cap ends such
-        // an episode as failed); it is tested with whole paths only.
-        const bool receding = seed % 2 == 1 && GetParam() != "max-gain";
+        // A score without a real travel cost (pure information gain; the
+        // window model in H3; explore_lite's potential scale of 1e-3 against a
+        // gain of 1) lets replanning every step swing between equally good
+        // points for ever (the step cap ends such an episode as failed); such
+        // planners are tested with whole paths only.
+        const bool travel_cost = traits.params == PlannerParamBlock::None ||
+                                 (traits.params == PlannerParamBlock::Frontier &&
+                                  config.frontier.evaluator.weights.beta > 0);
+        const bool receding = seed % 2 == 1 && travel_cost;
         ep.mode = receding ? ExecutionMode::RecedingHorizon : ExecutionMode::FollowPath;
-        auto planner = makePlanner(config, ep.sensor);
+        PlannerResources resources;
+        resources.truth = &truth;
+        if (traits.model == PlannerModel::CostToGo) resources.h3 = &model;
+        auto planner = makePlanner(config, ep.sensor, resources);
         const EpisodeRecord r = runEpisode(truth, start, *planner, ep);
         SCOPED_TRACE("family " + std::to_string(family) + " seed " + std::to_string(seed));
-        expectValidEpisode(truth, r, conn);
+        // explore_lite's goals are free cells next to its clusters of unknown
+        // cells (planner/explore_lite.hpp): a last cell of C may have none.
+        expectValidEpisode(truth, r, conn, traits.params != PlannerParamBlock::ExploreLite);
         if (::testing::Test::HasFatalFailure()) return;
       }
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner,
-                         ::testing::Values("paper", "cost-utility", "max-gain", "nearest"),
+// Every planner of the table.
+INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(plannerNames()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string s = param_info.param;
                            for (char& c : s)

@@ -6,6 +6,7 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "support/ascii_grid.hpp"
 
 namespace scout {

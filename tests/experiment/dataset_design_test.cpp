@@ -181,7 +181,8 @@ TEST(DatasetDesign, ReadsTheRolloutTerminalAndALearnedCollector) {
   const std::string no_model = parseError(replaced(learned, "model = \"m.json\"\n", ""));
   EXPECT_NE(no_model.find("give its file as model"), std::string::npos) << no_model;
   const std::string stray = parseError(replaced(kGood, "alpha = 1", "model = \"m.json\""));
-  EXPECT_NE(stray.find("is for planner = \"learned\""), std::string::npos) << stray;
+  EXPECT_NE(stray.find("is for a planner that takes a cost-to-go model"), std::string::npos)
+      << stray;
 }
 
 TEST(DatasetDesign, GeneratesEveryRowAndResumes) {

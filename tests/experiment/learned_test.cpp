@@ -113,6 +113,20 @@ TEST(LearnedConfigTest, ModelErrorsNameTheKeyAndLine) {
   EXPECT_NE(broken.find("planners[1].model: "), std::string::npos) << broken;
 }
 
+TEST(LearnedConfigTest, TheLearnedPlannerTakesTheShippedModelUnlessOneIsNamed) {
+  // As `scout run --planner learned` does; the jobs are those of a config that
+  // names the shipped file.
+  std::string text = modelConfig("");
+  text.replace(text.find("planner = \"paper\""), 17, "planner = \"learned\"");
+  const ExperimentConfig implicit = parseExperimentConfig(text, "exp.toml", "/", learnModelFiles());
+  EXPECT_EQ(implicit.planners[1].model.path.filename(), "cost_to_go.json");
+  EXPECT_EQ(implicit.planners[1].model.hash.size(), 16u);
+  const ExperimentConfig named = parseExperimentConfig(
+      text + "model = \"models/cost_to_go.json\"\n", "exp.toml", "/", learnModelFiles());
+  EXPECT_EQ(fingerprintOf(implicit), fingerprintOf(named));
+  EXPECT_EQ(expandJobs(implicit).back().params, expandJobs(named).back().params);
+}
+
 TEST(LearnedConfigTest, ResultsDoNotDependOnTheThreadCount) {
   TempFolder dir;
   const ExperimentConfig c = parseExperimentConfig(

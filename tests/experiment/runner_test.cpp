@@ -11,6 +11,7 @@
 #include "scout/experiment/merge.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/grid/start_cell.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout::experiment {
 namespace {

@@ -14,6 +14,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/search/astar.hpp"
 #include "scout/search/passability.hpp"
 #include "support/ascii_grid.hpp"
@@ -191,7 +192,7 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
     config.frontier.evaluator.filters.counts = v.reading.counts;
     config.frontier.evaluator.filters.compare = v.reading.compare;
     config.frontier.evaluator.weights = {1, 12, 0.5, 20};
-    auto planner = makePlanner(config, v.sensor, &model);
+    auto planner = makePlanner(config, v.sensor, {.h3 = &model});
     EpisodeParams ep;
     ep.sensor = v.sensor;
     ep.connectivity = v.connectivity;
@@ -203,7 +204,7 @@ TEST_P(FastEqualsReference, OnSeededEpisodes) {
     EXPECT_GT(compare.decisions, 0);
     // The whole episode with the reference planner takes the same steps.
     config.frontier.reference = true;
-    auto reference = makePlanner(config, v.sensor, &model);
+    auto reference = makePlanner(config, v.sensor, {.h3 = &model});
     const EpisodeRecord slow = runEpisode(truth, start, *reference, ep);
     EXPECT_EQ(fast.trajectory, slow.trajectory) << v.label << " seed " << seed;
   }
@@ -356,7 +357,7 @@ TEST(Evaluator, LaserRange80OnADungeonMapEqualsTheReference) {
   sensor.laser.range = 80;
   sensor.laser.beams = 720;
   PlannerConfig config = defaultPlannerConfig("cost-utility");
-  auto planner = makePlanner(config, sensor, nullptr);
+  auto planner = makePlanner(config, sensor);
   EpisodeParams ep;
   ep.sensor = sensor;
   ep.done_unexplored = 250;

@@ -17,6 +17,7 @@
 #include "scout/learn/cost_to_go_features.hpp"
 #include "scout/learn/cost_to_go_model.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "support/temp_dir.hpp"
 
 namespace scout::learn {

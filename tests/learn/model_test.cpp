@@ -8,6 +8,7 @@
 #include "scout/core/error.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "support/temp_dir.hpp"
 
 namespace scout::learn {
@@ -61,7 +62,7 @@ TEST(Model, PredictsAWholeDecisionInOneBatch) {
   belief.scan(truth, {15, 15}, Footprint(SensorModel{}));
   PlannerConfig config = defaultPlannerConfig("paper");
   config.frontier.evaluator.weights.gamma = 1;
-  auto planner = makePlanner(config, SensorModel{}, model.get());
+  auto planner = makePlanner(config, SensorModel{}, {.h3 = model.get()});
   Rng rng(1);
   const Decision d = planner->decide(PlanningContext{belief, {15, 15}, rng});
   ASSERT_GE(d.candidates.size(), 2U);

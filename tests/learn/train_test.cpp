@@ -12,6 +12,7 @@
 #include "scout/learn/model.hpp"
 #include "scout/learn/state.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "support/temp_dir.hpp"
 
 namespace scout::learn {
@@ -170,7 +171,7 @@ TEST(Train, PooledForwardPassMatchesLibtorch) {
   const OccupancyGrid truth = generateRandomRectangles(RandomRectanglesParams{}, 5);
   PlannerConfig config = defaultPlannerConfig("paper");
   config.frontier.evaluator.weights.gamma = 1;
-  auto planner = makePlanner(config, SensorModel{}, model.get());
+  auto planner = makePlanner(config, SensorModel{}, {.h3 = model.get()});
   Rng rng(2);
   Belief belief(truth.width(), truth.height());
   Cell at = *drawStartCell(truth, 5);

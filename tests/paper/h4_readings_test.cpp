@@ -12,6 +12,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/paper/h4.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout::paper {
 namespace {

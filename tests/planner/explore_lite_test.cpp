@@ -14,6 +14,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/planner_config_json.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/world/coverage.hpp"
 #include "support/ascii_belief.hpp"
 

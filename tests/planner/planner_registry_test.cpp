@@ -7,27 +7,68 @@
 #include <algorithm>
 
 #include "scout/core/error.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout {
 namespace {
 
-TEST(PlannerRegistry, NamesAndKindsComeFromOneTable) {
-  EXPECT_EQ(plannerNames(),
-            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "cost-utility-footprint",
-                                      "nearest", "explore-lite", "bound", "rollout", "learned"}));
-  EXPECT_EQ(classicPlannerNames(),
-            (std::vector<std::string>{"paper", "cost-utility", "max-gain", "cost-utility-footprint",
-                                      "nearest", "explore-lite"}));
-  for (const std::string& name : plannerNames()) {
-    const PlannerConfig c = defaultPlannerConfig(name);
-    EXPECT_EQ(c.name, name);
-    EXPECT_EQ(c.isLookahead(), plannerKind(name) == PlannerKind::Lookahead) << name;
-    EXPECT_NO_THROW(c.validate()) << name;
+TEST(PlannerRegistry, NamesKindsAndTraitsComeFromOneTable) {
+  std::vector<std::string> names;
+  std::vector<std::string> classic;
+  for (const PlannerTraits& t : plannerTable()) {
+    SCOPED_TRACE(t.name);
+    EXPECT_EQ(std::count(names.begin(), names.end(), t.name), 0) << "a name twice";
+    names.emplace_back(t.name);
+    if (t.kind == PlannerKind::Classic) classic.emplace_back(t.name);
+    EXPECT_EQ(&plannerTraits(t.name), &t);
+    EXPECT_EQ(plannerKind(t.name), t.kind);
+    EXPECT_GT(std::string(t.summary).size(), 10u);
+    EXPECT_GT(std::string(t.source).size(), 5u);
+    const PlannerConfig c = defaultPlannerConfig(t.name);
+    EXPECT_EQ(c.name, t.name);
+    EXPECT_EQ(&c.traits(), &t);
+    EXPECT_EQ(c.isLookahead(), t.kind == PlannerKind::Lookahead);
+    EXPECT_EQ(c.usesFrontierParams(), t.params == PlannerParamBlock::Frontier);
+    EXPECT_EQ(c.takesModel(), t.model != PlannerModel::None);
+    EXPECT_EQ(c.needsModel(), t.model == PlannerModel::CostToGo);
+    EXPECT_NO_THROW(c.validate());
+    // A required model has a shipped default; only look-ahead planners read the
+    // true map or draw prior maps; the frontier parameters come with a model slot.
+    if (t.model == PlannerModel::CostToGo) {
+      EXPECT_NE(t.shipped_model, nullptr);
+    }
+    if (t.needs_truth || t.samples_prior_maps) {
+      EXPECT_EQ(t.kind, PlannerKind::Lookahead);
+    }
+    EXPECT_EQ(t.params == PlannerParamBlock::Frontier, t.model != PlannerModel::None);
+    // The planner layer's own planners come with a factory; rollout/ registers
+    // the others when the first planner is built.
+    if (t.kind != PlannerKind::Lookahead) {
+      EXPECT_NE(t.factory, nullptr);
+    }
   }
-  EXPECT_EQ(plannerKind("learned"), PlannerKind::Learned);
-  EXPECT_EQ(plannerKind("bound"), PlannerKind::Lookahead);
+  EXPECT_EQ(plannerNames(), names);
+  EXPECT_EQ(classicPlannerNames(), classic);
+  (void)makePlanner(defaultPlannerConfig(names.front()), SensorModel{});
+  for (const PlannerTraits& t : plannerTable()) EXPECT_NE(t.factory, nullptr) << t.name;
   EXPECT_THROW(plannerKind("greedy"), ParameterError);
+  EXPECT_THROW(plannerTraits("greedy"), ParameterError);
   EXPECT_THROW(defaultPlannerConfig("greedy"), ParameterError);
+  EXPECT_THROW(registerPlannerFactory("greedy", nullptr), ParameterError);
+}
+
+TEST(PlannerRegistry, ALookaheadPlannerReadsItsBasePolicysTraits) {
+  for (const PlannerTraits& t : plannerTable()) {
+    if (t.kind != PlannerKind::Lookahead) continue;
+    for (const std::string& base : classicPlannerNames()) {
+      PlannerConfig c = defaultPlannerConfig(t.name);
+      c.lookahead.base = base;
+      const PlannerTraits& b = plannerTraits(base);
+      EXPECT_EQ(c.singleCandidate(), b.single_candidate) << t.name << " over " << base;
+      EXPECT_EQ(c.usesExploreLiteParams(), b.params == PlannerParamBlock::ExploreLite)
+          << t.name << " over " << base;
+    }
+  }
 }
 
 TEST(PlannerRegistry, FootprintCostUtilityScalesBetaByTheFootprintsCells) {

@@ -27,7 +27,7 @@ Map randomMap(int side, std::uint64_t seed) {
 EpisodeRecord runBound(const Map& m, int threads, std::uint64_t seed) {
   PlannerConfig config = defaultPlannerConfig("bound");
   config.lookahead.threads = threads;
-  auto planner = makeExplorationPlanner(config, SensorModel{}, PlannerResources{nullptr, &m.truth});
+  auto planner = makePlanner(config, SensorModel{}, PlannerResources{nullptr, &m.truth});
   EpisodeParams ep;
   ep.seed = seed;
   return runEpisode(m.truth, m.start, *planner, ep);
@@ -108,8 +108,8 @@ TEST(ClairvoyantPlanner, NeverWorseThanADeterministicBaseOnEveryTinyMap) {
       ep.connectivity = s.connectivity;
       ep.seed = seed;
       const PlannerResources resources{nullptr, &truth};
-      const auto base_planner = makeExplorationPlanner(base, s.sensor, resources);
-      const auto bound_planner = makeExplorationPlanner(bound, s.sensor, resources);
+      const auto base_planner = makePlanner(base, s.sensor, resources);
+      const auto bound_planner = makePlanner(bound, s.sensor, resources);
       const EpisodeRecord b = runEpisode(truth, start, *base_planner, ep);
       const EpisodeRecord r = runEpisode(truth, start, *bound_planner, ep);
       if (!b.success()) continue;  // nothing to improve on
@@ -124,8 +124,6 @@ TEST(ClairvoyantPlanner, NeverWorseThanADeterministicBaseOnEveryTinyMap) {
 }
 
 TEST(ClairvoyantPlanner, NeedsTheTrueMap) {
-  EXPECT_THROW(makeExplorationPlanner(defaultPlannerConfig("bound"), SensorModel{}),
-               ParameterError);
   EXPECT_THROW(makePlanner(defaultPlannerConfig("bound"), SensorModel{}), ParameterError);
 }
 

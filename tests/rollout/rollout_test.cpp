@@ -15,6 +15,7 @@
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
 #include "scout/planner/frontier_planner.hpp"
+#include "scout/rollout/planner_factory.hpp"
 
 namespace scout {
 namespace {

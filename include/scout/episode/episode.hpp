@@ -38,6 +38,14 @@ struct EpisodeParams {
   void validate() const;
 };
 
+/// The step cap of an episode on a width x height map [steps]: `max_steps`,
+/// or 20 W H when it is 0. The one place of the rule: episodes, the stepper,
+/// rollouts (their horizon 0), the CLI's parameters and Python use it.
+[[nodiscard]] constexpr std::int64_t stepCap(std::int64_t max_steps, int width,
+                                             int height) noexcept {
+  return max_steps != 0 ? max_steps : std::int64_t{20} * width * height;
+}
+
 /// Travel distance [cells] of `steps` steps of which `diagonal` are diagonal:
 /// 1 per straight step, sqrt(2) per diagonal one (computed from the two
 /// counts, so it is the same number wherever it is computed).
@@ -111,8 +119,10 @@ class EpisodeObserver {
   virtual void onEnd(const Belief& /*belief*/, Cell /*agent*/, const EpisodeRecord& /*record*/) {}
 };
 
-/// Runs one episode from `start`. Throws ParameterError for bad parameters or a
-/// start cell that is not free; a run that cannot finish returns a failed record.
+/// Runs one episode from `start`: an EpisodeStepper (stepper.hpp) that follows
+/// the planner's choice at every decision. Throws ParameterError for bad
+/// parameters or a start cell that is not free; a run that cannot finish
+/// returns a failed record.
 EpisodeRecord runEpisode(const OccupancyGrid& truth, Cell start, Planner& planner,
                          const EpisodeParams& params, EpisodeObserver* observer = nullptr);
 

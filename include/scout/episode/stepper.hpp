@@ -6,12 +6,13 @@
 /// candidate i's path with Exploration::follow, as runEpisode walks the
 /// planner's choice (a scan after every step; stop at a newly seen obstacle, at
 /// full coverage, at the step cap, or after one step in receding-horizon mode).
-/// Always following decision().chosen therefore gives runEpisode's trajectory
-/// and record (a test checks it). goTo(target) is the second kind of action: a
+/// runEpisode is this stepper following decision().chosen at every decision:
+/// the one episode loop. goTo(target) is the second kind of action: a
 /// shortest path on the belief (unknown as free) to any cell, walked the same way.
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "scout/episode/episode.hpp"
@@ -25,8 +26,10 @@ class EpisodeStepper {
   /// Starts the episode (first scan) at `start`. Throws ParameterError for bad
   /// parameters or a start cell that is not free. `truth` and `planner` must
   /// outlive the stepper.
+  /// `observer` (may be null) sees every step, decision and the end, as in
+  /// runEpisode; it must outlive the stepper.
   EpisodeStepper(const OccupancyGrid& truth, Cell start, Planner& planner,
-                 const EpisodeParams& params);
+                 const EpisodeParams& params, EpisodeObserver* observer = nullptr);
   EpisodeStepper(const EpisodeStepper&) = delete;
   EpisodeStepper& operator=(const EpisodeStepper&) = delete;
 
@@ -62,14 +65,18 @@ class EpisodeStepper {
   [[nodiscard]] std::size_t coverable() const noexcept { return target_.coverable_count; }
   /// The record so far; success, failure and wall time are final once done().
   [[nodiscard]] const EpisodeRecord& record() const noexcept { return record_; }
+  /// Moves the record out (runEpisode's result); the stepper is spent.
+  [[nodiscard]] EpisodeRecord releaseRecord() noexcept { return std::move(record_); }
 
  private:
   std::int64_t walk(const std::vector<Cell>& path);
   void note();
   void finish();
 
+  double started_s_;  // first: the wall time counts the set-up, as it always did
   const OccupancyGrid& truth_;
   Planner& planner_;
+  EpisodeObserver* observer_;
   EpisodeParams params_;
   CoverageTarget target_;
   Footprint footprint_;
@@ -82,7 +89,6 @@ class EpisodeStepper {
   bool pending_ = false;
   bool done_ = false;
   bool capped_ = false;
-  double started_s_ = 0;
   search::AStar astar_;
   search::PassabilityGrid passable_;
   search::PathResult path_;

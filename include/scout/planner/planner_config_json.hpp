@@ -35,19 +35,19 @@ inline nlohmann::ordered_json lookaheadJson(const PlannerConfig& c) {
   j["base"] = l.base;
   j["horizon"] = l.horizon;
   j["seeds"] = l.seeds;
-  if (c.name == "rollout") {
+  if (c.traits().samples_prior_maps) {
     j["samples"] = l.samples;
     j["prior"] = l.prior;
     j["budget_ms"] = l.budget_ms;
   }
-  if (l.base == "explore-lite") exploreLiteJson(c.explore_lite, j);
+  if (c.usesExploreLiteParams()) exploreLiteJson(c.explore_lite, j);
   return j;
 }
 
 inline nlohmann::ordered_json plannerConfigJson(const PlannerConfig& c) {
   nlohmann::ordered_json j;
   j["name"] = c.name;
-  if (c.name == "explore-lite") exploreLiteJson(c.explore_lite, j);
+  if (c.traits().params == PlannerParamBlock::ExploreLite) exploreLiteJson(c.explore_lite, j);
   if (!c.usesFrontierParams()) return j;
   const EvaluatorParams& e = c.frontier.evaluator;
   j["alpha"] = e.weights.alpha;

@@ -1,27 +1,21 @@
 #pragma once
-// clang-format off
-/// Planners by name, so the CLI and experiment configs can pick one. The one
-/// table of them is kPlanners in planner_registry.cpp:
-///
-/// | name         | what it is                                         | alpha : beta : gamma : delta |
-/// |--------------|----------------------------------------------------|------------------------------|
-/// | paper        | the paper's planner: H1, H2, H3, H4                | 1 : 12 : 0 : 20, gamma 1 with a model |
-/// | cost-utility | Simmons / Moorehead: alpha*H1 - beta*H2            | 1 : 15 (the paper's baseline) |
-/// | max-gain     | maximum information gain: H1 only                  | 1 : 0 |
-/// | cost-utility-footprint | cost-utility with beta scaled to the sensor's footprint: beta x A / 49, A the footprint's area in cells (49 for the paper's 7 x 7) | 1 : 15 at A = 49 |
-/// | nearest      | Yamauchi 1997: nearest frontier by path length     | - |
-/// | explore-lite | ROS explore_lite's frontier cost (explore_lite.hpp) | - (potential 1e-3 : gain 1, min size 0.5 m at 0.05 m / cell) |
-/// | bound        | clairvoyant one-step rollout over a base policy (needs the true map) | 1 : 15 |
-/// | rollout      | the same rollout on maps hypothesised from a prior | 1 : 15 |
-/// | learned      | frontier planner ranking by a learned cost-to-go   | 0 : 0 : 1 |
+/// Planners by name: the one table of them (kPlanners in planner_registry.cpp)
+/// and the only code that knows their names. Each entry carries the traits
+/// that the rest of scout asks about (which parameters it reads, which model it
+/// takes and the shipped default, whether it needs the true map) and a factory;
+/// the look-ahead planners' factories are registered by rollout/, which is
+/// above this layer, and `makePlanner` (rollout/planner_factory.hpp) builds
+/// them all. plannerTable() lists the entries, with a one-line summary and the
+/// source of each, for help texts and documentation.
 
-// clang-format on
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "scout/heuristic/future_return.hpp"
 #include "scout/planner/explore_lite.hpp"
 #include "scout/planner/frontier_planner.hpp"
 #include "scout/planner/planner.hpp"
@@ -59,41 +53,106 @@ enum class PlannerKind : std::uint8_t {
   Learned,    ///< a frontier planner ranking by a cost-to-go model
 };
 
+/// The parameter block a planner reads besides its connectivity.
+enum class PlannerParamBlock : std::uint8_t {
+  Frontier,     ///< FrontierPlannerParams: weights, sampling, H4 options
+  ExploreLite,  ///< ExploreLiteParams
+  None,         ///< the connectivity only (nearest)
+};
+
+/// The model a planner takes in its H3 slot.
+enum class PlannerModel : std::uint8_t {
+  None,      ///< no model (nearest, explore-lite)
+  H3,        ///< an optional H3 model, read when gamma > 0
+  CostToGo,  ///< a cost-to-go model, required (learn/cost_to_go_model.hpp)
+};
+
+struct PlannerConfig;
+
+/// What a planner may be handed besides its config; each must outlive it.
+struct PlannerResources {
+  FutureReturnModel* h3 = nullptr;       ///< H3, or the cost-to-go model of "learned"
+  const OccupancyGrid* truth = nullptr;  ///< the true map: needs_truth planners read it
+  /// The episode's end rule (EpisodeParams::done_unexplored), which "bound"
+  /// rolls out to [cells]; 0: every cell of C.
+  std::int64_t done_unexplored = 0;
+};
+
+/// Builds a planner from a validated config; throws ParameterError for a
+/// missing resource.
+using PlannerFactory = std::unique_ptr<Planner> (*)(const PlannerConfig&, const SensorModel&,
+                                                    const PlannerResources&);
+
+/// One entry of the table.
+struct PlannerTraits {
+  const char* name;
+  const char* summary;  ///< what it is, in one line
+  const char* source;   ///< where it comes from
+  PlannerKind kind;
+  PlannerParamBlock params;
+  HeuristicWeights weights;  ///< alpha : beta : gamma : delta
+  /// The H3 weight it takes when it is given a model and no explicit gamma:
+  /// where "the paper's planner with a model means gamma = 1" is stated.
+  double model_gamma;
+  PlannerModel model;
+  /// The shipped model (relative to shareDir(), core/data_dir.hpp) a run
+  /// gives it when none is named, or nullptr. For a CostToGo model it is the
+  /// default everywhere; for an H3 model only the CLI and Python take it, and
+  /// only without an explicit gamma (an experiment config without a model
+  /// means gamma = 0, so that stored jobs keep their meaning).
+  const char* shipped_model;
+  bool needs_truth;         ///< it reads the true map (PlannerResources::truth)
+  bool single_candidate;    ///< every decision has one candidate (its choice)
+  bool samples_prior_maps;  ///< look-ahead on maps drawn from LookaheadParams::prior
+  /// Null for the look-ahead planners until rollout/ registers theirs
+  /// (makePlanner does before its first build).
+  PlannerFactory factory;
+};
+
+/// Every registered planner, in the table's order.
+std::span<const PlannerTraits> plannerTable();
+/// The entry of `name`; throws ParameterError for an unknown name.
+const PlannerTraits& plannerTraits(const std::string& name);
+/// Sets the factory of a registered planner (rollout/ for its planners).
+void registerPlannerFactory(const std::string& name, PlannerFactory factory);
+
 struct PlannerConfig {
   std::string name = "paper";
   /// Ignored by "nearest" and "explore-lite" but for its connectivity.
   FrontierPlannerParams frontier;
-  LookaheadParams lookahead;       ///< used by "bound" and "rollout" only
+  LookaheadParams lookahead;       ///< used by the look-ahead planners only
   ExploreLiteParams explore_lite;  ///< used by "explore-lite" only (and as a base policy)
   void validate() const;
+  /// The table's entry of `name`; throws ParameterError for an unknown name.
+  [[nodiscard]] const PlannerTraits& traits() const { return plannerTraits(name); }
   /// Whether the planner reads the frontier planner's parameters (weights,
   /// sampling, H4 options): every planner but "nearest" and "explore-lite".
   [[nodiscard]] bool usesFrontierParams() const noexcept;
-  /// Whether this planner needs a FutureReturnModel: "learned" always, the
-  /// others when gamma > 0.
+  /// Whether explore_lite is read: by the planner, or by a look-ahead
+  /// planner's base policy.
+  [[nodiscard]] bool usesExploreLiteParams() const noexcept;
+  /// Whether the planner has an H3 slot a model file can be given to.
+  [[nodiscard]] bool takesModel() const noexcept;
+  /// Whether this planner needs a FutureReturnModel: a CostToGo planner
+  /// always, the others when gamma > 0.
   [[nodiscard]] bool needsModel() const noexcept;
-  /// "bound" and "rollout": the planner runs simulations (rollout/).
+  /// The look-ahead planners: the planner runs simulations (rollout/).
   [[nodiscard]] bool isLookahead() const noexcept;
+  /// Whether every decision has one candidate: the planner's, or for a
+  /// look-ahead planner its base policy's.
+  [[nodiscard]] bool singleCandidate() const noexcept;
 };
 
 std::vector<std::string> plannerNames();
-/// Defaults of a named planner (the table above); throws ParameterError for an
+/// Defaults of a named planner (the table); throws ParameterError for an
 /// unknown name. `with_model`: the planner is given an H3 model and no explicit
 /// gamma, so it takes the table's gamma for that case (the paper's planner:
 /// gamma = 1; the others keep theirs).
 PlannerConfig defaultPlannerConfig(const std::string& name, bool with_model = false);
 /// The kind of a registered planner; throws ParameterError for an unknown name.
 PlannerKind plannerKind(const std::string& name);
-/// The classic planners and their base policies; the look-ahead planners
-/// ("bound", "rollout") are built by makeExplorationPlanner (rollout/), which
-/// can hand them a map. "learned" is the frontier planner with a cost-to-go
-/// model in the H3 slot (learn/cost_to_go_model.hpp).
+/// The classic planners: the base policies of the look-ahead planners.
 std::vector<std::string> classicPlannerNames();
-/// Builds the planner. `h3` may be null when gamma is 0; it must outlive the
-/// planner. Throws ParameterError for "bound" and "rollout" (they need
-/// makeExplorationPlanner).
-std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const SensorModel& sensor,
-                                     FutureReturnModel* h3 = nullptr);
 /// "cost-utility-footprint": the factor its beta is multiplied by, A / 49
 /// with A the area of the sensor's footprint [cells] (square and circle: its
 /// cells; the laser: the sector pi range^2 fov / 360 it can reach), so that a

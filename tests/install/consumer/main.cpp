@@ -9,6 +9,7 @@
 #include "scout/grid/start_cell.hpp"
 #include "scout/io/map_file.hpp"
 #include "scout/planner/planner_registry.hpp"
+#include "scout/rollout/planner_factory.hpp"
 #include "scout/viz/episode_frame.hpp"
 #include "scout/viz/image.hpp"
 
