@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 9, training and development seeds only: the decision features
-# (configs/README.md, "Decision features: the shipped recipe"). Reproduces the
+# (docs/notebook/learned-planner.md, "Decision features: the shipped recipe"). Reproduces the
 # main rows of its "Final features" and families tables:
 #
 #   data    the round-0 set: cost-utility 1:15 collects on 48 training maps of

@@ -25,7 +25,7 @@ python=/usr/bin/python3
 rounds=${SCOUT_DAGGER_ROUNDS:-2}
 maps0=${SCOUT_MAPS_ROUND0:-48}
 maps=${SCOUT_MAPS_PER_ROUND:-24}
-# The recipe chosen on development maps (configs/README.md, "Decision
+# The recipe chosen on development maps (docs/notebook/learned-planner.md, "Decision
 # features: the shipped recipe"): regression on the decision features and the
 # unknown share, each dataset's labels in units of its own spread, 2 epochs,
 # the last epoch kept; three training seeds averaged.

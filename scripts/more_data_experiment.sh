@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 9, training and development seeds only: does the learned planner gain
 # from five times the training data, with the shipped inputs or with the map
-# views that overfit on 48 maps per family? (configs/README.md, "Five times
+# views that overfit on 48 maps per family? (docs/notebook/learned-planner.md, "Five times
 # the training data"). Reproduces the rows of its table:
 #
 #   data    cost-utility 1:15 collects on training maps, every 2nd decision,

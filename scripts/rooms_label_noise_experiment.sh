@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 9, training and development seeds only: how noisy the cost-to-go
 # labels of rooms maps are, and whether the shipped recipe gains from rooms
-# labels averaged over four rollouts (configs/README.md, "Rooms labels: four
+# labels averaged over four rollouts (docs/notebook/learned-planner.md, "Rooms labels: four
 # rollouts"). Reproduces the rows of its table:
 #
 #   data    cost-utility 1:15 collects on training maps, every 2nd decision:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 9, training and development seeds only: training the learned planner on
-# rooms maps too (configs/README.md, "Rooms maps in training"). Reproduces the
+# rooms maps too (docs/notebook/learned-planner.md, "Rooms maps in training"). Reproduces the
 # rows of its main table:
 #
 #   data    cost-utility 1:15 collects on training maps, every 2nd decision, one

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 9, training and development seeds only: the five-fold data of
 # scripts/more_data_experiment.sh at other numbers of gradient steps, and the
-# shipped rectangles data with five times the rooms data (configs/README.md,
+# shipped rectangles data with five times the rooms data (docs/notebook/learned-planner.md,
 # "Gradient steps and data mixes"). Reproduces the rows of its table:
 #
 #   data    the datasets of more_data_experiment.sh (240 rectangles maps of

@@ -1,7 +1,7 @@
 # One test executable per module keeps link time low on two cores; one test file
 # per unit inside it. SCOUT_DATA_DIR points at the shared public data.
 #
-# Every CTest test has one of three labels (README, "Tests"):
+# Every CTest test has one of three labels (docs/testing.md):
 #   unit       fast, in-process tests of one unit (`make check`, the sanitizer tiers)
 #   e2e        the built tool end to end, and long pipelines (training, whole benchmarks)
 #   reproduce  the quick variants of `scout reproduce`

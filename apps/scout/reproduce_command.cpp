@@ -149,7 +149,7 @@ void paramsCommand(const ParamsCli& o, int& exit_code) {
 }
 
 struct CalibrateCli {
-  // Around the calibrated defaults (configs/README.md has the wider search).
+  // Around the calibrated defaults (docs/results/paper.md has the wider search).
   std::string density_min = "0.10,0.20,0.30";
   std::string density_max = "0.45";
   std::string max_size = "7";

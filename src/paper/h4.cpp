@@ -420,7 +420,7 @@ PocketFilterReading bestReading(const std::vector<H4SweepRow>& rows) {
   return best->reading;
 }
 
-// Chosen by bestReading() on the development sweep (configs/README.md, 40 maps
+// Chosen by bestReading() on the development sweep (docs/results/h4.md, 40 maps
 // x 3 episodes, base seed 62000001): F3 alone on temp_mask, mean S +1.49 % at
 // 1:12:1 against +0.51 % for today's reading.
 PocketFilterReading chosenReading() {

@@ -15,7 +15,7 @@ namespace scout {
 /// The defaults of the density range and s_max are calibrated against the
 /// paper's parameter-variation table (`scout reproduce calibrate`: 112 maps x 10
 /// episodes on calibration seeds put mu within 2.7 % and sigma within 25 % of
-/// the paper on every row; configs/README.md has the search).
+/// the paper on every row; docs/results/paper.md has the search).
 struct RandomRectanglesParams {
   int width = 50;             ///< [cells], 1 .. 16384
   int height = 50;            ///< [cells], 1 .. 16384

@@ -127,7 +127,7 @@ std::string h4SweepTable(const std::vector<H4SweepRow>& rows, const H4Sweep& swe
 /// go to the earlier reading of the sweep.
 PocketFilterReading bestReading(const std::vector<H4SweepRow>& rows);
 
-/// The reading the development sweep chose (configs/README.md has the numbers).
+/// The reading the development sweep chose (docs/results/h4.md has the numbers).
 PocketFilterReading chosenReading();
 /// Final comparison: the delta design (configs/paper_delta.toml, its evaluation
 /// maps and H3 model) with the overrides `maps`; its planners
