@@ -173,11 +173,8 @@ add_library(scout_experiment
   src/experiment/merge.cpp
   src/experiment/statistics.cpp
   src/experiment/report.cpp
-  src/experiment/floorplans.cpp
-  src/experiment/generalize.cpp
   src/experiment/dataset_design.cpp
   src/experiment/optimum_cache.cpp
-  src/experiment/optimum_study.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)
 target_link_libraries(scout_experiment PUBLIC scout_core scout_io scout_learn_core scout_optimum
@@ -223,22 +220,12 @@ add_library(scout::experiment_learn ALIAS scout_experiment_learn)
 target_link_libraries(scout_experiment_learn PUBLIC scout_experiment scout_learn
                       PRIVATE $<BUILD_INTERFACE:scout_warnings>)
 
-# --- scout::paper: the paper's reproduction. Its designs (configs/paper_*.toml,
-# read at run time), published numbers, side-by-side tables, the calibration,
-# the H3 models of its sweeps, the readings of H4 and the experiments beyond
-# it; above scout::experiment and scout::learn. --------------------------------
-add_library(scout_paper
-  src/paper/published.cpp
-  src/paper/designs.cpp
-  src/paper/comparison.cpp
-  src/paper/calibration.cpp
-  src/paper/models.cpp
-  src/paper/h4.cpp
-  src/paper/beyond.cpp
-)
-add_library(scout::paper ALIAS scout_paper)
-target_link_libraries(scout_paper PUBLIC scout_experiment scout_experiment_learn scout_core
-                      PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_learn nlohmann_json::nlohmann_json)
+# --- scout_studies (studies/): the research done with the engine, out of the
+# library and never installed: the paper's reproduction (its designs,
+# published numbers, side-by-side tables, the calibration, the H3 models of its
+# sweeps, H4's readings, the experiments beyond it), the floor-plan, generalize
+# and optimum studies, and `scout reproduce`'s tables. ------------------------
+add_subdirectory(studies)
 
 # --- scout::run: what `scout run` does with its parameters (validation, the H3
 # model rule, summary.json, pictures), shared by the CLI and the Python package. ----
@@ -255,7 +242,7 @@ target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
 set_target_properties(scout_core scout_io scout_viz scout_optimum scout_experiment scout_learn_core scout_learn
-                      scout_run scout_paper scout_experiment_learn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      scout_run scout_studies scout_experiment_learn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- the scout command-line tool. ---------------------------------------------------
 if(SCOUT_BUILD_CLI)
@@ -268,14 +255,16 @@ if(SCOUT_BUILD_CLI)
     apps/scout/run_command.cpp
     apps/scout/path_command.cpp
     apps/scout/experiment_command.cpp
-    apps/scout/reproduce_command.cpp
-    apps/scout/reproduce_h4.cpp
+    studies/reproduce/reproduce_command.cpp
+    studies/reproduce/reproduce_h4.cpp
     apps/scout/dataset_command.cpp
     apps/scout/train_command.cpp
     apps/scout/world_options.cpp
     apps/scout/optimum_command.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_optimum scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
+  # The reproduce command (studies/reproduce/) includes the tool's own headers.
+  target_include_directories(scout PRIVATE apps/scout)
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_optimum scout_experiment scout_experiment_learn scout_learn scout_run scout_studies scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

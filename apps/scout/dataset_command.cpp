@@ -17,9 +17,9 @@
 #include "scout/core/error.hpp"
 #include "scout/experiment/dataset_design.hpp"
 #include "scout/learn/dataset.hpp"
-#include "scout/paper/beyond.hpp"
-#include "scout/paper/published.hpp"
 #include "scout/run/run_params.hpp"
+#include "studies/paper/beyond.hpp"
+#include "studies/paper/published.hpp"
 #include "world_options.hpp"
 
 namespace scout::cli {

@@ -14,8 +14,8 @@
 #include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
+#include "scout/experiment/table_reader.hpp"
 #include "scout/planner/planner_config_json.hpp"
-#include "table_reader.hpp"
 
 namespace scout::experiment {
 

@@ -9,8 +9,8 @@
 
 #include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
+#include "scout/experiment/table_reader.hpp"
 #include "scout/planner/planner_registry.hpp"
-#include "table_reader.hpp"
 
 namespace scout::experiment {
 

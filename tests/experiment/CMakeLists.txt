@@ -9,7 +9,6 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   report_test.cpp
   kill_test.cpp
   dataset_design_test.cpp
-  generalize_test.cpp
   optimum_cache_test.cpp
 )
 find_package(SQLite3 REQUIRED)

@@ -3,14 +3,14 @@
 // job lists that the C++ builders made before the designs were read from the
 // files (paramsExperimentConfig and calibrationConfig of experiment/paper.cpp,
 // branch paper-module at 0f1d336): loading the files gives the same jobs.
-#include "scout/paper/designs.hpp"
+#include "studies/paper/designs.hpp"
 
 #include <gtest/gtest.h>
 
 #include "scout/core/error.hpp"
 #include "scout/experiment/jobs.hpp"
-#include "scout/paper/calibration.hpp"
-#include "scout/paper/comparison.hpp"
+#include "studies/paper/calibration.hpp"
+#include "studies/paper/comparison.hpp"
 #include "support/job_fingerprint.hpp"
 
 namespace scout::paper {

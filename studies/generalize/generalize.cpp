@@ -1,4 +1,4 @@
-#include "scout/experiment/generalize.hpp"
+#include "studies/generalize/generalize.hpp"
 
 #include <toml++/toml.h>
 
@@ -10,7 +10,7 @@
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
-#include "table_reader.hpp"
+#include "scout/experiment/table_reader.hpp"
 
 namespace scout::experiment {
 

@@ -4,7 +4,8 @@
 // gamma1 | state-size | horizon | delta | map-sizes`: the learned (H3)
 // experiments, building the H3 models they need under a cache folder. The
 // designs, the published numbers, the model recipes and the tables are the
-// library's (scout::paper); this file parses the flags and prints.
+// paper study's (studies/paper, scout::paper); this file parses the flags and
+// prints.
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,17 +20,17 @@
 #include "commands.hpp"
 #include "results_file.hpp"
 #include "scout/core/error.hpp"
-#include "scout/experiment/floorplans.hpp"
-#include "scout/experiment/generalize.hpp"
 #include "scout/experiment/learn_model_files.hpp"
-#include "scout/experiment/optimum_study.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/io/atomic_file.hpp"
-#include "scout/paper/beyond.hpp"
-#include "scout/paper/calibration.hpp"
-#include "scout/paper/comparison.hpp"
-#include "scout/paper/designs.hpp"
-#include "scout/paper/models.hpp"
+#include "studies/floorplans/floorplans.hpp"
+#include "studies/generalize/generalize.hpp"
+#include "studies/optimum/optimum_study.hpp"
+#include "studies/paper/beyond.hpp"
+#include "studies/paper/calibration.hpp"
+#include "studies/paper/comparison.hpp"
+#include "studies/paper/designs.hpp"
+#include "studies/paper/models.hpp"
 
 namespace scout::cli {
 namespace {

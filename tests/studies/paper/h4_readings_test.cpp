@@ -10,9 +10,9 @@
 #include "scout/experiment/jobs.hpp"
 #include "scout/grid/random_rectangles.hpp"
 #include "scout/grid/start_cell.hpp"
-#include "scout/paper/h4.hpp"
 #include "scout/planner/planner_registry.hpp"
 #include "scout/rollout/planner_factory.hpp"
+#include "studies/paper/h4.hpp"
 
 namespace scout::paper {
 namespace {

@@ -1,4 +1,4 @@
-# The paper module: the designs as loaded from configs/paper_*.toml (their job
+# The paper study (studies/paper/): the designs as loaded from configs/paper_*.toml (their job
 # lists against those of the C++ builders they replaced), the comparison rows,
 # the model recipes and cards, the calibration, H4's readings and the tables
 # beyond the paper. e2e: the tests that run whole experiments or the built tool
@@ -8,7 +8,7 @@ scout_add_test_module(scout_paper_tests E2E_FILTER "H4Sweep.*:PaperTest.ParamsEx
   models_test.cpp
   h4_readings_test.cpp
 )
-target_link_libraries(scout_paper_tests PRIVATE scout_paper scout_experiment scout_experiment_learn scout_learn
+target_link_libraries(scout_paper_tests PRIVATE scout_studies scout_experiment scout_experiment_learn scout_learn
                                                 nlohmann_json::nlohmann_json)
 target_compile_definitions(scout_paper_tests PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET scout)

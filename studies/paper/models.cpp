@@ -1,4 +1,4 @@
-#include "scout/paper/models.hpp"
+#include "studies/paper/models.hpp"
 
 #include <chrono>
 #include <cstdio>

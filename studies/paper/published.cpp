@@ -1,4 +1,4 @@
-#include "scout/paper/published.hpp"
+#include "studies/paper/published.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "scout/paper/comparison.hpp"
+#include "studies/paper/comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include <functional>
 #include <string>
 
-#include "scout/paper/published.hpp"
+#include "studies/paper/published.hpp"
 
 namespace scout::paper {
 

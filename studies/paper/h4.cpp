@@ -1,4 +1,4 @@
-#include "scout/paper/h4.hpp"
+#include "studies/paper/h4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 #include "scout/core/worker_pool.hpp"
 #include "scout/experiment/jobs.hpp"
 #include "scout/experiment/learn_model_files.hpp"
-#include "scout/paper/published.hpp"
 #include "scout/rollout/planner_factory.hpp"
+#include "studies/paper/published.hpp"
 
 namespace scout::paper {
 

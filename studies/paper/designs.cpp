@@ -1,4 +1,4 @@
-#include "scout/paper/designs.hpp"
+#include "studies/paper/designs.hpp"
 
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"

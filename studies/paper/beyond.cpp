@@ -1,4 +1,4 @@
-#include "scout/paper/beyond.hpp"
+#include "studies/paper/beyond.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/learn_model_files.hpp"
-#include "scout/paper/published.hpp"
+#include "studies/paper/published.hpp"
 
 namespace scout::paper {
 

@@ -1,8 +1,8 @@
 #pragma once
-// How src/experiment/ reads TOML: one table's keys with their types, lines
+// How scout reads its TOML formats: one table's keys with their types, lines
 // and unknown keys (TableReader), and the readers of the tables that
-// experiment configs and dataset designs share. Not installed; included by
-// config.cpp, dataset_design.cpp and generalize.cpp only.
+// experiment configs, dataset designs and the studies' designs share. The
+// errors name the file, the line and the key.
 
 #include <toml++/toml.h>
 

@@ -19,8 +19,8 @@
 #include "scout/experiment/config.hpp"
 #include "scout/experiment/report.hpp"
 #include "scout/heuristic/pocket_filter.hpp"
-#include "scout/paper/comparison.hpp"
-#include "scout/paper/designs.hpp"
+#include "studies/paper/comparison.hpp"
+#include "studies/paper/designs.hpp"
 
 namespace scout::paper {
 

@@ -12,7 +12,7 @@
 #include "scout/experiment/report.hpp"
 #include "scout/experiment/store.hpp"
 #include "scout/grid/random_rectangles.hpp"
-#include "scout/paper/comparison.hpp"
+#include "studies/paper/comparison.hpp"
 
 namespace scout::paper {
 

@@ -1,11 +1,11 @@
-#include "scout/experiment/generalize.hpp"
+#include "studies/generalize/generalize.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
 
-#include "experiment_test_support.hpp"
+#include "experiment/experiment_test_support.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/learn_model_files.hpp"
 

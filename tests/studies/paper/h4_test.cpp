@@ -1,6 +1,6 @@
 // `scout reproduce h4`: the shipped sweep config is the target's job list, and
 // both quick variants run, exit 0 and print the tables they promise.
-#include "scout/paper/h4.hpp"
+#include "studies/paper/h4.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "scout/paper/calibration.hpp"
+#include "studies/paper/calibration.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "scout/experiment/optimum_study.hpp"
+#include "studies/optimum/optimum_study.hpp"
 
 #include <algorithm>
 #include <cmath>

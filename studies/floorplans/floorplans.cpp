@@ -1,4 +1,4 @@
-#include "scout/experiment/floorplans.hpp"
+#include "studies/floorplans/floorplans.hpp"
 
 #include <cstdio>
 #include <sstream>

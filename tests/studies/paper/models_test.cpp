@@ -1,6 +1,6 @@
 // The model recipes of the sweeps and the model card's verdict on a cached
 // model (the rebuild itself is tests/experiment/rebuilds_stale_model.cmake).
-#include "scout/paper/models.hpp"
+#include "studies/paper/models.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "scout/paper/beyond.hpp"
+#include "studies/paper/beyond.hpp"
 
 #include <gtest/gtest.h>
 

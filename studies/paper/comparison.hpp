@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "scout/experiment/report.hpp"
-#include "scout/paper/published.hpp"
+#include "studies/paper/published.hpp"
 
 namespace scout::paper {
 

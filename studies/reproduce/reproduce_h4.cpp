@@ -18,7 +18,7 @@
 #include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/runner.hpp"
 #include "scout/experiment/store.hpp"
-#include "scout/paper/h4.hpp"
+#include "studies/paper/h4.hpp"
 
 namespace scout::cli {
 namespace {

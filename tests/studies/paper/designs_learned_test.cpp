@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "scout/experiment/jobs.hpp"
-#include "scout/paper/designs.hpp"
-#include "scout/paper/h4.hpp"
+#include "studies/paper/designs.hpp"
+#include "studies/paper/h4.hpp"
 #include "support/job_fingerprint.hpp"
 
 namespace scout::paper {
