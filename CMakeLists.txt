@@ -169,8 +169,11 @@ add_library(scout_experiment
   src/experiment/sqlite.cpp
   src/experiment/store.cpp
   src/experiment/progress.cpp
+  src/experiment/job_runner.cpp
+  src/experiment/run_session.cpp
   src/experiment/runner.cpp
   src/experiment/merge.cpp
+  src/experiment/slurm.cpp
   src/experiment/statistics.cpp
   src/experiment/report.cpp
   src/experiment/floorplans.cpp
@@ -268,6 +271,7 @@ if(SCOUT_BUILD_CLI)
     apps/scout/run_command.cpp
     apps/scout/path_command.cpp
     apps/scout/experiment_command.cpp
+    apps/scout/experiment_slurm.cpp
     apps/scout/reproduce_command.cpp
     apps/scout/reproduce_h4.cpp
     apps/scout/dataset_command.cpp

@@ -16,7 +16,9 @@ set(SCOUT_PYTHON_FILES
   __init__.pyi
   _scout.pyi
   env.py
-  experiment.py
+  experiment/__init__.py
+  experiment/__main__.py
+  distributed.py
   torch_h3.py
   py.typed
 )
@@ -28,6 +30,7 @@ pybind11_add_module(scout_python MODULE
   src/python_h3.cpp
   src/envs.cpp
   src/experiments.cpp
+  src/distributed.cpp
 )
 set_target_properties(scout_python PROPERTIES
   OUTPUT_NAME _scout

@@ -18,6 +18,8 @@ packages=(
   # OpenBLAS that is the reference BLAS, and H3's linear layers run 12x slower.
   libopenblas0-openmp
   python3-matplotlib
+  # Experiments and label generation on a Dask cluster (python/scout/distributed.py).
+  python3-distributed
 )
 
 missing=()

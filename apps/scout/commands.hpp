@@ -15,6 +15,8 @@ void addMapCommand(CLI::App& app, int& exit_code);
 void addPathCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addExperimentCommand(CLI::App& app, int& exit_code);
+/// `scout experiment slurm`, registered by addExperimentCommand on its subcommand.
+void addExperimentSlurmCommand(CLI::App& experiment, int& exit_code);
 void addReproduceCommand(CLI::App& app, int& exit_code);
 /// `scout reproduce h4`, registered by addReproduceCommand on its subcommand.
 void addReproduceH4Command(CLI::App& reproduce, int& exit_code);

@@ -34,7 +34,9 @@ from ._scout import (
     write_map,
 )
 from .env import ExplorationEnv, VectorEnv
-from . import experiment
+from . import distributed, experiment
+
+__version__ = _scout.__version__
 
 __all__ = [
     "FREE",
@@ -45,6 +47,7 @@ __all__ = [
     "ExplorationEnv",
     "ParseError",
     "VectorEnv",
+    "distributed",
     "experiment",
     "generate",
     "generator_names",

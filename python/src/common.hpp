@@ -71,5 +71,6 @@ void initMaps(py::module_& m);
 void initEpisodes(py::module_& m);
 void initEnvs(py::module_& m);
 void initExperiments(py::module_& m);
+void initDistributed(py::module_& m);
 
 }  // namespace scout::python

@@ -63,4 +63,5 @@ PYBIND11_MODULE(_scout, m) {
   initEpisodes(m);
   initEnvs(m);
   initExperiments(m);
+  initDistributed(m);
 }

@@ -615,12 +615,11 @@ std::string fnv1aHex(const std::string& bytes) {
   return out;
 }
 
-DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
-                               const DatasetProgress& progress) {
-  params.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  DatasetSummary summary;
-  const Json wanted = paramsJson(params);
+namespace {
+
+// Checks `dir` against the parameters and prepares it for generating: true
+// when it holds the finished dataset (its sample count in `samples`).
+bool prepareFolder(const Json& wanted, const fs::path& dir, std::size_t& samples) {
   const fs::path card_path = dir / "card.json";
   if (fs::exists(card_path)) {
     Json card = readJson(card_path);
@@ -633,12 +632,10 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
       throw Error(dir.string() + " holds a finished dataset made with other parameters (" +
                   card_path.string() + "); use another --out folder");
     }
-    summary.already_complete = true;
-    summary.samples = card["counts"]["samples"].get<std::size_t>();
-    return summary;
+    samples = card["counts"]["samples"].get<std::size_t>();
+    return true;
   }
-  const fs::path shards = dir / "shards";
-  fs::create_directories(shards);
+  fs::create_directories(dir / "shards");
   const fs::path params_path = dir / "params.json";
   if (fs::exists(params_path)) {
     if (readJson(params_path) != wanted) {
@@ -648,7 +645,41 @@ DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
   } else {
     writeTextAtomically(params_path, wanted.dump(1) + "\n");
   }
+  return false;
+}
 
+}  // namespace
+
+std::vector<int> pendingDatasetMaps(const DatasetParams& params, const fs::path& dir) {
+  params.validate();
+  std::size_t samples = 0;
+  if (prepareFolder(paramsJson(params), dir, samples)) return {};
+  std::vector<int> todo;
+  for (int j = 0; j < params.maps; ++j) {
+    if (!inDatasetShard(j, params.shard_index, params.shard_count)) continue;
+    if (!fs::exists(dir / "shards" / (shardName(j) + ".json"))) todo.push_back(j);
+  }
+  return todo;
+}
+
+DatasetMapReport generateDatasetMap(const DatasetParams& params, int j, const fs::path& shards) {
+  params.validate();
+  requireInRange("map j", j, 0, params.maps - 1);
+  fs::create_directories(shards);
+  return generateShard(params, j, shards);
+}
+
+DatasetSummary generateDataset(const DatasetParams& params, const fs::path& dir,
+                               const DatasetProgress& progress) {
+  params.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  DatasetSummary summary;
+  const Json wanted = paramsJson(params);
+  if (prepareFolder(wanted, dir, summary.samples)) {
+    summary.already_complete = true;
+    return summary;
+  }
+  const fs::path shards = dir / "shards";
   std::vector<DatasetMapReport> reports(static_cast<std::size_t>(params.maps));
   std::vector<int> todo;
   for (int j = 0; j < params.maps; ++j) {

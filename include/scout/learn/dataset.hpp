@@ -140,6 +140,18 @@ using DatasetProgress =
 DatasetSummary generateDataset(const DatasetParams& params, const std::filesystem::path& dir,
                                const DatasetProgress& progress = {});
 
+/// Generating maps elsewhere (other processes or machines) and finishing the
+/// dataset here: pendingDatasetMaps prepares `dir` as generateDataset does
+/// (refusing a folder made with other parameters) and lists the maps j of the
+/// shard not yet done, in order (none when `dir` holds the finished dataset);
+/// generateDatasetMap writes map j's files into the folder `shards` (its .json
+/// last, as generateDataset keeps them under DIR/shards). With every map's
+/// files copied into DIR/shards (each .json last), generateDataset(params, DIR)
+/// finishes the dataset exactly as a local run would.
+std::vector<int> pendingDatasetMaps(const DatasetParams& params, const std::filesystem::path& dir);
+DatasetMapReport generateDatasetMap(const DatasetParams& params, int j,
+                                    const std::filesystem::path& shards);
+
 /// Merges the folders of the shards 1 .. K of one dataset (same parameters,
 /// every map done) into the finished dataset in `dir`. Throws Error naming
 /// the folder that is missing maps or was made with other parameters.

@@ -2,6 +2,10 @@
 results, and the report's statistics.
 
     summary = scout.experiment.run("configs/example.toml", db="results.db", jobs=2)
+    summary = scout.experiment.run("configs/example.toml", db="results.db",
+                                   client=dask.distributed.Client("tcp://host:8786"))
+    scout.experiment.generate_dataset("configs/generalize_train.toml", out="data",
+                                      client=client)    # a design's maps as Dask tasks
     rec = scout.experiment.results("results.db")          # numpy structured array
     df = scout.experiment.results("results.db", frame=True)  # pandas, if importable
     means = scout.experiment.per_map_means(rec, "paper")
@@ -13,11 +17,12 @@ import os
 
 import numpy as np
 
-from . import _scout
-from ._scout import mean_interval, paired_improvement, paper_moments, wilcoxon
+from .. import _scout
+from .._scout import mean_interval, paired_improvement, paper_moments, wilcoxon
 
 __all__ = [
     "coverage_curves",
+    "generate_dataset",
     "improvement",
     "mean_interval",
     "paired_improvement",
@@ -33,13 +38,38 @@ _STRING_COLUMNS = ("job_key", "map_set", "map_group", "planner", "failure", "fin
 
 
 def run(config_path, db, jobs=1, *, extend=False, allow_other_build=False, dry_run=False,
-        progress=False):
+        progress=False, client=None, min_batch=1, max_batch=1000):
     """Runs the experiment config (TOML, as ``scout experiment run``) into the results
     database ``db``, resuming: jobs already stored are skipped. jobs: worker threads.
     Returns the run's summary (counts, and wall_s, episode_s, write_s [s]).
-    Releases the GIL; Ctrl-C stops after the running episodes (stored ones stay)."""
+    Releases the GIL; Ctrl-C stops after the running episodes (stored ones stay).
+
+    client: a dask.distributed Client: the jobs run as tasks on its workers, in
+    batches of min_batch .. max_batch consecutive jobs, and this process alone
+    writes their rows (the same rows as a local run; scout.distributed has the
+    details, and raises scout.distributed.WorkerRefused for a worker that must
+    not run them). ``jobs`` is then unused. progress: tqdm where importable,
+    else a plain line, with episodes/s and the time left."""
+    if client is not None:
+        from .. import distributed
+
+        return distributed.run_experiment(config_path, db, client, extend=extend,
+                                          allow_other_build=allow_other_build,
+                                          dry_run=dry_run, progress=progress,
+                                          min_batch=min_batch, max_batch=max_batch)
     return _scout._experiment_run(os.fspath(config_path), os.fspath(db), jobs, extend,
                                   allow_other_build, dry_run, progress)
+
+
+def generate_dataset(design, out, client, *, quick=False, progress=False, maps_per_task=1):
+    """Generates a dataset design (``scout dataset --design DESIGN --out OUT``, the
+    cost-to-go labels included) with its maps as tasks on the Dask cluster of
+    ``client``; the folders are a local run's (see scout.distributed.generate_design).
+    Returns the number of samples."""
+    from .. import distributed
+
+    return distributed.generate_design(design, out, client, quick=quick, progress=progress,
+                                       maps_per_task=maps_per_task)
 
 
 def _columns(db):
