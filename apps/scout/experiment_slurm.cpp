@@ -34,8 +34,8 @@ void slurmCommand(const SlurmCli& o, const std::string& self) {
   const std::vector<std::filesystem::path> files = writeSlurmScripts(scripts, dir);
   if (o.quiet) return;
   std::cout << "wrote " << files[0].string() << " (" << params.array << " array tasks, "
-            << params.cpus << " cpu(s) each), " << files[1].string() << " and "
-            << files[2].string() << "; submit with: bash " << files[2].string() << '\n';
+            << params.cpus << " cpu(s) each), " << files[1].string() << " and " << files[2].string()
+            << "; submit with: bash " << files[2].string() << '\n';
 }
 
 }  // namespace

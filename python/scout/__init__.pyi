@@ -2,7 +2,7 @@
 
 from typing import Any, Optional, Sequence
 
-from . import experiment as experiment
+from . import distributed as distributed, experiment as experiment
 from ._scout import (
     FREE as FREE,
     OCCUPIED as OCCUPIED,
@@ -18,6 +18,8 @@ from ._scout import (
     write_map as write_map,
 )
 from .env import ExplorationEnv as ExplorationEnv, VectorEnv as VectorEnv
+
+__version__: str
 
 def run_episode(
     grid: Grid,

@@ -32,6 +32,7 @@ import pathlib
 import shutil
 import sys
 import tempfile
+import threading
 import time
 
 from . import _scout
@@ -90,7 +91,17 @@ def close(client):
 # The worker's side. Module-level functions: Dask sends them by reference, so
 # the worker runs its own installed scout.
 
-_workers = {}  # fingerprint -> (_JobWorker, behaviour), per worker process
+# Per worker thread (a runner keeps its last map and models: one per thread of
+# a worker with --nthreads > 1): the driver's job-list fingerprint -> the runner
+# made for it; per process, the fingerprints already accepted.
+_local = threading.local()
+_accepted = set()
+
+
+def _runners():
+    if not hasattr(_local, "runners"):
+        _local.runners = {}
+    return _local.runners
 
 
 def _worker_name():
@@ -105,14 +116,12 @@ def _job_worker(spec):
     """The worker's runner for the driver's config, made once per process and
     checked against the driver (WorkerRefused when it must not run the jobs)."""
     fingerprint = spec["fingerprint"]
-    cached = _workers.get(fingerprint)
-    if cached is None:
+    if fingerprint not in _accepted or fingerprint not in _runners():
         refusal = _refusal(spec, _identity(spec), _worker_name())
         if refusal:
             raise WorkerRefused(refusal)
-        worker = _scout._JobWorker(spec["config_text"], spec["source_name"], spec["base_dir"])
-        cached = _workers[fingerprint] = worker
-    return cached
+        _accepted.add(fingerprint)
+    return _runners()[fingerprint]
 
 
 def _identity(spec):
@@ -121,17 +130,21 @@ def _identity(spec):
     out = {"version": _scout.__version__, "package": os.path.dirname(__file__),
            "python": sys.executable}
     if "config_text" in spec:
-        worker = _scout._JobWorker(spec["config_text"], spec["source_name"], spec["base_dir"])
+        worker = _runners().get(spec["fingerprint"])
+        if worker is None:
+            worker = _scout._JobWorker(spec["config_text"], spec["source_name"],
+                                       spec["base_dir"])
+            _runners()[spec["fingerprint"]] = worker
         out.update(fingerprint=worker.fingerprint, behaviour=dict(worker.behaviour))
     return out
 
 
 def _run_batch(spec, keys):
-    """Runs a batch of jobs; returns (outcomes as bytes, seconds busy)."""
+    """Runs a batch of jobs; returns (outcomes as bytes, seconds busy, jobs)."""
     t0 = time.perf_counter()
     worker = _job_worker(spec)
     out = worker.run(keys)
-    return out, time.perf_counter() - t0
+    return out, time.perf_counter() - t0, len(keys)
 
 
 def _refusal(spec, identity, name):
@@ -268,16 +281,37 @@ def _duration(seconds):
 # ---------------------------------------------------------------------------
 # The driver.
 
-def _batches(keys, threads, min_batch, max_batch):
+class _Batches:
     """Consecutive jobs in shrinking batches (guided self-scheduling): each is
-    1/(4 threads) of what is left, at least min_batch, so the first batches keep
-    per-task overhead small and the last ones balance the workers' end."""
-    at = 0
-    while at < len(keys):
-        left = len(keys) - at
-        size = max(min_batch, min(max_batch, math.ceil(left / (4 * threads))))
-        yield keys[at:at + size]
-        at += size
+    1/(4 threads) of what is left, so the first batches keep the per-task
+    overhead small and the last ones balance the workers' end; and none shorter
+    than about TARGET_S of work once the jobs' time is known, nor outside
+    min_batch .. max_batch jobs."""
+
+    TARGET_S = 0.1
+
+    def __init__(self, keys, threads, min_batch, max_batch):
+        self.keys, self.threads = keys, threads
+        self.min_batch, self.max_batch = min_batch, max_batch
+        self.at = 0
+        self.jobs_timed = 0
+        self.busy_s = 0.0
+
+    def timed(self, jobs, seconds):
+        self.jobs_timed += jobs
+        self.busy_s += seconds
+
+    def next(self):
+        left = len(self.keys) - self.at
+        if left <= 0:
+            return None
+        floor = self.min_batch
+        if self.jobs_timed > 0 and self.busy_s > 0:
+            floor = max(floor, math.ceil(self.TARGET_S * self.jobs_timed / self.busy_s))
+        size = min(self.max_batch, max(floor, math.ceil(left / (4 * self.threads))))
+        batch = self.keys[self.at:self.at + size]
+        self.at += len(batch)
+        return batch
 
 
 def run_experiment(config_path, db, client, *, extend=False, allow_other_build=False,
@@ -285,7 +319,8 @@ def run_experiment(config_path, db, client, *, extend=False, allow_other_build=F
     """Runs the config's unfinished jobs on the Dask cluster of ``client`` into
     ``db`` (see the module comment); returns the run's summary as
     scout.experiment.run does, wall_s from the first batch sent to the last row
-    stored. min_batch, max_batch: jobs per task, 1 .. 100000. ``stats``: a dict
+    stored. min_batch, max_batch: jobs per task, 1 .. 100000 (between them,
+    batches shrink towards the end, none under about 0.1 s). ``stats``: a dict
     filled with the tasks' count and busy seconds (for overhead figures)."""
     _distributed()
     for name, value in (("min_batch", min_batch), ("max_batch", max_batch)):
@@ -308,14 +343,14 @@ def run_experiment(config_path, db, client, *, extend=False, allow_other_build=F
             "behaviour": dict(session.behaviour), "allow_other_build": allow_other_build}
     threads = check_workers(client, spec)
 
-    batches = _batches(todo, threads, min_batch, max_batch)
+    batches = _Batches(todo, threads, min_batch, max_batch)
     bar = _Progress(len(todo), "scout experiment", progress)
     t0 = time.monotonic()
     tasks = busy = 0
     pending = as_completed()
 
     def submit():
-        keys = next(batches, None)
+        keys = batches.next()
         if keys is None:
             return False
         # pure=False: a batch is never taken for another one's cached result.
@@ -329,7 +364,7 @@ def run_experiment(config_path, db, client, *, extend=False, allow_other_build=F
                 break
         for future in pending:
             try:
-                outcomes, seconds = future.result()
+                outcomes, seconds, jobs = future.result()
             except WorkerRefused:
                 raise
             except Exception as e:
@@ -338,7 +373,8 @@ def run_experiment(config_path, db, client, *, extend=False, allow_other_build=F
             session.store(outcomes)
             tasks += 1
             busy += seconds
-            bar.update(len(_scout._decode_outcome_keys(outcomes)))
+            batches.timed(jobs, seconds)
+            bar.update(jobs)
             submit()
     finally:
         bar.close()

@@ -165,15 +165,13 @@ void initDistributed(py::module_& m) {
           },
           py::arg("outcomes"), "Stores encoded outcomes; returns how many rows were new")
       .def_property_readonly("fingerprint", &Session::fingerprint)
-      .def_property_readonly("config_text",
-                             [](const Session& s) { return s.config().source_text; })
+      .def_property_readonly("config_text", [](const Session& s) { return s.config().source_text; })
       .def_property_readonly("config_name", [](const Session& s) { return s.config().name; })
-      .def_property_readonly(
-          "behaviour",
-          [](const Session& s) {
-            py::gil_scoped_release release;
-            return ex::plannerBehaviour(s.config(), ex::learnModelFiles());
-          })
+      .def_property_readonly("behaviour",
+                             [](const Session& s) {
+                               py::gil_scoped_release release;
+                               return ex::plannerBehaviour(s.config(), ex::learnModelFiles());
+                             })
       .def("summary", [](Session& s) { return summaryDict(s.summary()); })
       .def("set_wall", [](Session& s, double wall_s) { s.summary().wall_s = wall_s; });
 
@@ -200,17 +198,6 @@ void initDistributed(py::module_& m) {
         py::gil_scoped_release release;
         return ex::plannerBehaviour(w.config(), ex::learnModelFiles());
       });
-
-  m.def(
-      "_decode_outcome_keys",
-      [](const py::bytes& bytes) {
-        std::vector<std::string> keys;
-        for (const ex::JobOutcome& o : ex::decodeJobOutcomes(std::string_view(bytes))) {
-          keys.push_back(o.job_key);
-        }
-        return keys;
-      },
-      py::arg("outcomes"));
 
   m.def("_read_text", &readFile, py::arg("path"));
 

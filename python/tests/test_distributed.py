@@ -184,6 +184,38 @@ def test_a_worker_killed_mid_run_loses_nothing(tmp_path, client):
     client.wait_for_workers(2, timeout=60)  # the nanny restarts it for the tests after
 
 
+def test_a_driver_killed_mid_run_resumes_on_the_next_start(tmp_path, client):
+    local = local_db(tmp_path, KILL_CONFIG, "kill")
+    db = tmp_path / "driver.db"
+    # The driver with its own LocalCluster, in a process group of its own: the
+    # kill takes the driver and its workers at once.
+    driver = subprocess.Popen([sys.executable, "-m", "scout.experiment", "run",
+                               str(tmp_path / "kill.toml"), "--db", str(db), "--dask", "local:2",
+                               "--max-batch", "2", "-q"], start_new_session=True,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    stored = 0
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and driver.poll() is None:
+            if db.exists():
+                try:
+                    con = sqlite3.connect(db, timeout=1)
+                    stored = con.execute("SELECT count(*) FROM results").fetchone()[0]
+                    con.close()
+                except sqlite3.OperationalError:
+                    stored = 0
+                if stored >= 3:
+                    break
+            time.sleep(0.01)
+    finally:
+        os.killpg(driver.pid, signal.SIGKILL)
+        driver.wait(timeout=30)
+    assert 3 <= stored < 48, f"the driver was not killed mid-run ({stored} rows)"
+    s = scout.experiment.run(tmp_path / "kill.toml", db=db, client=client)
+    assert s["already_done"] >= stored and s["already_done"] + s["ran"] == 48
+    assert outcome_rows(db) == outcome_rows(local)
+
+
 def start_worker(scheduler, env, name):
     return subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", scheduler,
                              "--nthreads", "1", "--no-nanny", "--no-dashboard", "--name", name],

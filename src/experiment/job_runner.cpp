@@ -44,9 +44,10 @@ JobOutcome JobRunner::run(const Job& job) {
   out.start = jobStart(m.config, job, m.grid, m.marked_start);
   if (out.start) {
     // Every planner gets the true map; only "bound" uses it.
-    const auto planner = makeExplorationPlanner(
-        m.config.planners[job.planner_index].config, m.config.world.sensor,
-        PlannerResources{m.models[job.planner_index].get(), &m.grid, m.config.world.done_unexplored});
+    const auto planner =
+        makeExplorationPlanner(m.config.planners[job.planner_index].config, m.config.world.sensor,
+                               PlannerResources{m.models[job.planner_index].get(), &m.grid,
+                                                m.config.world.done_unexplored});
     out.record = runEpisode(m.grid, *out.start, *planner, jobEpisodeParams(m.config, job));
   } else {
     out.record.fail(EpisodeStatus::NoStartCell, "the map has no free cell to start from");
@@ -132,11 +133,10 @@ std::string encodeJobOutcomes(const std::vector<JobOutcome>& outcomes) {
     w.put<std::int32_t>(o.start ? o.start->y : -1);
     w.put<std::uint8_t>(static_cast<std::uint8_t>(r.status));
     w.putBytes(r.failure);
-    for (const std::int64_t v :
-         {r.steps, r.diagonal_steps, r.decisions, r.replans, r.fallbacks, r.exhaustive,
-          r.expansions, static_cast<std::int64_t>(r.coverable),
-          static_cast<std::int64_t>(r.reachable), r.steps_to[0], r.steps_to[1], r.steps_to[2],
-          r.steps_to[3]}) {
+    for (const std::int64_t v : {r.steps, r.diagonal_steps, r.decisions, r.replans, r.fallbacks,
+                                 r.exhaustive, r.expansions, static_cast<std::int64_t>(r.coverable),
+                                 static_cast<std::int64_t>(r.reachable), r.steps_to[0],
+                                 r.steps_to[1], r.steps_to[2], r.steps_to[3]}) {
       w.put<std::int64_t>(v);
     }
     w.put<double>(r.wall_time_s);

@@ -170,17 +170,17 @@ RunSession::RunSession(const ExperimentConfig& config, const RunOptions& options
   }
 
   if (config.optimum.enabled && !options.dry_run) {
-    const OptimumSummary optima = computeOptima(config, m.jobs, *m.store, options.jobs,
-                                                options.shard_index, options.shard_count,
-                                                options.log);
+    const OptimumSummary optima =
+        computeOptima(config, m.jobs, *m.store, options.jobs, options.shard_index,
+                      options.shard_count, options.log);
     summary.optima_computed = optima.computed;
     summary.optima_cached = optima.cached;
     summary.optimum_s = optima.wall_s;
   }
 
-  const std::unordered_set<std::string> finished =
-      m.store && m.store->initialized() ? m.store->finishedKeys()
-                                        : std::unordered_set<std::string>{};
+  const std::unordered_set<std::string> finished = m.store && m.store->initialized()
+                                                       ? m.store->finishedKeys()
+                                                       : std::unordered_set<std::string>{};
   std::vector<const Job*> todo;
   for (const Job& job : m.jobs) {
     if (finished.count(job.key) != 0) {
@@ -212,8 +212,7 @@ bool RunSession::store(const JobOutcome& outcome) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool added =
       m.store->insert(*it->second, outcome.width, outcome.height, outcome.start, outcome.record);
-  m.summary.write_s +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.summary.write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (added) {
     ++m.summary.ran;
     m.summary.failed += outcome.record.success() ? 0 : 1;

@@ -22,7 +22,9 @@ void requireSbatchValue(const char* option, const std::string& value) {
   }
 }
 
-fs::path absolutePath(const fs::path& p) { return p.empty() ? p : fs::absolute(p).lexically_normal(); }
+fs::path absolutePath(const fs::path& p) {
+  return p.empty() ? p : fs::absolute(p).lexically_normal();
+}
 
 void header(std::ostream& out, const SlurmArrayParams& p, const std::string& name,
             const fs::path& logs, const std::string& log_pattern) {
@@ -87,9 +89,8 @@ SlurmScripts slurmArrayScripts(const SlurmArrayParams& p, const std::string& con
     out << "I=\"${SLURM_ARRAY_TASK_ID:?run by sbatch --array (or set SLURM_ARRAY_TASK_ID)}\"\n";
     out << "mkdir -p " << shellQuote(logs.string()) << '\n';
     out << "exec " << shellQuote(scout.string()) << " experiment run "
-        << shellQuote(config.string()) << " --db " << shellQuote(work.string()) << "/\""
-        << shard_db << "\" --shard \"${I}/" << k << "\" --jobs " << p.cpus
-        << " --progress lines\n";
+        << shellQuote(config.string()) << " --db " << shellQuote(work.string()) << "/\"" << shard_db
+        << "\" --shard \"${I}/" << k << "\" --jobs " << p.cpus << " --progress lines\n";
     s.array = out.str();
   }
   {
@@ -101,8 +102,8 @@ SlurmScripts slurmArrayScripts(const SlurmArrayParams& p, const std::string& con
     out << "shards=()\n";
     out << "for I in $(seq 1 " << k << "); do shards+=(" << shellQuote(work.string()) << "/\""
         << shard_db << "\"); done\n";
-    out << "exec " << shellQuote(scout.string()) << " experiment merge "
-        << shellQuote(db.string()) << " \"${shards[@]}\"\n";
+    out << "exec " << shellQuote(scout.string()) << " experiment merge " << shellQuote(db.string())
+        << " \"${shards[@]}\"\n";
     s.merge = out.str();
   }
   {
@@ -114,7 +115,8 @@ SlurmScripts slurmArrayScripts(const SlurmArrayParams& p, const std::string& con
     out << "mkdir -p " << shellQuote(logs.string()) << '\n';
     out << "array=\"$(sbatch --parsable \"$here/array.sbatch\")\"\n";
     out << "array=\"${array%%;*}\"\n";
-    out << "merge=\"$(sbatch --parsable --dependency=afterok:\"$array\" \"$here/merge.sbatch\")\"\n";
+    out << "merge=\"$(sbatch --parsable --dependency=afterok:\"$array\" "
+           "\"$here/merge.sbatch\")\"\n";
     out << "echo \"submitted array job $array (" << k
         << " tasks) and merge job ${merge%%;*} (after it)\"\n";
     s.submit = out.str();
@@ -125,9 +127,9 @@ SlurmScripts slurmArrayScripts(const SlurmArrayParams& p, const std::string& con
 std::vector<fs::path> writeSlurmScripts(const SlurmScripts& scripts, const fs::path& dir) {
   fs::create_directories(dir);
   std::vector<fs::path> paths;
-  for (const auto& [file, text] : {std::pair{"array.sbatch", &scripts.array},
-                                   std::pair{"merge.sbatch", &scripts.merge},
-                                   std::pair{"submit.sh", &scripts.submit}}) {
+  for (const auto& [file, text] :
+       {std::pair{"array.sbatch", &scripts.array}, std::pair{"merge.sbatch", &scripts.merge},
+        std::pair{"submit.sh", &scripts.submit}}) {
     const fs::path path = dir / file;
     {
       std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -6,6 +6,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   statistics_test.cpp
   store_test.cpp
   runner_test.cpp
+  job_runner_test.cpp
   report_test.cpp
   kill_test.cpp
   dataset_design_test.cpp
