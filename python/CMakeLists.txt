@@ -60,6 +60,17 @@ if(SCOUT_BUILD_TESTS)
     LABELS "python;e2e"
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SCOUT_SHARE_DIR=${PROJECT_BINARY_DIR}/${SCOUT_SHARE_SUBDIR}")
+  # The job-array scripts on a real one-node Slurm (Debian's slurm-wlm, started
+  # and stopped by the script; skipped without slurm-wlm or root).
+  add_test(NAME python_slurm_one_node
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_one_node.sh ${CMAKE_CURRENT_BINARY_DIR}/slurm-one-node
+                   /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_slurm.py -k real_slurm)
+  set_tests_properties(python_slurm_one_node PROPERTIES
+    LABELS "python;e2e;slurm"
+    TIMEOUT 300
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SCOUT_REQUIRE_SLURM=1")
   # The examples run (small) so that they cannot rot.
   set(example_dir ${PROJECT_SOURCE_DIR}/examples/python)
   add_test(NAME python_example_compare_planners

@@ -20,6 +20,8 @@ packages=(
   python3-matplotlib
   # Experiments and label generation on a Dask cluster (python/scout/distributed.py).
   python3-distributed
+  # A one-node Slurm for the job-array test (scripts/slurm_one_node.sh).
+  slurm-wlm
 )
 
 missing=()

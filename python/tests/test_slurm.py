@@ -5,6 +5,7 @@ step), give the database of a local run."""
 import os
 import sqlite3
 import subprocess
+import time
 
 from conftest import run_cli
 
@@ -85,3 +86,50 @@ def test_bad_options_name_the_option_and_range(tmp_path, scout_exe):
     r = run_cli(scout_exe, "experiment", "slurm", config, "--db", tmp_path / "m.db", "--array",
                 "2", "--time", "1 hour", check=False)
     assert r.returncode != 0 and "--time" in r.stderr
+
+
+def slurm_up():
+    try:
+        r = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True,
+                           timeout=20)
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return r.returncode == 0 and "idle" in r.stdout
+
+
+def test_a_real_slurm_runs_the_array_then_the_merge(tmp_path, scout_exe):
+    """On a running Slurm (scripts/slurm_one_node.sh starts a one-node one;
+    CTest's python_slurm_one_node does, with SCOUT_REQUIRE_SLURM=1)."""
+    if not slurm_up():
+        if os.environ.get("SCOUT_REQUIRE_SLURM") == "1":
+            raise AssertionError("no Slurm answers sinfo (SLURM_CONF "
+                                 f"{os.environ.get('SLURM_CONF')})")
+        import pytest
+
+        pytest.skip("no Slurm cluster (scripts/slurm_one_node.sh starts one)")
+    config = tmp_path / "slurm.toml"
+    config.write_text(CONFIG)
+    run_cli(scout_exe, "experiment", "run", config, "--db", tmp_path / "local.db", "--jobs", "2",
+            "--quiet")
+    out = tmp_path / "scripts"
+    run_cli(scout_exe, "experiment", "slurm", config, "--db", tmp_path / "merged.db", "--array",
+            "3", "--time", "0:05:00", "--out", out)
+    r = subprocess.run(["bash", str(out / "submit.sh")], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 0, r.stderr
+    words = r.stdout.split()
+    array, merge = words[words.index("array") + 2], words[words.index("merge") + 2]
+    deadline = time.monotonic() + 180
+    while time.monotonic() < deadline:
+        q = subprocess.run(["squeue", "-h", "-j", f"{array},{merge}"], capture_output=True,
+                           text=True)
+        if q.returncode == 0 and not q.stdout.strip():
+            break
+        time.sleep(0.5)
+    else:
+        raise AssertionError(f"the Slurm jobs {array} and {merge} did not finish")
+    logs = tmp_path / "merged-shards" / "logs"
+    assert sorted(p.name for p in logs.iterdir()) == [
+        "scout-slurm-1.out", "scout-slurm-2.out", "scout-slurm-3.out", "scout-slurm-merge.out"]
+    assert "merged 3 databases" in (logs / "scout-slurm-merge.out").read_text()
+    assert outcome_rows(tmp_path / "merged.db") == outcome_rows(tmp_path / "local.db")
