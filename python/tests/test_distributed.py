@@ -216,10 +216,13 @@ def test_a_driver_killed_mid_run_resumes_on_the_next_start(tmp_path, client):
     assert outcome_rows(db) == outcome_rows(local)
 
 
-def start_worker(scheduler, env, name):
+def start_worker(scheduler, env, name, cwd):
+    # In `cwd`: python -m puts the current folder first on sys.path, and CTest's
+    # (build/python) holds the real package.
     return subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", scheduler,
                              "--nthreads", "1", "--no-nanny", "--no-dashboard", "--name", name],
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            env=env, cwd=cwd, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
 
 
 @pytest.mark.parametrize("kind", ["other-version", "no-scout"])
@@ -240,7 +243,7 @@ def test_a_worker_with_another_scout_or_none_is_refused(tmp_path, kind):
     cluster = distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
                                        dashboard_address=None)
     c = distributed.Client(cluster)
-    worker = start_worker(cluster.scheduler_address, env, f"odd-{kind}")
+    worker = start_worker(cluster.scheduler_address, env, f"odd-{kind}", tmp_path)
     try:
         c.wait_for_workers(2, timeout=60)
         odd = [a for a, w in c.scheduler_info()["workers"].items()
