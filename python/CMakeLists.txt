@@ -48,8 +48,11 @@ set(SCOUT_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `cmake --install` puts the scout Python package (relative to the prefix)")
 install(TARGETS scout_python LIBRARY DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
-list(TRANSFORM SCOUT_PYTHON_FILES PREPEND scout/ OUTPUT_VARIABLE scout_python_sources)
-install(FILES ${scout_python_sources} DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
+# Each file into its folder of the package (scout/experiment/__init__.py ...).
+foreach(file IN LISTS SCOUT_PYTHON_FILES)
+  get_filename_component(subdir ${file} DIRECTORY)
+  install(FILES scout/${file} DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout/${subdir} COMPONENT python)
+endforeach()
 
 if(SCOUT_BUILD_TESTS)
   # pytest from Debian's python3-pytest, through the same interpreter.
