@@ -51,7 +51,12 @@ def main():
     p.add_argument("--maps-100", type=int, default=900, help="Maps at L = 100")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--overhead-only", action="store_true",
+                   help="Only the per-task cost (tasks of no jobs)")
     args = p.parse_args()
+    if args.overhead_only:
+        args.sizes = [50]
+        args.repeats = 0
     import distributed
 
     cluster = distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1,
@@ -82,6 +87,8 @@ def main():
                   f"{dask[-1]:.1f} episodes/s ({dask[-1] / local[-1] * 100:.1f} %), "
                   f"{stats['tasks']} tasks, overhead {overheads[-1]:.0f} us per task, "
                   f"load {os.getloadavg()[0]:.2f}", flush=True)
+        if not local:
+            continue
         ratios = [d / l * 100 for d, l in zip(dask, local)]
         print(f"L = {L}: {count} episodes; local --jobs {args.workers} "
               f"{statistics.median(local):.1f} episodes/s (min {min(local):.1f}, max "
@@ -99,6 +106,23 @@ def main():
     client.gather([client.submit(scout.distributed._run_batch, spec, [], pure=False)
                    for _ in range(args.workers * 4)])
     n = 400
+    import psutil
+
+    # CPU time of the driver (with the LocalCluster's scheduler in it), the
+    # nannies and the workers: the per-task cost apart from the machine's load.
+    procs = [psutil.Process()] + psutil.Process().children(recursive=True)
+
+    def cpu():
+        total = 0.0
+        for proc in procs:
+            try:
+                t = proc.cpu_times()
+                total += t.user + t.system
+            except psutil.Error:
+                pass
+        return total
+
+    cpu0 = cpu()
     t0 = time.monotonic()
     pending = distributed.as_completed()
     for _ in range(2 * args.workers):
@@ -110,8 +134,10 @@ def main():
             pending.add(client.submit(scout.distributed._run_batch, spec, [], pure=False))
             submitted += 1
     per_task = (time.monotonic() - t0) / n * 1e6
-    print(f"empty tasks: {n} in a row, {per_task:.0f} us per task of the driver's time "
-          f"({per_task * args.workers:.0f} us of a worker's)", flush=True)
+    cpu_per_task = (cpu() - cpu0) / n * 1e6
+    print(f"empty tasks: {n} in a row, {per_task:.0f} us of wall time per task (two in "
+          f"flight per worker), {cpu_per_task:.0f} us of CPU per task (driver, scheduler, "
+          f"workers together), load {os.getloadavg()[0]:.2f}", flush=True)
     client.close()
     cluster.close()
     return 0
