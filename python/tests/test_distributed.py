@@ -133,6 +133,40 @@ def test_dask_run_equals_a_local_run_row_for_row_and_resumes(tmp_path, client):
     assert outcome_rows(db) == outcome_rows(local)
 
 
+# Every job on a map of its own: two threads sharing a runner would rebuild its
+# map under each other's episodes.
+THREADS_CONFIG = """
+name = "dask-threads"
+episodes = 1
+[[map_sets]]
+name = "rect"
+generator = "rectangles"
+size = 32
+count = 24
+base_seed = 500
+[[planners]]
+name = "cu"
+planner = "cost-utility"
+"""
+
+
+def test_a_worker_of_two_threads_gives_the_same_rows(tmp_path):
+    # Each thread its own runner (a runner keeps its last map and models). A
+    # runner shared by the threads races: this test then fails, though not every time.
+    local = local_db(tmp_path, THREADS_CONFIG, "threads")
+    cluster = distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=True,
+                                       dashboard_address=None)
+    c = distributed.Client(cluster)
+    try:
+        s = scout.experiment.run(tmp_path / "threads.toml", db=tmp_path / "threads.db",
+                                 client=c, max_batch=1)
+    finally:
+        c.close()
+        cluster.close()
+    assert s["ran"] == 24
+    assert outcome_rows(tmp_path / "threads.db") == outcome_rows(local)
+
+
 def test_the_command_line_runs_on_a_local_cluster(tmp_path):
     local = local_db(tmp_path, CONFIG, "dask")
     db = tmp_path / "cli.db"
