@@ -16,7 +16,9 @@ set(SCOUT_PYTHON_FILES
   __init__.pyi
   _scout.pyi
   env.py
-  experiment.py
+  experiment/__init__.py
+  experiment/__main__.py
+  distributed.py
   torch_h3.py
   py.typed
 )
@@ -28,6 +30,7 @@ pybind11_add_module(scout_python MODULE
   src/python_h3.cpp
   src/envs.cpp
   src/experiments.cpp
+  src/distributed.cpp
 )
 set_target_properties(scout_python PROPERTIES
   OUTPUT_NAME _scout
@@ -45,8 +48,11 @@ set(SCOUT_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `cmake --install` puts the scout Python package (relative to the prefix)")
 install(TARGETS scout_python LIBRARY DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
-list(TRANSFORM SCOUT_PYTHON_FILES PREPEND scout/ OUTPUT_VARIABLE scout_python_sources)
-install(FILES ${scout_python_sources} DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout COMPONENT python)
+# Each file into its folder of the package (scout/experiment/__init__.py ...).
+foreach(file IN LISTS SCOUT_PYTHON_FILES)
+  get_filename_component(subdir ${file} DIRECTORY)
+  install(FILES scout/${file} DESTINATION ${SCOUT_PYTHON_INSTALL_DIR}/scout/${subdir} COMPONENT python)
+endforeach()
 
 if(SCOUT_BUILD_TESTS)
   # pytest from Debian's python3-pytest, through the same interpreter.
@@ -57,6 +63,17 @@ if(SCOUT_BUILD_TESTS)
     LABELS "python;e2e"
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SCOUT_SHARE_DIR=${PROJECT_BINARY_DIR}/${SCOUT_SHARE_SUBDIR}")
+  # The job-array scripts on a real one-node Slurm (Debian's slurm-wlm, started
+  # and stopped by the script; skipped without slurm-wlm or root).
+  add_test(NAME python_slurm_one_node
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_one_node.sh ${CMAKE_CURRENT_BINARY_DIR}/slurm-one-node
+                   /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_slurm.py -k real_slurm)
+  set_tests_properties(python_slurm_one_node PROPERTIES
+    LABELS "python;e2e;slurm"
+    TIMEOUT 300
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SCOUT_EXECUTABLE=$<TARGET_FILE:scout>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SCOUT_REQUIRE_SLURM=1")
   # The examples run (small) so that they cannot rot.
   set(example_dir ${PROJECT_SOURCE_DIR}/examples/python)
   add_test(NAME python_example_compare_planners

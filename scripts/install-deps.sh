@@ -18,6 +18,10 @@ packages=(
   # OpenBLAS that is the reference BLAS, and H3's linear layers run 12x slower.
   libopenblas0-openmp
   python3-matplotlib
+  # Experiments and label generation on a Dask cluster (python/scout/distributed.py).
+  python3-distributed
+  # A one-node Slurm for the job-array test (scripts/slurm_one_node.sh).
+  slurm-wlm
 )
 
 missing=()
