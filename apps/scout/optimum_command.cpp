@@ -54,7 +54,8 @@ void writeWalkFiles(const std::filesystem::path& dir, const OccupancyGrid& truth
   record.steps = result.upper.steps;
   const std::vector<run::DecisionTrace> decisions;
   const std::vector<std::size_t> explored(record.trajectory.size(), 0);
-  const run::EpisodeOutput out{truth, record, decisions, explored, sensor};
+  const run::EpisodeOutput out{truth,  record,  decisions,          explored,
+                               sensor, nullptr, Connectivity::Four, "optimum"};
   const int pixels = scale > 0 ? scale : run::automaticScale(truth, 480);
   viz::writePng(dir / "walk.png", run::renderSnapshot(out, record.steps, false, pixels));
 }

@@ -53,6 +53,7 @@ struct RunOptions {
   bool no_overlay = false;
   int scale = 0;
   bool no_gif = false;
+  bool no_replay = false;
   int gif_every = 0;
   bool quiet = false;
 };
@@ -114,8 +115,8 @@ viz::Image compareFigure(const OccupancyGrid& truth, const std::vector<PlannedRu
   const viz::Rgb ink{255, 255, 255};
   std::vector<viz::Image> columns;
   for (const PlannedRun& run : runs) {
-    const EpisodeOutput out{truth, run.record, run.observer->decisions, run.observer->explored,
-                            sensor};
+    const EpisodeOutput out{truth,  run.record, run.observer->decisions, run.observer->explored,
+                            sensor, nullptr,    Connectivity::Four,      run.config.name};
     std::vector<viz::Image> cells;
     for (const std::int64_t row : rows) {
       const std::int64_t step = row < 0 ? run.record.steps : row;
@@ -162,8 +163,9 @@ void run(const RunOptions& o, int& exit_code) {
   const Cell start = run::runStart(truth, given, params.seed, marked);
 
   const EpisodeParams ep = run::episodeParams(params, map_resolution);
-  const PictureOptions pictures =
+  PictureOptions pictures =
       run::pictureOptions(o.snapshots, !o.no_overlay, o.scale, !o.no_gif, o.gif_every);
+  pictures.replay = !o.no_replay;
 
   std::vector<std::string> names =
       o.compare.empty() ? std::vector<std::string>{params.planner} : o.compare;
@@ -185,6 +187,8 @@ void run(const RunOptions& o, int& exit_code) {
   }
 
   if (!o.out.empty()) {
+    std::vector<EpisodeOutput> outs;
+    std::vector<nlohmann::ordered_json> all_parameters;
     for (const PlannedRun& r : runs) {
       const nlohmann::ordered_json planner_json =
           run::plannerJson(r.config, model.model ? model.path : "", model.d);
@@ -194,11 +198,24 @@ void run(const RunOptions& o, int& exit_code) {
       const std::filesystem::path dir = runs.size() == 1
                                             ? std::filesystem::path(o.out)
                                             : std::filesystem::path(o.out) / r.config.name;
-      const EpisodeOutput out{truth, r.record, r.observer->decisions, r.observer->explored,
-                              ep.sensor};
+      const EpisodeOutput out{truth,
+                              r.record,
+                              r.observer->decisions,
+                              r.observer->explored,
+                              ep.sensor,
+                              &r.observer->explored_log,
+                              ep.connectivity,
+                              r.config.name};
       const auto written = run::writeEpisodeFiles(dir, out, pictures, parameters);
       if (!o.quiet)
         std::cout << "  wrote " << written.size() << " files to " << dir.string() << '\n';
+      outs.push_back(out);
+      all_parameters.push_back(parameters);
+    }
+    if (runs.size() > 1 && pictures.replay) {
+      const auto path = std::filesystem::path(o.out) / "replay.html";
+      run::writeCompareReplay(path, outs, all_parameters);
+      if (!o.quiet) std::cout << "wrote " << path.string() << '\n';
     }
     if (runs.size() > 1) {
       const int scale = o.scale > 0 ? o.scale : run::automaticScale(truth, 300);
@@ -313,13 +330,16 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--max-steps", o->params.max_steps, "Step cap (0: 20 W H)")
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "Folder for summary.json, trajectory.csv, PNGs and the GIF");
+  cmd->add_option("--out", o->out,
+                  "Folder for summary.json, trajectory.csv, PNGs, the GIF and replay.html");
   cmd->add_option("--snapshots", o->snapshots, "Snapshot steps: numbers, cNN (coverage %), end")
       ->capture_default_str();
   cmd->add_flag("--no-overlay", o->no_overlay, "Snapshots without frontier points and path");
   cmd->add_option("--scale", o->scale, "Pixels per cell (0: automatic)")->capture_default_str();
   cmd->add_flag("--no-gif", o->no_gif, "Do not write the animated GIF");
   cmd->add_option("--gif-every", o->gif_every, "Steps per GIF frame (0: about 200 frames)");
+  cmd->add_flag("--no-replay", o->no_replay,
+                "Do not write replay.html (the browser replay, docs/viewer.md)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line and no summary");
   cmd->callback([o, &exit_code] { run(*o, exit_code); });
 }

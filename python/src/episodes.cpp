@@ -134,6 +134,8 @@ struct EpisodeResult {
   EpisodeRecord record;
   run::TraceObserver trace;
   SensorModel sensor;
+  Connectivity connectivity = Connectivity::Four;
+  std::string planner;
   nlohmann::ordered_json parameters;
 
   [[nodiscard]] nlohmann::ordered_json summary() const {
@@ -143,7 +145,9 @@ struct EpisodeResult {
   }
   std::vector<std::filesystem::path> write(const std::filesystem::path& dir,
                                            const run::PictureOptions& pictures) const {
-    const run::EpisodeOutput out{truth, record, trace.decisions, trace.explored, sensor};
+    const run::EpisodeOutput out{truth,          record, trace.decisions,
+                                 trace.explored, sensor, &trace.explored_log,
+                                 connectivity,   planner};
     return run::writeEpisodeFiles(dir, out, pictures, parameters);
   }
 };
@@ -162,12 +166,16 @@ run::PictureOptions takePictures(py::dict& kwargs) {
   int scale = 0;
   bool gif = true;
   int gif_every = 0;
+  bool replay = true;
   take(kwargs, "snapshots", snapshots);
   take(kwargs, "overlay", overlay);
   take(kwargs, "scale", scale);
   take(kwargs, "gif", gif);
   take(kwargs, "gif_every", gif_every);
-  return run::pictureOptions(snapshots, overlay, scale, gif, gif_every);
+  take(kwargs, "replay", replay);
+  run::PictureOptions pictures = run::pictureOptions(snapshots, overlay, scale, gif, gif_every);
+  pictures.replay = replay;
+  return pictures;
 }
 
 constexpr const char* kRunParameters =
@@ -177,7 +185,7 @@ constexpr const char* kRunParameters =
     "done_unexplored, with_nearest, model, no_model, state_size, base, horizon, "
     "rollout_seeds, samples, prior, budget_ms, rollout_threads, potential_scale, gain_scale, "
     "min_frontier_size, explore_resolution, out, snapshots, overlay, scale, "
-    "gif, gif_every";
+    "gif, gif_every, replay";
 
 }  // namespace
 
@@ -259,15 +267,16 @@ void initEpisodes(py::module_& m) {
           [](const EpisodeResult& r, const std::filesystem::path& out, py::kwargs kwargs) {
             py::dict rest(kwargs);
             const run::PictureOptions pictures = takePictures(rest);
-            refuseUnknown(rest, "write", "snapshots, overlay, scale, gif, gif_every");
+            refuseUnknown(rest, "write", "snapshots, overlay, scale, gif, gif_every, replay");
             py::gil_scoped_release release;
             return r.write(out, pictures);
           },
           py::arg("out"),
           "Writes the files of `scout run --out`: summary.json, trajectory.csv, PNG\n"
-          "snapshots and episode.gif. Keywords: snapshots ('0,c25,c50,c75,end'),\n"
-          "overlay (True), scale [pixels per cell] (0: automatic), gif (True),\n"
-          "gif_every [steps] (0: about 200 frames). Returns the paths written.")
+          "snapshots, episode.gif and replay.html (the browser replay, docs/viewer.md).\n"
+          "Keywords: snapshots ('0,c25,c50,c75,end'), overlay (True), scale [pixels\n"
+          "per cell] (0: automatic), gif (True), gif_every [steps] (0: about 200\n"
+          "frames), replay (True). Returns the paths written.")
       .def("__repr__", [](const EpisodeResult& r) {
         return "<scout.EpisodeRecord " + std::string(r.record.success() ? "success" : "FAILED") +
                ", steps " + std::to_string(r.record.steps) + ", decisions " +
@@ -294,6 +303,8 @@ void initEpisodes(py::module_& m) {
         refuseUnknown(rest, "run_episode", kRunParameters);
         const Cell start_cell = run::runStart(result->truth, given, seed);
         result->sensor = setup->episode.sensor;
+        result->connectivity = setup->episode.connectivity;
+        result->planner = setup->config.name;
         nlohmann::ordered_json map_json;
         map_json["source"] = "numpy array";
         result->parameters = run::runParametersJson(
@@ -327,7 +338,8 @@ void initEpisodes(py::module_& m) {
       "[steps] (0: 20 W H), model (a model file, or a callable float32 [n, 2, 50, 50]\n"
       "-> [n]; paper then defaults to gamma 1), no_model, state_size d [cells] (0: the\n"
       "card's; 40 for a callable), out (folder for summary.json, trajectory.csv, PNGs\n"
-      "and the GIF), snapshots, overlay, scale, gif, gif_every; for bound / rollout:\n"
+      "the GIF and replay.html), snapshots, overlay, scale, gif, gif_every, replay;\n"
+      "for bound / rollout:\n"
       "base, horizon [steps], rollout_seeds, samples, prior, budget_ms [ms],\n"
       "rollout_threads; for explore-lite: potential_scale, gain_scale,\n"
       "min_frontier_size [m], explore_resolution [m / cell].\n"

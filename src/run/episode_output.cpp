@@ -8,19 +8,25 @@
 #include "scout/episode/replay.hpp"
 #include "scout/frontier/frontier.hpp"
 #include "scout/io/atomic_file.hpp"
+#include "scout/planner/planner_registry.hpp"
 #include "scout/viz/episode_frame.hpp"
+#include "scout/world/coverage.hpp"
 
 namespace scout::run {
 
-void TraceObserver::onDecision(const Decision& decision, const Belief&, Cell, std::int64_t step) {
-  DecisionTrace& trace = decisions.emplace_back();
-  trace.step = step;
-  trace.sampled = decision.sampled;
-  if (const Candidate* best = decision.best()) trace.path = best->path;
+void TraceObserver::onDecision(const Decision& decision, const Belief&, Cell agent,
+                               std::int64_t step) {
+  decisions.push_back(viewer::recordDecision(decision, agent, step));
 }
 
 void TraceObserver::onStep(const Belief& belief, Cell, std::int64_t, std::size_t, std::size_t) {
   explored.push_back(belief.exploredCount());
+  // The log only grows during an episode: copy what is new since the last step.
+  const std::vector<std::uint32_t>& log = belief.exploredLog();
+  if (log.size() > explored_log.size()) {
+    explored_log.insert(explored_log.end(), log.begin() + static_cast<long>(explored_log.size()),
+                        log.end());
+  }
 }
 
 std::vector<SnapshotSpec> parseSnapshotSpecs(const std::string& list) {
@@ -97,7 +103,7 @@ viz::Image render(const EpisodeOutput& out, const EpisodeReplay& replay, bool ov
     sobelFrontier(replay.belief().mask(), replay.belief().map(), replay.agent(), frame.frontier);
     if (const DecisionTrace* d = decisionAt(out.decisions, step)) {
       frame.candidates = d->sampled;
-      frame.path = d->path;
+      frame.path = d->chosenPath();
     }
   }
   return viz::upscale(viz::renderBelief(replay.belief().map(), replay.agent(), frame), scale);
@@ -114,7 +120,57 @@ std::string trajectoryCsv(const EpisodeOutput& out) {
   return csv.str();
 }
 
+viewer::ScoreMeaning scoreMeaning(const std::string& planner) {
+  if (planner.empty()) return viewer::ScoreMeaning::Heuristic;
+  switch (plannerKind(planner)) {
+    case PlannerKind::Lookahead:
+      return viewer::ScoreMeaning::RolloutCost;
+    case PlannerKind::Learned:
+      return viewer::ScoreMeaning::CostToGo;
+    case PlannerKind::Classic:
+      break;
+  }
+  return viewer::ScoreMeaning::Heuristic;
+}
+
+viewer::ReplayEpisode replayEpisode(const EpisodeOutput& out,
+                                    const nlohmann::ordered_json& parameters) {
+  nlohmann::ordered_json summary = parameters;
+  summary["result"] = recordToJson(out.record);
+  return viewer::ReplayEpisode{out.planner.empty() ? "episode" : out.planner,
+                               scoreMeaning(out.planner),
+                               out.record,
+                               out.decisions,
+                               *out.explored_log,
+                               out.explored,
+                               std::move(summary)};
+}
+
+Mask coverableSet(const EpisodeOutput& out) {
+  return coverageTarget(out.truth, out.record.trajectory.front(), out.connectivity).coverable;
+}
+
 }  // namespace
+
+void writeCompareReplay(const std::filesystem::path& path, const std::vector<EpisodeOutput>& outs,
+                        const std::vector<nlohmann::ordered_json>& parameters) {
+  if (outs.empty() || outs.size() != parameters.size()) {
+    throw Error("compare replay: one set of parameters per episode expected");
+  }
+  std::vector<viewer::ReplayEpisode> episodes;
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    const EpisodeOutput& o = outs[i];
+    if (o.explored_log == nullptr || o.record.trajectory.empty()) {
+      throw Error("compare replay: episode " + std::to_string(i) + " has no explored log");
+    }
+    if (&o.truth != &outs.front().truth ||
+        o.record.trajectory.front() != outs.front().record.trajectory.front()) {
+      throw Error("compare replay: the episodes must share the map and the start");
+    }
+    episodes.push_back(replayEpisode(o, parameters[i]));
+  }
+  viewer::writeReplayHtml(path, outs.front().truth, coverableSet(outs.front()), episodes);
+}
 
 viz::Image renderSnapshot(const EpisodeOutput& out, std::int64_t step, bool overlay, int scale) {
   EpisodeReplay replay(out.truth, out.record.trajectory, out.sensor);
@@ -202,6 +258,13 @@ std::vector<std::filesystem::path> writeEpisodeFiles(const std::filesystem::path
     replay.advanceTo(out.record.steps);
     gif.addFrame(render(out, replay, false, gif_scale), 300);
     gif.close();
+    written.push_back(path);
+  }
+
+  if (pictures.replay && out.explored_log != nullptr && !out.record.trajectory.empty()) {
+    const auto path = dir / "replay.html";
+    const viewer::ReplayEpisode episode = replayEpisode(out, parameters);
+    viewer::writeReplayHtml(path, out.truth, coverableSet(out), std::span(&episode, 1));
     written.push_back(path);
   }
 

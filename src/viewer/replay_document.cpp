@@ -1,0 +1,373 @@
+#include "scout/viewer/replay_document.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "scout/core/error.hpp"
+#include "scout/io/atomic_file.hpp"
+#include "scout/viewer/viewer_bundle.hpp"
+
+namespace scout::viewer {
+
+namespace {
+
+constexpr std::string_view kAlphabet =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64(const std::string& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const auto v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16 |
+                   static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
+                   static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 2]));
+    for (int k = 3; k >= 0; --k) out += kAlphabet[(v >> (6 * k)) & 63];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest > 0) {
+    std::uint32_t v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (rest == 2) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += rest == 2 ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string unbase64(std::string_view text) {
+  std::array<int, 256> value{};
+  value.fill(-1);
+  for (std::size_t k = 0; k < kAlphabet.size(); ++k) {
+    value[static_cast<unsigned char>(kAlphabet[k])] = static_cast<int>(k);
+  }
+  std::string out;
+  std::uint32_t buffer = 0;
+  int bits = 0;
+  for (const char ch : text) {
+    if (ch == '=') break;
+    const int v = value[static_cast<unsigned char>(ch)];
+    if (v < 0) throw Error("replay data: '" + std::string(1, ch) + "' is not base64");
+    buffer = buffer << 6 | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((buffer >> bits) & 0xff);
+    }
+  }
+  return out;
+}
+
+// Runs of equal values of a row-major grid as varints: value, length, ...
+template <typename T>
+std::string runLengths(const Grid<T>& grid) {
+  std::vector<std::uint64_t> runs;
+  const std::size_t n = grid.size();
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && grid[j] == grid[i]) ++j;
+    runs.push_back(static_cast<std::uint64_t>(grid[i]));
+    runs.push_back(j - i);
+    i = j;
+  }
+  return encodeVarints(runs);
+}
+
+// Cells as sorted row-major indices, the first absolute and then the gaps.
+std::string sortedCells(std::vector<std::uint64_t> indices) {
+  std::sort(indices.begin(), indices.end());
+  for (std::size_t k = indices.size(); k-- > 1;) indices[k] -= indices[k - 1];
+  return encodeVarints(indices);
+}
+
+// Integers as integers, other values at 9 significant digits (a float's
+// precision: H3 comes from a float model; the rest is shown at 3 decimals).
+nlohmann::ordered_json compactNumber(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  if (v == std::trunc(v) && std::fabs(v) < 9.0e15) return static_cast<std::int64_t>(v);
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.9g", v);
+  return std::strtod(text.data(), nullptr);
+}
+
+nlohmann::ordered_json cellPair(Cell c) { return nlohmann::ordered_json::array({c.x, c.y}); }
+
+const char* meaningName(ScoreMeaning m) {
+  switch (m) {
+    case ScoreMeaning::RolloutCost:
+      return "rollout_cost";
+    case ScoreMeaning::CostToGo:
+      return "cost_to_go";
+    case ScoreMeaning::Heuristic:
+      break;
+  }
+  return "heuristic";
+}
+
+nlohmann::ordered_json episodeJson(const OccupancyGrid& truth, const ReplayEpisode& e) {
+  const EpisodeRecord& r = e.record;
+  const auto width = static_cast<std::uint64_t>(truth.width());
+  if (r.trajectory.empty()) throw Error("replay: episode '" + e.name + "' has no trajectory");
+  if (e.explored.size() != r.trajectory.size()) {
+    throw Error("replay: episode '" + e.name + "' has " + std::to_string(e.explored.size()) +
+                " explored counts for " + std::to_string(r.trajectory.size()) +
+                " trajectory cells (one per step expected)");
+  }
+  if (e.explored.back() > e.explored_log.size()) {
+    throw Error("replay: episode '" + e.name + "' counts more explored cells than its log holds");
+  }
+  std::vector<std::uint64_t> counts;
+  std::vector<std::uint64_t> cells;
+  counts.reserve(e.explored.size());
+  cells.reserve(e.explored.back());
+  std::size_t before = 0;
+  for (const std::size_t after : e.explored) {
+    if (after < before) throw Error("replay: episode '" + e.name + "' explored counts decrease");
+    counts.push_back(after - before);
+    std::vector<std::uint64_t> fresh(e.explored_log.begin() + static_cast<long>(before),
+                                     e.explored_log.begin() + static_cast<long>(after));
+    std::sort(fresh.begin(), fresh.end());
+    for (std::size_t k = fresh.size(); k-- > 1;) fresh[k] -= fresh[k - 1];
+    cells.insert(cells.end(), fresh.begin(), fresh.end());
+    before = after;
+  }
+
+  nlohmann::ordered_json decisions = nlohmann::ordered_json::array();
+  std::vector<std::uint64_t> previous;
+  for (const DecisionRecord& d : e.decisions) {
+    nlohmann::ordered_json j;
+    j["step"] = d.step;
+    j["agent"] = cellPair(d.agent);
+    // The frontier changes little between decisions: each decision stores the
+    // cells added to and removed from the previous decision's frontier.
+    std::vector<std::uint64_t> frontier;
+    frontier.reserve(d.frontier.size());
+    for (const Cell c : d.frontier) {
+      frontier.push_back(static_cast<std::uint64_t>(c.y) * width + static_cast<std::uint64_t>(c.x));
+    }
+    std::sort(frontier.begin(), frontier.end());
+    frontier.erase(std::unique(frontier.begin(), frontier.end()), frontier.end());
+    std::vector<std::uint64_t> added;
+    std::vector<std::uint64_t> removed;
+    std::set_difference(frontier.begin(), frontier.end(), previous.begin(), previous.end(),
+                        std::back_inserter(added));
+    std::set_difference(previous.begin(), previous.end(), frontier.begin(), frontier.end(),
+                        std::back_inserter(removed));
+    j["frontier_added"] = sortedCells(std::move(added));
+    j["frontier_removed"] = sortedCells(std::move(removed));
+    previous = std::move(frontier);
+    nlohmann::ordered_json sampled = nlohmann::ordered_json::array();
+    for (const Cell c : d.sampled) {
+      sampled.push_back(c.x);
+      sampled.push_back(c.y);
+    }
+    j["sampled"] = std::move(sampled);
+    j["chosen"] = d.chosen;
+    j["fallback"] = d.fallback;
+    j["exhaustive"] = d.exhaustive;
+    nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+    for (const CandidateRecord& c : d.candidates) {
+      candidates.push_back(nlohmann::ordered_json::array(
+          {c.point.x, c.point.y, compactNumber(c.h1), compactNumber(c.h2), compactNumber(c.h3),
+           compactNumber(c.h4), compactNumber(c.score), encodeMoves(d.agent, c.path)}));
+    }
+    j["candidates"] = std::move(candidates);
+    decisions.push_back(std::move(j));
+  }
+
+  nlohmann::ordered_json j;
+  j["name"] = e.name;
+  j["score_meaning"] = meaningName(e.meaning);
+  j["start"] = cellPair(r.trajectory.front());
+  j["moves"] = encodeMoves(r.trajectory.front(),
+                           std::span<const Cell>(r.trajectory.data() + 1, r.trajectory.size() - 1));
+  j["explored_counts"] = encodeVarints(counts);
+  j["explored_cells"] = encodeVarints(cells);
+  j["decisions"] = std::move(decisions);
+  // The page counts the coverage curve from the explored cells itself.
+  j["summary"] = e.summary;
+  if (j["summary"].contains("result")) j["summary"]["result"].erase("coverage_curve");
+  return j;
+}
+
+}  // namespace
+
+std::string encodeVarints(std::span<const std::uint64_t> values) {
+  std::string bytes;
+  bytes.reserve(values.size() * 2);
+  for (std::uint64_t v : values) {
+    while (v >= 0x80) {
+      bytes += static_cast<char>((v & 0x7f) | 0x80);
+      v >>= 7;
+    }
+    bytes += static_cast<char>(v);
+  }
+  return base64(bytes);
+}
+
+std::vector<std::uint64_t> decodeVarints(std::string_view text) {
+  const std::string bytes = unbase64(text);
+  std::vector<std::uint64_t> values;
+  std::uint64_t v = 0;
+  int shift = 0;
+  for (const char ch : bytes) {
+    const auto b = static_cast<unsigned char>(ch);
+    if (shift > 63) throw Error("replay data: a varint longer than 64 bits");
+    v |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+    shift += 7;
+    if ((b & 0x80) == 0) {
+      values.push_back(v);
+      v = 0;
+      shift = 0;
+    }
+  }
+  if (shift != 0) throw Error("replay data: the last varint is cut off");
+  return values;
+}
+
+std::string encodeMoves(Cell from, std::span<const Cell> path) {
+  std::string moves;
+  moves.reserve(path.size());
+  for (const Cell c : path) {
+    const int dx = c.x - from.x;
+    const int dy = c.y - from.y;
+    if (dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1 && (dx != 0 || dy != 0)) {
+      moves += static_cast<char>('0' + (dy + 1) * 3 + (dx + 1));
+    } else {
+      moves += 'a' + std::to_string(c.x) + ',' + std::to_string(c.y) + ';';
+    }
+    from = c;
+  }
+  return moves;
+}
+
+std::vector<Cell> decodeMoves(Cell from, std::string_view moves) {
+  std::vector<Cell> path;
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    const char ch = moves[i];
+    if (ch == 'a') {
+      const std::size_t end = moves.find(';', i);
+      if (end == std::string_view::npos) throw Error("replay data: an absolute move without ';'");
+      std::istringstream in(std::string(moves.substr(i + 1, end - i - 1)));
+      char comma = 0;
+      if (!(in >> from.x >> comma >> from.y) || comma != ',') {
+        throw Error("replay data: a bad absolute move");
+      }
+      i = end;
+    } else if (ch >= '0' && ch <= '8' && ch != '4') {
+      const int code = ch - '0';
+      from = Cell{from.x + code % 3 - 1, from.y + code / 3 - 1};
+    } else {
+      throw Error("replay data: '" + std::string(1, ch) + "' is not a move");
+    }
+    path.push_back(from);
+  }
+  return path;
+}
+
+nlohmann::ordered_json replayData(const OccupancyGrid& truth, const Mask& coverable,
+                                  std::span<const ReplayEpisode> episodes) {
+  if (coverable.width() != truth.width() || coverable.height() != truth.height()) {
+    throw Error("replay: the coverable set is " + std::to_string(coverable.width()) + " x " +
+                std::to_string(coverable.height()) + ", the map " + std::to_string(truth.width()) +
+                " x " + std::to_string(truth.height()) + " (the same size expected)");
+  }
+  if (episodes.empty()) throw Error("replay: no episode to show");
+  nlohmann::ordered_json j;
+  j["format"] = "scout-replay";
+  j["version"] = 1;
+  j["width"] = truth.width();
+  j["height"] = truth.height();
+  j["truth"] = runLengths(truth);
+  j["coverable"] = runLengths(coverable);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ReplayEpisode& e : episodes) list.push_back(episodeJson(truth, e));
+  j["episodes"] = std::move(list);
+  return j;
+}
+
+namespace {
+
+// "</" inside a script element would end it; JSON and JavaScript both read
+// "<\/" as "</".
+std::string scriptSafe(std::string text) {
+  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) {
+    text.replace(at, 2, "<\\/");
+  }
+  return text;
+}
+
+std::string htmlEscape(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    switch (ch) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+constexpr std::string_view kDataOpen = "<script type=\"application/json\" id=\"scout-replay\">";
+
+}  // namespace
+
+std::string replayHtml(const nlohmann::ordered_json& data, std::string_view title) {
+  std::string html;
+  html += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
+  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  html += "<link rel=\"icon\" href=\"data:,\">\n";
+  html += "<title>scout replay: " + htmlEscape(title) + "</title></head>\n<body>\n";
+  html += "<div id=\"scout-app\">Loading the replay&hellip;</div>\n";
+  html += kDataOpen;
+  html += scriptSafe(data.dump());
+  html += "</script>\n<script>";
+  html += scriptSafe(std::string(viewerBundle()));
+  html += "</script>\n</body></html>\n";
+  return html;
+}
+
+void writeReplayHtml(const std::filesystem::path& path, const OccupancyGrid& truth,
+                     const Mask& coverable, std::span<const ReplayEpisode> episodes) {
+  std::string title;
+  for (const ReplayEpisode& e : episodes) title += (title.empty() ? "" : " vs ") + e.name;
+  io::writeFileAtomically(path, replayHtml(replayData(truth, coverable, episodes), title));
+}
+
+nlohmann::ordered_json readReplayData(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open " + path.string());
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string html = buffer.str();
+  const std::size_t open = html.find(kDataOpen);
+  const std::size_t begin = open == std::string::npos ? open : open + kDataOpen.size();
+  const std::size_t end = open == std::string::npos ? open : html.find("</script>", begin);
+  if (end == std::string::npos) {
+    throw Error(path.string() + ": no replay data (expected a scout replay.html with a " +
+                std::string(kDataOpen) + " element)");
+  }
+  try {
+    return nlohmann::ordered_json::parse(html.substr(begin, end - begin));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path.string() + ": the replay data is not JSON: " + e.what());
+  }
+}
+
+}  // namespace scout::viewer
