@@ -240,6 +240,18 @@ add_library(scout::paper ALIAS scout_paper)
 target_link_libraries(scout_paper PUBLIC scout_experiment scout_experiment_learn scout_core
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_learn nlohmann_json::nlohmann_json)
 
+# --- scout::viewer: replay.html, the browser replay of episodes and their
+# decisions (cmake/viewer.cmake builds and embeds the script of web/). -------------
+include(cmake/viewer.cmake)
+add_library(scout_viewer
+  src/viewer/decision_record.cpp
+  src/viewer/replay_document.cpp
+  ${SCOUT_VIEWER_CPP}
+)
+add_library(scout::viewer ALIAS scout_viewer)
+target_link_libraries(scout_viewer PUBLIC scout_core scout_io nlohmann_json::nlohmann_json
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+
 # --- scout::run: what `scout run` does with its parameters (validation, the H3
 # model rule, summary.json, pictures), shared by the CLI and the Python package. ----
 add_library(scout_run
@@ -249,12 +261,12 @@ add_library(scout_run
   src/run/episode_output.cpp
 )
 add_library(scout::run ALIAS scout_run)
-target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_learn nlohmann_json::nlohmann_json
+target_link_libraries(scout_run PUBLIC scout_core scout_io scout_viz scout_viewer scout_learn nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:scout_warnings> scout_experiment)
 
 # Static libraries linked into the Python extension (a shared object) must be
 # position-independent code.
-set_target_properties(scout_core scout_io scout_viz scout_optimum scout_experiment scout_learn_core scout_learn
+set_target_properties(scout_core scout_io scout_viz scout_viewer scout_optimum scout_experiment scout_learn_core scout_learn
                       scout_run scout_paper scout_experiment_learn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- the scout command-line tool. ---------------------------------------------------
@@ -274,8 +286,10 @@ if(SCOUT_BUILD_CLI)
     apps/scout/train_command.cpp
     apps/scout/world_options.cpp
     apps/scout/optimum_command.cpp
+    apps/scout/view_command.cpp
+    apps/scout/experiment_replay.cpp
   )
-  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_optimum scout_experiment scout_experiment_learn scout_learn scout_run scout_paper scout_warnings CLI11::CLI11
+  target_link_libraries(scout PRIVATE scout_core scout_io scout_viz scout_optimum scout_experiment scout_experiment_learn scout_learn scout_run scout_viewer scout_paper scout_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 endif()
 

@@ -18,7 +18,15 @@ packages=(
   # OpenBLAS that is the reference BLAS, and H3's linear layers run 12x slower.
   libopenblas0-openmp
   python3-matplotlib
+  # The replay viewer's browser tests (web/test/browser_test.mjs): headless Chromium.
+  chromium
 )
+# The replay viewer (web/) is built with node and npm. A machine that already
+# has an npm command (nodesource's nodejs, say) keeps it: Debian's npm package
+# would conflict with another node, so it is installed only when npm is missing.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

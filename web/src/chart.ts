@@ -1,0 +1,87 @@
+// The coverage curves (uPlot): one series per episode, a cursor line at the
+// current step and each episode's T90 / T95 / T99 marked.
+
+import uPlot from "uplot";
+import type { Replay } from "./data";
+
+export const COLORS = ["#2563eb", "#dc2626", "#16a34a", "#9333ea"];
+
+export class CoverageChart {
+  readonly plot: uPlot;
+  private step = 0;
+
+  constructor(host: HTMLElement, replay: Replay, onSeek: (step: number) => void) {
+    const longest = Math.max(...replay.episodes.map((e) => e.steps));
+    const xs = Array.from({ length: longest + 1 }, (_, s) => s);
+    const total = replay.coverableCount || 1;
+    const data: uPlot.AlignedData = [
+      xs,
+      ...replay.episodes.map((e) => xs.map((s) => (s <= e.steps ? (100 * e.covered[s]) / total : null))),
+    ];
+    const chart = this;
+    const opts: uPlot.Options = {
+      width: Math.max(300, host.clientWidth),
+      height: 200,
+      scales: { x: { time: false }, y: { range: [0, 100] } },
+      axes: [{ label: "step" }, { label: "coverage of C [%]" }],
+      legend: { live: false },
+      cursor: { drag: { x: false, y: false } },
+      series: [
+        { label: "step" },
+        ...replay.episodes.map((e, i) => ({ label: e.name, stroke: COLORS[i % COLORS.length], width: 2, points: { show: false } })),
+      ],
+      hooks: {
+        draw: [(u: uPlot) => chart.drawMarks(u, replay)],
+        ready: [(u: uPlot) => {
+          u.over.addEventListener("click", () => {
+            const idx = u.cursor.idx;
+            if (idx !== null && idx !== undefined) onSeek(idx);
+          });
+        }],
+      },
+    };
+    this.plot = new uPlot(opts, data, host);
+  }
+
+  setStep(step: number): void {
+    this.step = step;
+    this.plot.redraw(false, false);
+  }
+
+  resize(width: number): void {
+    this.plot.setSize({ width: Math.max(300, width), height: 200 });
+  }
+
+  private drawMarks(u: uPlot, replay: Replay): void {
+    const ctx = u.ctx;
+    const { top, height } = u.bbox;
+    const dpr = uPlot.pxRatio;
+    ctx.save();
+    ctx.font = `${10 * dpr}px sans-serif`;
+    replay.episodes.forEach((e, i) => {
+      for (const m of e.milestones) {
+        const x = u.valToPos(m.step, "x", true);
+        ctx.strokeStyle = COLORS[i % COLORS.length];
+        ctx.globalAlpha = 0.6;
+        ctx.setLineDash([4 * dpr, 3 * dpr]);
+        ctx.lineWidth = dpr;
+        ctx.beginPath();
+        ctx.moveTo(x, top);
+        ctx.lineTo(x, top + height);
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+        ctx.fillStyle = COLORS[i % COLORS.length];
+        ctx.fillText(m.label, x + 2 * dpr, top + (12 + 11 * i) * dpr);
+      }
+    });
+    const x = u.valToPos(this.step, "x", true);
+    ctx.setLineDash([]);
+    ctx.strokeStyle = "#111";
+    ctx.lineWidth = 1.5 * dpr;
+    ctx.beginPath();
+    ctx.moveTo(x, top);
+    ctx.lineTo(x, top + height);
+    ctx.stroke();
+    ctx.restore();
+  }
+}
