@@ -15,6 +15,8 @@ void addMapCommand(CLI::App& app, int& exit_code);
 void addPathCommand(CLI::App& app, int& exit_code);
 void addRunCommand(CLI::App& app, int& exit_code);
 void addExperimentCommand(CLI::App& app, int& exit_code);
+/// `scout experiment replay`, registered by addExperimentCommand on its subcommand.
+void addExperimentReplayCommand(CLI::App& experiment, int& exit_code);
 void addReproduceCommand(CLI::App& app, int& exit_code);
 /// `scout reproduce h4`, registered by addReproduceCommand on its subcommand.
 void addReproduceH4Command(CLI::App& reproduce, int& exit_code);
@@ -22,6 +24,8 @@ void addDatasetCommand(CLI::App& app, int& exit_code);
 void addTrainCommand(CLI::App& app, int& exit_code);
 /// `scout optimum`: the bracket LB <= OPT <= UB of the offline coverage walk.
 void addOptimumCommand(CLI::App& app, int& exit_code);
+/// `scout view`: serves a replay.html on localhost.
+void addViewCommand(CLI::App& app, int& exit_code);
 
 /// The shipped H3 model (core/data_dir.hpp), or its name relative to the
 /// current folder when no shipped files are found.

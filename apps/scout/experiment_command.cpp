@@ -171,6 +171,7 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
     reportCommand(*report);
     exit_code = 0;
   });
+  addExperimentReplayCommand(*cmd, exit_code);
 }
 
 std::pair<int, int> parseShard(const std::string& text) {

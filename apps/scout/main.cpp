@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   scout::cli::addDatasetCommand(app, exit_code);
   scout::cli::addTrainCommand(app, exit_code);
   scout::cli::addOptimumCommand(app, exit_code);
+  scout::cli::addViewCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
