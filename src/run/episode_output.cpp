@@ -14,9 +14,9 @@
 
 namespace scout::run {
 
-void TraceObserver::onDecision(const Decision& decision, const Belief&, Cell agent,
+void TraceObserver::onDecision(const Decision& decision, const Belief& belief, Cell agent,
                                std::int64_t step) {
-  decisions.push_back(viewer::recordDecision(decision, agent, step));
+  decisions.push_back(recorder_.record(decision, agent, step, belief.width()));
 }
 
 void TraceObserver::onStep(const Belief& belief, Cell, std::int64_t, std::size_t, std::size_t) {

@@ -80,13 +80,6 @@ std::string runLengths(const Grid<T>& grid) {
   return encodeVarints(runs);
 }
 
-// Cells as sorted row-major indices, the first absolute and then the gaps.
-std::string sortedCells(std::vector<std::uint64_t> indices) {
-  std::sort(indices.begin(), indices.end());
-  for (std::size_t k = indices.size(); k-- > 1;) indices[k] -= indices[k - 1];
-  return encodeVarints(indices);
-}
-
 // Integers as integers, other values at 9 significant digits (a float's
 // precision: H3 comes from a float model; the rest is shown at 3 decimals).
 nlohmann::ordered_json compactNumber(double v) {
@@ -139,48 +132,71 @@ nlohmann::ordered_json episodeJson(const OccupancyGrid& truth, const ReplayEpiso
     before = after;
   }
 
-  nlohmann::ordered_json decisions = nlohmann::ordered_json::array();
-  std::vector<std::uint64_t> previous;
+  // The decisions column by column (a long episode makes hundreds of
+  // thousands): integer columns as varints, one entry per decision or per
+  // candidate, lists (sampled points, frontier changes) as a count per decision
+  // and their values one after the other.
+  std::vector<std::uint64_t> steps, agents, chosen, flags, sampled_counts, sampled, added_counts,
+      added, removed_counts, removed, candidate_counts, points;
+  nlohmann::ordered_json h1 = nlohmann::ordered_json::array();
+  nlohmann::ordered_json h2 = nlohmann::ordered_json::array();
+  nlohmann::ordered_json h3 = nlohmann::ordered_json::array();
+  nlohmann::ordered_json h4 = nlohmann::ordered_json::array();
+  nlohmann::ordered_json score = nlohmann::ordered_json::array();
+  std::string paths;
+  const auto index = [width](Cell c) {
+    return static_cast<std::uint64_t>(c.y) * width + static_cast<std::uint64_t>(c.x);
+  };
+  const auto appendGaps = [](std::vector<std::uint64_t>& to, const std::vector<std::uint32_t>& v) {
+    for (std::size_t k = 0; k < v.size(); ++k) to.push_back(k == 0 ? v[0] : v[k] - v[k - 1]);
+  };
+  std::int64_t last_step = 0;
   for (const DecisionRecord& d : e.decisions) {
-    nlohmann::ordered_json j;
-    j["step"] = d.step;
-    j["agent"] = cellPair(d.agent);
-    // The frontier changes little between decisions: each decision stores the
-    // cells added to and removed from the previous decision's frontier.
-    std::vector<std::uint64_t> frontier;
-    frontier.reserve(d.frontier.size());
-    for (const Cell c : d.frontier) {
-      frontier.push_back(static_cast<std::uint64_t>(c.y) * width + static_cast<std::uint64_t>(c.x));
-    }
-    std::sort(frontier.begin(), frontier.end());
-    frontier.erase(std::unique(frontier.begin(), frontier.end()), frontier.end());
-    std::vector<std::uint64_t> added;
-    std::vector<std::uint64_t> removed;
-    std::set_difference(frontier.begin(), frontier.end(), previous.begin(), previous.end(),
-                        std::back_inserter(added));
-    std::set_difference(previous.begin(), previous.end(), frontier.begin(), frontier.end(),
-                        std::back_inserter(removed));
-    j["frontier_added"] = sortedCells(std::move(added));
-    j["frontier_removed"] = sortedCells(std::move(removed));
-    previous = std::move(frontier);
-    nlohmann::ordered_json sampled = nlohmann::ordered_json::array();
-    for (const Cell c : d.sampled) {
-      sampled.push_back(c.x);
-      sampled.push_back(c.y);
-    }
-    j["sampled"] = std::move(sampled);
-    j["chosen"] = d.chosen;
-    j["fallback"] = d.fallback;
-    j["exhaustive"] = d.exhaustive;
-    nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+    if (d.step < last_step)
+      throw Error("replay: episode '" + e.name + "' decisions go back in time");
+    steps.push_back(static_cast<std::uint64_t>(d.step - last_step));
+    last_step = d.step;
+    agents.push_back(index(d.agent));
+    chosen.push_back(static_cast<std::uint64_t>(d.chosen + 1));
+    flags.push_back((d.fallback ? 1U : 0U) | (d.exhaustive ? 2U : 0U));
+    sampled_counts.push_back(d.sampled.size());
+    for (const Cell c : d.sampled) sampled.push_back(index(c));
+    added_counts.push_back(d.frontier_added.size());
+    appendGaps(added, d.frontier_added);
+    removed_counts.push_back(d.frontier_removed.size());
+    appendGaps(removed, d.frontier_removed);
+    candidate_counts.push_back(d.candidates.size());
     for (const CandidateRecord& c : d.candidates) {
-      candidates.push_back(nlohmann::ordered_json::array(
-          {c.point.x, c.point.y, compactNumber(c.h1), compactNumber(c.h2), compactNumber(c.h3),
-           compactNumber(c.h4), compactNumber(c.score), encodeMoves(d.agent, c.path)}));
+      points.push_back(index(c.point));
+      h1.push_back(compactNumber(c.h1));
+      h2.push_back(compactNumber(c.h2));
+      h3.push_back(compactNumber(c.h3));
+      h4.push_back(compactNumber(c.h4));
+      score.push_back(compactNumber(c.score));
+      if (!paths.empty() || points.size() > 1) paths += ' ';
+      paths += c.moves;
     }
-    j["candidates"] = std::move(candidates);
-    decisions.push_back(std::move(j));
   }
+  nlohmann::ordered_json decisions;
+  decisions["count"] = e.decisions.size();
+  decisions["step"] = encodeVarints(steps);
+  decisions["agent"] = encodeVarints(agents);
+  decisions["chosen"] = encodeVarints(chosen);
+  decisions["flags"] = encodeVarints(flags);
+  decisions["sampled_counts"] = encodeVarints(sampled_counts);
+  decisions["sampled"] = encodeVarints(sampled);
+  decisions["frontier_added_counts"] = encodeVarints(added_counts);
+  decisions["frontier_added"] = encodeVarints(added);
+  decisions["frontier_removed_counts"] = encodeVarints(removed_counts);
+  decisions["frontier_removed"] = encodeVarints(removed);
+  decisions["candidate_counts"] = encodeVarints(candidate_counts);
+  decisions["point"] = encodeVarints(points);
+  decisions["h1"] = std::move(h1);
+  decisions["h2"] = std::move(h2);
+  decisions["h3"] = std::move(h3);
+  decisions["h4"] = std::move(h4);
+  decisions["score"] = std::move(score);
+  decisions["paths"] = std::move(paths);
 
   nlohmann::ordered_json j;
   j["name"] = e.name;
@@ -191,9 +207,15 @@ nlohmann::ordered_json episodeJson(const OccupancyGrid& truth, const ReplayEpiso
   j["explored_counts"] = encodeVarints(counts);
   j["explored_cells"] = encodeVarints(cells);
   j["decisions"] = std::move(decisions);
-  // The page counts the coverage curve from the explored cells itself.
+  // The page counts the coverage curve from the explored cells itself, and
+  // leaves out the timings so that the same episode gives the same bytes.
   j["summary"] = e.summary;
-  if (j["summary"].contains("result")) j["summary"]["result"].erase("coverage_curve");
+  if (j["summary"].contains("result")) {
+    for (const char* key :
+         {"coverage_curve", "wall_time_s", "decision_time_s", "mean_decision_us"}) {
+      j["summary"]["result"].erase(key);
+    }
+  }
   return j;
 }
 

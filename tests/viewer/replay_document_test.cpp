@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <sstream>
 
 #include "scout/core/error.hpp"
 #include "scout/episode/replay.hpp"
@@ -22,14 +24,15 @@ namespace {
 // What `scout run`'s trace keeps, and the decisions themselves to compare with.
 class Recorder : public EpisodeObserver {
  public:
-  void onDecision(const Decision& d, const Belief&, Cell agent, std::int64_t step) override {
-    records.push_back(recordDecision(d, agent, step));
+  void onDecision(const Decision& d, const Belief& belief, Cell agent, std::int64_t step) override {
+    records.push_back(recorder.record(d, agent, step, belief.width()));
     originals.push_back(d);
   }
   void onStep(const Belief& belief, Cell, std::int64_t, std::size_t, std::size_t) override {
     explored.push_back(belief.exploredCount());
     log = belief.exploredLog();
   }
+  DecisionRecorder recorder;
   std::vector<DecisionRecord> records;
   std::vector<Decision> originals;
   std::vector<std::size_t> explored;
@@ -135,59 +138,101 @@ TEST(ReplayDataTest, DeltasReconstructTheBelief) {
   EXPECT_EQ(at, gaps.size());
 }
 
+// The decision columns read back as the page reads them.
+struct Columns {
+  explicit Columns(const nlohmann::ordered_json& d) {
+    count = d["count"].get<std::size_t>();
+    for (const char* key : {"step", "agent", "chosen", "flags", "sampled_counts", "sampled",
+                            "frontier_added_counts", "frontier_added", "frontier_removed_counts",
+                            "frontier_removed", "candidate_counts", "point"}) {
+      ints[key] = decodeVarints(d[key].get<std::string>());
+    }
+    for (const char* key : {"h1", "h2", "h3", "h4", "score"}) {
+      numbers[key] = d[key].get<std::vector<double>>();
+    }
+    std::istringstream in(d["paths"].get<std::string>());
+    std::string path;
+    while (std::getline(in, path, ' ')) paths.push_back(path);
+    if (ints["point"].empty()) paths.clear();
+  }
+  std::size_t count = 0;
+  std::map<std::string, std::vector<std::uint64_t>> ints;
+  std::map<std::string, std::vector<double>> numbers;
+  std::vector<std::string> paths;
+};
+
 TEST(ReplayDataTest, CandidatesEqualTheDecisions) {
   const auto e = runOne(5, "paper");
   const std::array<ReplayEpisode, 1> episodes{replayOf(*e, "paper")};
   const nlohmann::ordered_json data = replayData(e->truth, e->coverable, episodes);
-  const nlohmann::ordered_json& decisions = data["episodes"][0]["decisions"];
-  ASSERT_EQ(decisions.size(), e->trace.originals.size());
-  ASSERT_EQ(static_cast<std::int64_t>(decisions.size()), e->record.decisions);
-  std::vector<std::uint64_t> frontier;
-  // Candidate terms are written at 9 significant digits.
-  const auto same = [](const nlohmann::ordered_json& stored, double value) {
-    return std::fabs(stored.get<double>() - value) <= 1e-8 * std::max(1.0, std::fabs(value));
+  Columns c(data["episodes"][0]["decisions"]);
+  const std::uint64_t width = static_cast<std::uint64_t>(e->truth.width());
+  const auto cell = [width](std::uint64_t i) {
+    return Cell{static_cast<int>(i % width), static_cast<int>(i / width)};
   };
-  for (std::size_t k = 0; k < decisions.size(); ++k) {
+  ASSERT_EQ(c.count, e->trace.originals.size());
+  ASSERT_EQ(static_cast<std::int64_t>(c.count), e->record.decisions);
+  for (const char* key : {"step", "agent", "chosen", "flags", "sampled_counts",
+                          "frontier_added_counts", "frontier_removed_counts", "candidate_counts"}) {
+    ASSERT_EQ(c.ints[key].size(), c.count) << key;
+  }
+  // Candidate terms are written at 9 significant digits.
+  const auto same = [](double stored, double value) {
+    return std::fabs(stored - value) <= 1e-8 * std::max(1.0, std::fabs(value));
+  };
+  std::vector<std::uint64_t> frontier;
+  std::size_t at_sampled = 0, at_added = 0, at_removed = 0, at_candidate = 0;
+  std::uint64_t step = 0;
+  for (std::size_t k = 0; k < c.count; ++k) {
     const Decision& d = e->trace.originals[k];
-    const nlohmann::ordered_json& j = decisions[k];
-    const Cell agent{j["agent"][0].get<int>(), j["agent"][1].get<int>()};
-    EXPECT_EQ(j["chosen"].get<int>(), d.chosen);
-    EXPECT_EQ(j["sampled"].size(), 2 * d.sampled.size());
-    ASSERT_EQ(j["candidates"].size(), d.candidates.size());
-    for (std::size_t i = 0; i < d.candidates.size(); ++i) {
-      const Candidate& c = d.candidates[i];
-      const nlohmann::ordered_json& row = j["candidates"][i];
-      EXPECT_EQ(row[0].get<int>(), c.point.x);
-      EXPECT_EQ(row[1].get<int>(), c.point.y);
-      EXPECT_TRUE(same(row[2], c.h1)) << row[2] << " vs " << c.h1;
-      EXPECT_TRUE(same(row[3], c.h2)) << row[3] << " vs " << c.h2;
-      EXPECT_TRUE(same(row[4], c.h3)) << row[4] << " vs " << c.h3;
-      EXPECT_TRUE(same(row[5], c.h4)) << row[5] << " vs " << c.h4;
-      EXPECT_TRUE(same(row[6], c.score)) << row[6] << " vs " << c.score;
-      EXPECT_EQ(decodeMoves(agent, row[7].get<std::string>()), c.path) << k << " " << i;
+    step += c.ints["step"][k];
+    EXPECT_EQ(static_cast<std::int64_t>(step), e->trace.records[k].step);
+    const Cell agent = cell(c.ints["agent"][k]);
+    EXPECT_EQ(agent, e->record.trajectory[step]);
+    EXPECT_EQ(static_cast<int>(c.ints["chosen"][k]) - 1, d.chosen);
+    EXPECT_EQ(c.ints["flags"][k], (d.fallback ? 1U : 0U) | (d.exhaustive ? 2U : 0U));
+    EXPECT_EQ(e->trace.records[k].chosenPath(), d.best() ? d.best()->path : std::vector<Cell>{});
+    ASSERT_EQ(c.ints["sampled_counts"][k], d.sampled.size());
+    for (const Cell s : d.sampled) EXPECT_EQ(cell(c.ints["sampled"][at_sampled++]), s);
+    ASSERT_EQ(c.ints["candidate_counts"][k], d.candidates.size());
+    for (const Candidate& cand : d.candidates) {
+      const std::size_t i = at_candidate++;
+      EXPECT_EQ(cell(c.ints["point"][i]), cand.point);
+      EXPECT_TRUE(same(c.numbers["h1"][i], cand.h1));
+      EXPECT_TRUE(same(c.numbers["h2"][i], cand.h2));
+      EXPECT_TRUE(same(c.numbers["h3"][i], cand.h3)) << c.numbers["h3"][i] << " vs " << cand.h3;
+      EXPECT_TRUE(same(c.numbers["h4"][i], cand.h4));
+      EXPECT_TRUE(same(c.numbers["score"][i], cand.score));
+      ASSERT_LT(i, c.paths.size());
+      EXPECT_EQ(decodeMoves(agent, c.paths[i]), cand.path) << k;
     }
     // The frontier: the previous decision's, with the cells added and removed
     // (sorted row-major indices, the first absolute and then the gaps).
-    const auto cells = [](const nlohmann::ordered_json& text) {
-      std::vector<std::uint64_t> v = decodeVarints(text.get<std::string>());
-      for (std::size_t i = 1; i < v.size(); ++i) v[i] += v[i - 1];
+    const auto take = [&](const char* key, std::size_t n, std::size_t& at) {
+      std::vector<std::uint64_t> v;
+      for (std::size_t i = 0; i < n; ++i, ++at) {
+        v.push_back(i == 0 ? c.ints[key][at] : v.back() + c.ints[key][at]);
+      }
       return v;
     };
+    const auto added = take("frontier_added", c.ints["frontier_added_counts"][k], at_added);
+    const auto removed = take("frontier_removed", c.ints["frontier_removed_counts"][k], at_removed);
     std::vector<std::uint64_t> next;
-    const std::vector<std::uint64_t> added = cells(j["frontier_added"]);
     std::set_union(frontier.begin(), frontier.end(), added.begin(), added.end(),
                    std::back_inserter(next));
-    const std::vector<std::uint64_t> removed = cells(j["frontier_removed"]);
     frontier.clear();
     std::set_difference(next.begin(), next.end(), removed.begin(), removed.end(),
                         std::back_inserter(frontier));
     std::vector<std::uint64_t> expected;
-    for (const Cell c : d.frontier) {
-      expected.push_back(static_cast<std::uint64_t>(c.y * e->truth.width() + c.x));
-    }
+    for (const Cell f : d.frontier)
+      expected.push_back(static_cast<std::uint64_t>(f.y) * width + f.x);
     std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
     EXPECT_EQ(frontier, expected) << "decision " << k;
   }
+  EXPECT_EQ(at_candidate, c.ints["point"].size());
+  EXPECT_EQ(at_candidate, c.paths.size());
+  EXPECT_EQ(at_sampled, c.ints["sampled"].size());
 }
 
 TEST(ReplayDocumentTest, SameSeedSameBytesAndReadBack) {

@@ -12,7 +12,12 @@ export class CoverageChart {
 
   constructor(host: HTMLElement, replay: Replay, onSeek: (step: number) => void) {
     const longest = Math.max(...replay.episodes.map((e) => e.steps));
-    const xs = Array.from({ length: longest + 1 }, (_, s) => s);
+    // At most about 20000 points per curve (uPlot draws each): a long episode's
+    // curve every k-th step, and its last.
+    const stride = Math.max(1, Math.ceil(longest / 20000));
+    const xs: number[] = [];
+    for (let s = 0; s < longest; s += stride) xs.push(s);
+    xs.push(longest);
     const total = replay.coverableCount || 1;
     const data: uPlot.AlignedData = [
       xs,
@@ -35,7 +40,7 @@ export class CoverageChart {
         ready: [(u: uPlot) => {
           u.over.addEventListener("click", () => {
             const idx = u.cursor.idx;
-            if (idx !== null && idx !== undefined) onSeek(idx);
+            if (idx !== null && idx !== undefined) onSeek(xs[idx]);
           });
         }],
       },

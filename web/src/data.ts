@@ -8,22 +8,21 @@ export interface RawEpisode {
   moves: string;
   explored_counts: string;
   explored_cells: string;
-  decisions: RawDecision[];
+  decisions: RawDecisions;
   summary: { result: { coverable_cells: number; steps: number;
     steps_to_90: number | null; steps_to_95: number | null; steps_to_99: number | null } } &
     Record<string, unknown>;
 }
 
-export interface RawDecision {
-  step: number;
-  agent: [number, number];
-  frontier_added: string;
-  frontier_removed: string;
-  sampled: number[];
-  chosen: number;
-  fallback: boolean;
-  exhaustive: boolean;
-  candidates: [number, number, number, number, number, number, number, string][];
+export interface RawDecisions {
+  count: number;
+  step: string; agent: string; chosen: string; flags: string;
+  sampled_counts: string; sampled: string;
+  frontier_added_counts: string; frontier_added: string;
+  frontier_removed_counts: string; frontier_removed: string;
+  candidate_counts: string; point: string;
+  h1: number[]; h2: number[]; h3: number[]; h4: number[]; score: number[];
+  paths: string;
 }
 
 export interface RawReplay {
@@ -47,11 +46,132 @@ export interface Decision {
   step: number;
   ax: number; ay: number;
   frontier: Uint32Array;   // row-major indices
-  sampled: number[];
+  sampled: number[];       // x0, y0, x1, y1, ...
   chosen: number;
   fallback: boolean;
   exhaustive: boolean;
   candidates: Candidate[];
+}
+
+/**
+ * An episode's decisions, kept as the stored columns and decoded one at a
+ * time when shown (a long episode makes hundreds of thousands). The frontier
+ * of decision k is the stored changes applied from a checkpoint, kept every
+ * 256 decisions as they are passed.
+ */
+export class Decisions {
+  readonly count: number;
+  readonly steps: Int32Array;
+  private readonly agent: number[];
+  private readonly chosen: number[];
+  private readonly flags: number[];
+  private readonly sampledAt: Uint32Array;
+  private readonly sampled: number[];
+  private readonly addedAt: Uint32Array;
+  private readonly added: number[];
+  private readonly removedAt: Uint32Array;
+  private readonly removed: number[];
+  private readonly candidateAt: Uint32Array;
+  private readonly point: number[];
+  private readonly paths: string[];
+  private readonly checkpoints = new Map<number, Uint32Array>();
+  private cache: { k: number; d: Decision } | null = null;
+  private walk: { k: number; set: Set<number> } | null = null;
+
+  constructor(private readonly raw: RawDecisions, private readonly width: number, name: string) {
+    this.count = raw.count;
+    const column = (key: keyof RawDecisions, n: number): number[] => {
+      const v = varints(raw[key] as string);
+      if (v.length !== n) throw new ReplayError(`episode ${name}: decisions.${key} holds ${v.length} values, ${n} expected`);
+      return v;
+    };
+    const prefix = (counts: number[]): Uint32Array => {
+      const at = new Uint32Array(counts.length + 1);
+      for (let k = 0; k < counts.length; k++) at[k + 1] = at[k] + counts[k];
+      return at;
+    };
+    const n = this.count;
+    const gaps = column("step", n);
+    this.steps = new Int32Array(n);
+    let step = 0;
+    for (let k = 0; k < n; k++) { step += gaps[k]; this.steps[k] = step; }
+    this.agent = column("agent", n);
+    this.chosen = column("chosen", n);
+    this.flags = column("flags", n);
+    this.sampledAt = prefix(column("sampled_counts", n));
+    this.sampled = column("sampled", this.sampledAt[n]);
+    this.addedAt = prefix(column("frontier_added_counts", n));
+    this.added = column("frontier_added", this.addedAt[n]);
+    this.removedAt = prefix(column("frontier_removed_counts", n));
+    this.removed = column("frontier_removed", this.removedAt[n]);
+    this.candidateAt = prefix(column("candidate_counts", n));
+    const m = this.candidateAt[n];
+    this.point = column("point", m);
+    this.paths = m === 0 ? [] : raw.paths.split(" ");
+    for (const key of ["h1", "h2", "h3", "h4", "score"] as const) {
+      if (raw[key].length !== m) throw new ReplayError(`episode ${name}: decisions.${key} holds ${raw[key].length} values, ${m} expected`);
+    }
+    if (this.paths.length !== m) throw new ReplayError(`episode ${name}: ${this.paths.length} paths for ${m} candidates`);
+  }
+
+  /** The cells of a sorted list stored as the first value, then the gaps. */
+  private cells(values: number[], from: number, to: number): number[] {
+    const out: number[] = [];
+    let v = 0;
+    for (let i = from; i < to; i++) { v = i === from ? values[i] : v + values[i]; out.push(v); }
+    return out;
+  }
+
+  private applyTo(set: Set<number>, k: number): void {
+    for (const c of this.cells(this.added, this.addedAt[k], this.addedAt[k + 1])) set.add(c);
+    for (const c of this.cells(this.removed, this.removedAt[k], this.removedAt[k + 1])) set.delete(c);
+  }
+
+  /** Decision k's frontier (sorted row-major indices). */
+  frontier(k: number): Uint32Array {
+    let walk = this.walk;
+    if (!walk || walk.k > k) {
+      let from = -1;
+      for (const c of this.checkpoints.keys()) if (c <= k && c > from) from = c;
+      walk = from < 0 ? { k: -1, set: new Set() } : { k: from, set: new Set(this.checkpoints.get(from)) };
+    }
+    while (walk.k < k) {
+      walk.k++;
+      this.applyTo(walk.set, walk.k);
+      if (walk.k % 256 === 0 && !this.checkpoints.has(walk.k)) {
+        this.checkpoints.set(walk.k, Uint32Array.from(walk.set).sort());
+      }
+    }
+    this.walk = walk;
+    return Uint32Array.from(walk.set).sort();
+  }
+
+  get(k: number): Decision {
+    if (this.cache && this.cache.k === k) return this.cache.d;
+    const w = this.width;
+    const r = this.raw;
+    const ax = this.agent[k] % w;
+    const ay = Math.floor(this.agent[k] / w);
+    const sampled: number[] = [];
+    for (let i = this.sampledAt[k]; i < this.sampledAt[k + 1]; i++) sampled.push(this.sampled[i] % w, Math.floor(this.sampled[i] / w));
+    const cands: Candidate[] = [];
+    for (let i = this.candidateAt[k]; i < this.candidateAt[k + 1]; i++) {
+      cands.push({
+        x: this.point[i] % w, y: Math.floor(this.point[i] / w),
+        h1: r.h1[i], h2: r.h2[i], h3: r.h3[i], h4: r.h4[i], score: r.score[i], rank: 0,
+        path: moves(ax, ay, this.paths[i]),
+      });
+    }
+    const byScore = cands.map((_, i) => i).sort((a, b) => cands[b].score - cands[a].score || a - b);
+    byScore.forEach((i, rank) => { cands[i].rank = rank + 1; });
+    const d: Decision = {
+      step: this.steps[k], ax, ay, frontier: this.frontier(k), sampled,
+      chosen: this.chosen[k] - 1, fallback: (this.flags[k] & 1) !== 0, exhaustive: (this.flags[k] & 2) !== 0,
+      candidates: cands,
+    };
+    this.cache = { k, d };
+    return d;
+  }
 }
 
 export interface Episode {
@@ -62,7 +182,7 @@ export interface Episode {
   order: Uint32Array;              // explored cells in step order
   offsets: Uint32Array;            // order[offsets[s - 1] .. offsets[s]) are new at step s
   covered: Uint32Array;            // explored cells of C after each step, counted here
-  decisions: Decision[];
+  decisions: Decisions;
   decisionAt: Int32Array;          // index of the decision in force at each step, -1 before
   milestones: { label: string; step: number }[];
   summary: RawEpisode["summary"];
@@ -136,30 +256,6 @@ export function moves(x: number, y: number, text: string): Int32Array {
   return Int32Array.from(out);
 }
 
-function sortedCells(text: string): Uint32Array {
-  const gaps = varints(text);
-  const out = new Uint32Array(gaps.length);
-  let v = 0;
-  for (let i = 0; i < gaps.length; i++) { v += gaps[i]; out[i] = v; }
-  return out;
-}
-
-/** (previous ∪ added) \ removed, all sorted. */
-function applyDelta(previous: Uint32Array, added: Uint32Array, removed: Uint32Array): Uint32Array {
-  const out = new Uint32Array(previous.length + added.length);
-  let n = 0, i = 0, j = 0, k = 0;
-  while (i < previous.length || j < added.length) {
-    let v: number;
-    if (j >= added.length || (i < previous.length && previous[i] < added[j])) v = previous[i++];
-    else if (i >= previous.length || added[j] < previous[i]) v = added[j++];
-    else { v = previous[i++]; j++; }
-    while (k < removed.length && removed[k] < v) k++;
-    if (k < removed.length && removed[k] === v) continue;
-    out[n++] = v;
-  }
-  return out.slice(0, n);
-}
-
 function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
   const path = moves(raw.start[0], raw.start[1], raw.moves);
   const steps = path.length / 2;
@@ -191,25 +287,11 @@ function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
   }
   if (at !== gaps.length) throw new ReplayError(`episode ${raw.name}: explored cells left over`);
 
-  let frontier: Uint32Array = new Uint32Array(0);
-  const decisions: Decision[] = raw.decisions.map((d) => {
-    frontier = applyDelta(frontier, sortedCells(d.frontier_added), sortedCells(d.frontier_removed));
-    const cands: Candidate[] = d.candidates.map((c) => ({
-      x: c[0], y: c[1], h1: c[2], h2: c[3], h3: c[4], h4: c[5], score: c[6], rank: 0,
-      path: moves(d.agent[0], d.agent[1], c[7]),
-    }));
-    const byScore = cands.map((_, i) => i).sort((a, b) => cands[b].score - cands[a].score || a - b);
-    byScore.forEach((i, k) => { cands[i].rank = k + 1; });
-    return {
-      step: d.step, ax: d.agent[0], ay: d.agent[1], frontier,
-      sampled: d.sampled, chosen: d.chosen, fallback: d.fallback, exhaustive: d.exhaustive,
-      candidates: cands,
-    };
-  });
+  const decisions = new Decisions(raw.decisions, r.width, raw.name);
   const decisionAt = new Int32Array(steps + 1).fill(-1);
   let k = -1;
   for (let s = 0; s <= steps; s++) {
-    while (k + 1 < decisions.length && decisions[k + 1].step <= s) k++;
+    while (k + 1 < decisions.count && decisions.steps[k + 1] <= s) k++;
     decisionAt[s] = k;
   }
   const res = raw.summary.result;

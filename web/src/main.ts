@@ -23,6 +23,7 @@ interface TestApi {
   setLayer: (name: keyof Layers, on: boolean) => void;
   measureScrub: (frames: number) => Promise<number>;
   openMs: number;
+  scriptMs: number;
 }
 
 declare global {
@@ -169,10 +170,14 @@ class App {
   jumpDecision(dir: number): void {
     let best = dir > 0 ? Infinity : -Infinity;
     for (const p of this.panes) {
-      for (const d of p.episode.decisions) {
-        if (dir > 0 && d.step > this.step && d.step < best) best = d.step;
-        if (dir < 0 && d.step < this.step && d.step > best) best = d.step;
-      }
+      const steps = p.episode.decisions.steps;
+      // The first decision after the step, by bisection (the steps are sorted).
+      let lo = 0, hi = steps.length;
+      while (lo < hi) { const mid = (lo + hi) >> 1; if (steps[mid] <= this.step) lo = mid + 1; else hi = mid; }
+      if (dir > 0 && lo < steps.length) best = Math.min(best, steps[lo]);
+      let j = lo - 1;
+      while (j >= 0 && steps[j] >= this.step) j--;
+      if (dir < 0 && j >= 0) best = Math.max(best, steps[j]);
     }
     if (Number.isFinite(best)) this.setStep(best);
   }
@@ -237,7 +242,7 @@ function start(): void {
     ready: false, error: null, step: () => 0, setStep: () => {}, maxStep: () => 0, pick: () => {},
     pane: () => ({ decision: -1, selected: -1, path: [], covered: 0, frontier: [] }), setLayer: () => {},
     chartSeries: () => [],
-    measureScrub: () => Promise.resolve(0), openMs: 0,
+    measureScrub: () => Promise.resolve(0), openMs: 0, scriptMs: 0,
   };
   window.scoutViewer = api;
   const style = el("style");
@@ -264,7 +269,9 @@ function start(): void {
       setLayer: (name: keyof Layers, on: boolean) => app.setLayer(name, on),
       measureScrub: (frames: number) => app.measureScrub(frames),
     });
-    api.openMs = performance.now() - t0;
+    // From the navigation's start (performance's time origin) to the first frame drawn.
+    api.openMs = performance.now();
+    api.scriptMs = performance.now() - t0;
     api.ready = true;
   } catch (e) {
     const message = e instanceof Error ? e.message : String(e);

@@ -142,7 +142,7 @@ export class Pane {
 
   get decision(): Decision | null {
     const k = this.decisionIndex;
-    return k < 0 ? null : this.episode.decisions[k];
+    return k < 0 ? null : this.episode.decisions.get(k);
   }
 
   setStep(step: number): void {
@@ -182,7 +182,7 @@ export class Pane {
       return;
     }
     this.info.textContent =
-      `decision ${this.decisionIndex + 1} / ${e.decisions.length} at step ${d.step} · ` +
+      `decision ${this.decisionIndex + 1} / ${e.decisions.count} at step ${d.step} · ` +
       `${d.frontier.length} frontier cells, ${d.sampled.length / 2} sampled, ${d.candidates.length} reachable` +
       (d.fallback ? " · fallback" : "") + (d.exhaustive ? " · exhaustive" : "");
     const head = document.createElement("tr");

@@ -57,6 +57,43 @@ function moves(x, y, text) {
   return cells;
 }
 
+function varints(text) {
+  const out = [];
+  let v = 0, scale = 1;
+  for (const b of Buffer.from(text, "base64")) {
+    v += (b & 127) * scale;
+    if (b & 128) scale *= 128; else { out.push(v); v = 0; scale = 1; }
+  }
+  return out;
+}
+// The stored decisions, one object per decision (the columns of replay_document.hpp).
+function decisionsOf(data, ep) {
+  const c = ep.decisions, w = data.width;
+  const col = (k) => varints(c[k]);
+  const [steps, agent, chosen, sc, sampled, ac, added, rc, removed, cc, point] =
+    ["step", "agent", "chosen", "sampled_counts", "sampled", "frontier_added_counts", "frontier_added",
+     "frontier_removed_counts", "frontier_removed", "candidate_counts", "point"].map(col);
+  const paths = point.length === 0 ? [] : c.paths.split(" ");
+  const out = [];
+  let step = 0, at = [0, 0, 0, 0];
+  const frontier = new Set();
+  for (let k = 0; k < c.count; k++) {
+    step += steps[k];
+    const take = (vals, n, i) => { const v = []; for (let j = 0; j < n; j++) v.push(j === 0 ? vals[at[i] + j] : v[j - 1] + vals[at[i] + j]); at[i] += n; return v; };
+    for (const x of take(added, ac[k], 1)) frontier.add(x);
+    for (const x of take(removed, rc[k], 2)) frontier.delete(x);
+    const candidates = [];
+    for (let j = 0; j < cc[k]; j++, at[3]++) {
+      const i = at[3];
+      candidates.push([point[i] % w, Math.floor(point[i] / w), c.h1[i], c.h2[i], c.h3[i], c.h4[i], c.score[i], paths[i]]);
+    }
+    at[0] += sc[k];
+    out.push({ step, agent: [agent[k] % w, Math.floor(agent[k] / w)], chosen: chosen[k] - 1, candidates,
+      frontier: [...frontier].sort((a, b) => a - b) });
+  }
+  return out;
+}
+
 function run(argv) {
   const t0 = process.hrtime.bigint();
   execFileSync(scout, argv, { stdio: ["ignore", "ignore", "inherit"] });
@@ -102,10 +139,12 @@ try {
   const curve = summary.result.coverage_curve;
   const data = replayData(path.join(single, "replay.html"));
   const ep = data.episodes[0];
+  const decisions = decisionsOf(data, ep);
   const N = Math.floor(summary.result.steps / 2);
   const { page, ms } = await open(fileUrl(path.join(single, "replay.html"), `#step=${N}`));
   measured.open_50x50_ms = ms;
-  measured.open_50x50_script_ms = await page.evaluate(() => window.scoutViewer.openMs);
+  measured.open_50x50_page_ms = await page.evaluate(() => window.scoutViewer.openMs);
+  measured.open_50x50_script_ms = await page.evaluate(() => window.scoutViewer.scriptMs);
   check(await page.evaluate(() => window.scoutViewer.ready), "single replay loads without an error");
   check(await page.evaluate(() => window.scoutViewer.step()) === N, `#step=${N} opens step ${N}`);
   check(await covered(page, 0) === curve[N], `coverage shown at step ${N} = summary.json's curve (${curve[N]})`);
@@ -122,31 +161,23 @@ try {
   check(await page.evaluate(() => window.scoutViewer.step()) === N + 2, "→ → moves two steps");
   check(await covered(page, 0) === curve[N + 2], "and the coverage follows");
   await page.keyboard.press("]");
-  const nextDecision = ep.decisions.find((d) => d.step > N + 2);
+  const nextDecision = decisions.find((d) => d.step > N + 2);
   check(await page.evaluate(() => window.scoutViewer.step()) === nextDecision.step, `] jumps to the next decision (step ${nextDecision.step})`);
   await page.keyboard.press("[");
-  const prevDecision = [...ep.decisions].reverse().find((d) => d.step < nextDecision.step);
+  const prevDecision = [...decisions].reverse().find((d) => d.step < nextDecision.step);
   check(await page.evaluate(() => window.scoutViewer.step()) === prevDecision.step, `[ jumps back (step ${prevDecision.step})`);
   check((await page.evaluate(() => location.hash)) === `#step=${prevDecision.step}`, "the URL fragment follows the step");
 
-  // The frontier shown at a decision: the stored deltas applied here.
-  {
-    const cells = (t) => { const b = Buffer.from(t, "base64"); const v = []; let x = 0, sh = 0, acc = 0;
-      for (const byte of b) { x += (byte & 127) * 2 ** sh; sh += 7; if (!(byte & 128)) { acc += x; v.push(acc); x = 0; sh = 0; } } return v; };
-    let f = new Set();
-    const at = Math.min(20, ep.decisions.length - 1);
-    for (let i = 0; i <= at; i++) {
-      for (const c of cells(ep.decisions[i].frontier_added)) f.add(c);
-      for (const c of cells(ep.decisions[i].frontier_removed)) f.delete(c);
-    }
-    await page.evaluate((t) => window.scoutViewer.setStep(t), ep.decisions[at].step);
+  // The frontier shown at a decision: the stored changes applied here.
+  for (const at of [0, 20, decisions.length - 1]) {
+    await page.evaluate((t) => window.scoutViewer.setStep(t), decisions[at].step);
     const shownFrontier = await page.evaluate(() => window.scoutViewer.pane(0).frontier);
-    check(JSON.stringify(shownFrontier) === JSON.stringify([...f].sort((a, b) => a - b)), `the frontier at decision ${at + 1} = the stored one (${f.size} cells)`);
+    check(JSON.stringify(shownFrontier) === JSON.stringify(decisions[at].frontier), `the frontier at decision ${at + 1} = the stored one (${decisions[at].frontier.length} cells)`);
   }
 
   // A decision with several candidates: click the second-ranked row.
-  const k = ep.decisions.findIndex((d) => d.candidates.length >= 6 && d.step >= N / 2);
-  const dec = ep.decisions[k];
+  const k = decisions.findIndex((d) => d.candidates.length >= 6 && d.step >= N / 2);
+  const dec = decisions[k];
   await page.evaluate((t) => window.scoutViewer.setStep(t), dec.step);
   check((await page.evaluate(() => window.scoutViewer.pane(0).decision)) === k, `step ${dec.step} shows decision ${k + 1}`);
   const rows = await page.$$eval("#candidates-0 tr[data-candidate]", (trs) => trs.map((tr) => ({
@@ -223,6 +254,7 @@ try {
   // --- a 200 x 200 episode: scrubbing speed ---------------------------------
   const bigPage = await open(fileUrl(path.join(big, "replay.html")));
   measured.open_200x200_ms = bigPage.ms;
+  measured.open_200x200_page_ms = await bigPage.page.evaluate(() => window.scoutViewer.openMs);
   measured.scrub_200x200_fps = await bigPage.page.evaluate(() => window.scoutViewer.measureScrub(240));
   const bigSummary = JSON.parse(readFileSync(path.join(big, "summary.json"), "utf8"));
   const s200 = Math.floor(bigSummary.result.steps * 0.7);
@@ -260,6 +292,7 @@ try {
     }
     check(viewed !== null && await viewed.page.evaluate(() => window.scoutViewer.ready), "the served replay opens");
     measured[args.levine ? "open_levine_view_ms" : "open_200x200_view_ms"] = viewed.ms;
+    measured[args.levine ? "open_levine_view_page_ms" : "open_200x200_view_page_ms"] = await viewed.page.evaluate(() => window.scoutViewer.openMs);
     if (args.levine) {
       await viewed.page.evaluate(() => window.scoutViewer.setStep(Math.floor(window.scoutViewer.maxStep() / 2)));
       await viewed.page.screenshot({ path: path.join(out, "levine.png") });

@@ -52,6 +52,9 @@ class TraceObserver : public EpisodeObserver {
   std::vector<std::size_t> explored;  ///< explored cells (all, not only C) after each step
   /// Row-major indices of the explored cells in the order explored (the belief's log).
   std::vector<std::uint32_t> explored_log;
+
+ private:
+  viewer::DecisionRecorder recorder_;
 };
 
 struct EpisodeOutput {
