@@ -237,6 +237,17 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     }
     g.planned = c.planned;
     g.episodes = c.episodes;
+    std::vector<const ResultRow*> succeeded;
+    for (const ResultRow* row : c.rows) {
+      if (row->success()) succeeded.push_back(row);
+    }
+    std::sort(succeeded.begin(), succeeded.end(), [](const ResultRow* a, const ResultRow* b) {
+      return std::tie(a->steps, a->job_key) < std::tie(b->steps, b->job_key);
+    });
+    if (!succeeded.empty()) {
+      g.median_job = succeeded[(succeeded.size() - 1) / 2]->job_key;
+      g.longest_job = succeeded.back()->job_key;
+    }
     g.failed = c.failed;
     g.failed_by_status = c.failed_by_status;
     if (c.episodes > 0) {
@@ -355,6 +366,12 @@ Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 }  // namespace
 
+std::string replayFolder(const std::string& key) {
+  std::string folder = key;
+  std::replace(folder.begin(), folder.end(), '/', '_');
+  return "replays/" + folder;
+}
+
 std::string reportMarkdown(const Report& r) {
   std::ostringstream out;
   const std::string level = fixed(100 * r.level, 0) + " %";
@@ -450,6 +467,21 @@ std::string reportMarkdown(const Report& r) {
              "their bracket is wider than it could be, and may differ on another machine.\n";
     }
   }
+  out << "\n## Replays\n\n"
+      << "Two episodes of each row, decision by decision in the browser: the successful episode "
+         "with the median steps and the one with the most. The links open once the replay is "
+         "written: `scout experiment replay "
+      << r.database
+      << " --job KEY --out REPORT/replays/FOLDER` (REPORT: this report's folder; docs/viewer.md)."
+         "\n\n| map set | size | planner | median episode | most steps |\n|---|---|---|---|---|\n";
+  const auto link = [](const std::string& key) {
+    return key.empty() ? std::string("-")
+                       : "[`" + key + "`](" + replayFolder(key) + "/replay.html)";
+  };
+  for (const GroupStats& g : r.rows) {
+    out << "| " << g.map_set << " | " << g.map_group << " | " << g.planner << " | "
+        << link(g.median_job) << " | " << link(g.longest_job) << " |\n";
+  }
   return out.str();
 }
 
@@ -523,6 +555,7 @@ std::string reportJson(const Report& r) {
                        {"95", number(g.steps_to[1])},
                        {"99", number(g.steps_to[2])}};
     row["decisions"] = number(g.decisions);
+    row["replay_jobs"] = {{"median", g.median_job}, {"most_steps", g.longest_job}};
     row["wall_ms"] = number(g.wall_ms);
     if (!g.baseline.empty()) {
       Json c;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -253,6 +254,34 @@ TEST(ReportTest, WritesTablesAndExplainsMissingMatplotlib) {
   const nlohmann::json j = nlohmann::json::parse(json);
   EXPECT_EQ(j["rows"][1]["comparison"]["baseline"], "b");
   EXPECT_NEAR(j["rows"][1]["comparison"]["s"].get<double>(), 25.0 / 3, 1e-9);
+}
+
+// report.md links two episodes of each row to their replays: the successful
+// episode with the median steps and the one with the most.
+TEST(ReportTest, LinksMedianAndLongestEpisodesToReplays) {
+  TempFolder dir;
+  makeFixture(dir / "r.sqlite");
+  const ResultStore store(dir / "r.sqlite", ResultStore::Mode::ReadOnly);
+  const Report report = buildReport(store);
+  const std::vector<ResultRow> rows = store.results();
+  const std::string md = reportMarkdown(report);
+  EXPECT_NE(md.find("## Replays"), std::string::npos) << md;
+  for (const GroupStats& g : report.rows) {
+    std::vector<std::pair<std::int64_t, std::string>> steps;
+    for (const ResultRow& r : rows) {
+      if (r.planner == g.planner && r.map_group == g.map_group && r.success()) {
+        steps.emplace_back(r.steps, r.job_key);
+      }
+    }
+    ASSERT_FALSE(steps.empty());
+    std::sort(steps.begin(), steps.end());
+    EXPECT_EQ(g.median_job, steps[(steps.size() - 1) / 2].second);
+    EXPECT_EQ(g.longest_job, steps.back().second);
+    EXPECT_NE(md.find("(" + replayFolder(g.median_job) + "/replay.html)"), std::string::npos);
+    EXPECT_EQ(replayFolder(g.median_job).find('/', 8), std::string::npos);
+  }
+  const nlohmann::json j = nlohmann::json::parse(reportJson(report));
+  EXPECT_EQ(j["rows"][0]["replay_jobs"]["median"], report.rows[0].median_job);
 }
 
 }  // namespace

@@ -48,13 +48,28 @@ export class CoverageChart {
     this.plot = new uPlot(opts, data, host);
   }
 
+  /** Moves the cursor line (a positioned element: the curves are not redrawn). */
   setStep(step: number): void {
     this.step = step;
-    this.plot.redraw(false, false);
+    this.placeCursor();
+  }
+
+  private cursor: HTMLDivElement | null = null;
+
+  private placeCursor(): void {
+    const u = this.plot;
+    if (!this.cursor) {
+      this.cursor = document.createElement("div");
+      this.cursor.className = "step-cursor";
+      this.cursor.style.cssText = "position:absolute;top:0;bottom:0;width:2px;background:#111;pointer-events:none";
+      u.over.append(this.cursor);
+    }
+    this.cursor.style.left = `${Math.round(u.valToPos(this.step, "x")) - 1}px`;
   }
 
   resize(width: number): void {
     this.plot.setSize({ width: Math.max(300, width), height: 200 });
+    this.placeCursor();
   }
 
   private drawMarks(u: uPlot, replay: Replay): void {
@@ -79,14 +94,6 @@ export class CoverageChart {
         ctx.fillText(m.label, x + 2 * dpr, top + (12 + 11 * i) * dpr);
       }
     });
-    const x = u.valToPos(this.step, "x", true);
-    ctx.setLineDash([]);
-    ctx.strokeStyle = "#111";
-    ctx.lineWidth = 1.5 * dpr;
-    ctx.beginPath();
-    ctx.moveTo(x, top);
-    ctx.lineTo(x, top + height);
-    ctx.stroke();
     ctx.restore();
   }
 }

@@ -62,17 +62,17 @@ export interface Decision {
 export class Decisions {
   readonly count: number;
   readonly steps: Int32Array;
-  private readonly agent: number[];
-  private readonly chosen: number[];
-  private readonly flags: number[];
+  private readonly agent: Float64Array;
+  private readonly chosen: Float64Array;
+  private readonly flags: Float64Array;
   private readonly sampledAt: Uint32Array;
-  private readonly sampled: number[];
+  private readonly sampled: Float64Array;
   private readonly addedAt: Uint32Array;
-  private readonly added: number[];
+  private readonly added: Float64Array;
   private readonly removedAt: Uint32Array;
-  private readonly removed: number[];
+  private readonly removed: Float64Array;
   private readonly candidateAt: Uint32Array;
-  private readonly point: number[];
+  private readonly point: Float64Array;
   private readonly paths: string[];
   private readonly checkpoints = new Map<number, Uint32Array>();
   private cache: { k: number; d: Decision } | null = null;
@@ -80,12 +80,12 @@ export class Decisions {
 
   constructor(private readonly raw: RawDecisions, private readonly width: number, name: string) {
     this.count = raw.count;
-    const column = (key: keyof RawDecisions, n: number): number[] => {
+    const column = (key: keyof RawDecisions, n: number): Float64Array => {
       const v = varints(raw[key] as string);
       if (v.length !== n) throw new ReplayError(`episode ${name}: decisions.${key} holds ${v.length} values, ${n} expected`);
       return v;
     };
-    const prefix = (counts: number[]): Uint32Array => {
+    const prefix = (counts: Float64Array): Uint32Array => {
       const at = new Uint32Array(counts.length + 1);
       for (let k = 0; k < counts.length; k++) at[k + 1] = at[k] + counts[k];
       return at;
@@ -115,7 +115,7 @@ export class Decisions {
   }
 
   /** The cells of a sorted list stored as the first value, then the gaps. */
-  private cells(values: number[], from: number, to: number): number[] {
+  private cells(values: Float64Array, from: number, to: number): number[] {
     const out: number[] = [];
     let v = 0;
     for (let i = from; i < to; i++) { v = i === from ? values[i] : v + values[i]; out.push(v); }
@@ -182,6 +182,8 @@ export interface Episode {
   order: Uint32Array;              // explored cells in step order
   offsets: Uint32Array;            // order[offsets[s - 1] .. offsets[s]) are new at step s
   covered: Uint32Array;            // explored cells of C after each step, counted here
+  visits: Uint32Array;             // cells in the order first visited
+  visitOffsets: Uint32Array;       // visits[visitOffsets[s - 1] .. visitOffsets[s]) first visited at step s
   decisions: Decisions;
   decisionAt: Int32Array;          // index of the decision in force at each step, -1 before
   milestones: { label: string; step: number }[];
@@ -198,24 +200,44 @@ export interface Replay {
 
 export class ReplayError extends Error {}
 
+const BASE64 = (() => {
+  const t = new Uint8Array(256).fill(255);
+  const a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  for (let i = 0; i < a.length; i++) t[a.charCodeAt(i)] = i;
+  return t;
+})();
+
+/** Base64 to bytes, without atob's intermediate string (replays reach tens of MB). */
 function bytes(text: string): Uint8Array {
-  const bin = atob(text);
-  const out = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
-  return out;
+  let n = text.length;
+  while (n > 0 && text.charCodeAt(n - 1) === 61) n--;  // '='
+  const out = new Uint8Array(Math.floor((n * 3) / 4));
+  let o = 0, buf = 0, bits = 0;
+  for (let i = 0; i < n; i++) {
+    const v = BASE64[text.charCodeAt(i)];
+    if (v === 255) throw new ReplayError(`'${text[i]}' is not base64`);
+    buf = ((buf << 6) | v) & 0xffffff;
+    bits += 6;
+    if (bits >= 8) { bits -= 8; out[o++] = (buf >> bits) & 0xff; }
+  }
+  return out.subarray(0, o);
 }
 
-export function varints(text: string): number[] {
+/** LEB128 varints (base64) as numbers. */
+export function varints(text: string): Float64Array {
   const b = bytes(text);
-  const out: number[] = [];
-  let v = 0;
-  let scale = 1;
+  let count = 0;
+  for (let i = 0; i < b.length; i++) count += (b[i] & 0x80) === 0 ? 1 : 0;
+  const out = new Float64Array(count);
+  let v = 0, scale = 1, k = 0;
   for (let i = 0; i < b.length; i++) {
-    v += (b[i] & 0x7f) * scale;
-    if (b[i] & 0x80) {
+    const x = b[i];
+    if (x < 0x80 && scale === 1) { out[k++] = x; continue; }
+    v += (x & 0x7f) * scale;
+    if (x & 0x80) {
       scale *= 128;
     } else {
-      out.push(v);
+      out[k++] = v;
       v = 0;
       scale = 1;
     }
@@ -288,6 +310,14 @@ function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
   if (at !== gaps.length) throw new ReplayError(`episode ${raw.name}: explored cells left over`);
 
   const decisions = new Decisions(raw.decisions, r.width, raw.name);
+  const seen = new Uint8Array(r.truth.length);
+  const visitList: number[] = [];
+  const visitOffsets = new Uint32Array(steps + 1);
+  for (let s = 0; s <= steps; s++) {
+    const i = ys[s] * r.width + xs[s];
+    if (!seen[i]) { seen[i] = 1; visitList.push(i); }
+    visitOffsets[s] = visitList.length;
+  }
   const decisionAt = new Int32Array(steps + 1).fill(-1);
   let k = -1;
   for (let s = 0; s <= steps; s++) {
@@ -301,6 +331,7 @@ function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
   ].filter((m): m is { label: string; step: number } => m.step !== null && m.step !== undefined);
   return {
     name: raw.name, meaning: raw.score_meaning, steps, xs, ys, order, offsets, covered,
+    visits: Uint32Array.from(visitList), visitOffsets,
     decisions, decisionAt, milestones, summary: raw.summary,
   };
 }

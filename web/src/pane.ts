@@ -33,7 +33,10 @@ export class Pane {
   private readonly image: ImageData;
   private readonly pixels: Uint32Array;
   private readonly explored: Uint8Array;
-  private lut = new Uint32Array(16);
+  private readonly visited: Uint8Array;
+  /** Long episodes draw the path so far as cells of the image, not as a line of every step. */
+  private readonly pixelTrail: boolean;
+  private lut = new Uint32Array(32);
   private shown = 0;          // the step the offscreen image shows
   step = 0;
   hovered = -1;               // candidate under the pointer (table row or map)
@@ -82,6 +85,11 @@ export class Pane {
     this.image = ctx.createImageData(width, height);
     this.pixels = new Uint32Array(this.image.data.buffer);
     this.explored = new Uint8Array(width * height);
+    this.visited = new Uint8Array(width * height);
+    this.pixelTrail = episode.steps > 20000;
+    // Step 0 shows the first scan and the start cell.
+    for (let k = 0; k < episode.offsets[0]; k++) this.explored[episode.order[k]] = 1;
+    for (let k = 0; k < episode.visitOffsets[0]; k++) this.visited[episode.visits[k]] = 1;
     this.bindPointer();
   }
 
@@ -95,16 +103,18 @@ export class Pane {
 
   private rebuildLut(): void {
     const L = this.layers;
-    for (let key = 0; key < 16; key++) {
-      const state = key >> 2;   // 0 unknown, 1 free, 2 occupied (truth)
-      const known = (key >> 1) & 1;
-      const inC = key & 1;
+    for (let key = 0; key < 32; key++) {
+      const state = key >> 3;   // 0 unknown, 1 free, 2 occupied (truth)
+      const known = (key >> 2) & 1;
+      const inC = (key >> 1) & 1;
+      const visited = key & 1;
       let c: Rgb = UNKNOWN;
       if (L.belief && known) c = state === 2 ? OCCUPIED : FREE;
       else if (L.truth) c = state === 2 ? (L.belief ? TRUTH_OCCUPIED : OCCUPIED)
                                         : state === 1 ? (L.belief ? TRUTH_FREE : FREE) : UNKNOWN;
       if (L.explored && known) c = mix(c, EXPLORED_TINT, 0.35);
       if (L.coverable && inC) c = mix(c, COVERABLE_TINT, 0.3);
+      if (L.trail && this.pixelTrail && visited) c = [220, 38, 38];
       this.lut[key] = (255 << 24) | (Math.round(c[2]) << 16) | (Math.round(c[1]) << 8) | Math.round(c[0]);
     }
   }
@@ -114,25 +124,57 @@ export class Pane {
     const px = this.pixels;
     const ex = this.explored;
     const lut = this.lut;
-    for (let i = 0; i < px.length; i++) px[i] = lut[(truth[i] << 2) | (ex[i] << 1) | coverable[i]];
+    const vis = this.visited;
+    for (let i = 0; i < px.length; i++) px[i] = lut[(truth[i] << 3) | (ex[i] << 2) | (coverable[i] << 1) | vis[i]];
   }
 
+  // The rectangle of cells repainted since the last upload to the offscreen canvas.
+  private dirty = { x0: Infinity, y0: Infinity, x1: -1, y1: -1 };
+
   private paintCell(i: number): void {
-    this.pixels[i] = this.lut[(this.replay.truth[i] << 2) | (this.explored[i] << 1) | this.replay.coverable[i]];
+    const w = this.replay.width;
+    const x = i % w;
+    const y = (i - x) / w;
+    const d = this.dirty;
+    if (x < d.x0) d.x0 = x;
+    if (x > d.x1) d.x1 = x;
+    if (y < d.y0) d.y0 = y;
+    if (y > d.y1) d.y1 = y;
+    this.pixels[i] = this.lut[(this.replay.truth[i] << 3) | (this.explored[i] << 2) | (this.replay.coverable[i] << 1) | this.visited[i]];
   }
 
   /** Brings the explored mask from the shown step to `step`, touching only the cells that change. */
   private advance(step: number): void {
     const e = this.episode;
     const s = Math.min(step, e.steps);
-    if (this.lut[0] === 0) { this.rebuildLut(); this.repaintAll(); }
+    if (this.lut[0] === 0) {
+      this.rebuildLut();
+      this.repaintAll();
+      this.off.getContext("2d")!.putImageData(this.image, 0, 0);
+    }
     if (s > this.shown) {
       for (let k = e.offsets[this.shown]; k < e.offsets[s]; k++) { this.explored[e.order[k]] = 1; this.paintCell(e.order[k]); }
     } else if (s < this.shown) {
       for (let k = e.offsets[s]; k < e.offsets[this.shown]; k++) { this.explored[e.order[k]] = 0; this.paintCell(e.order[k]); }
     }
+    if (s > this.shown) {
+      for (let k = e.visitOffsets[this.shown]; k < e.visitOffsets[s]; k++) { this.visited[e.visits[k]] = 1; this.paintCell(e.visits[k]); }
+    } else if (s < this.shown) {
+      for (let k = e.visitOffsets[s]; k < e.visitOffsets[this.shown]; k++) { this.visited[e.visits[k]] = 0; this.paintCell(e.visits[k]); }
+    }
     this.shown = s;
-    this.off.getContext("2d")!.putImageData(this.image, 0, 0);
+    const d = this.dirty;
+    if (d.x1 >= d.x0) {
+      this.off.getContext("2d")!.putImageData(this.image, 0, 0, d.x0, d.y0, d.x1 - d.x0 + 1, d.y1 - d.y0 + 1);
+      this.dirty = { x0: Infinity, y0: Infinity, x1: -1, y1: -1 };
+    }
+  }
+
+  /** Explored cells in the image now (the test compares it with trajectory.csv). */
+  exploredShown(): number {
+    let n = 0;
+    for (let i = 0; i < this.explored.length; i++) n += this.explored[i];
+    return n;
   }
 
   /** The step actually shown (an episode shorter than the timeline stays at its end). */
@@ -279,7 +321,7 @@ export class Pane {
     const L = this.layers;
     const d = this.decision;
     const lw = Math.max(1.5, Math.min(c * 0.35, 4));
-    if (L.trail && s > 0) {
+    if (L.trail && s > 0 && !this.pixelTrail) {
       ctx.strokeStyle = "rgba(220, 38, 38, 0.8)";
       ctx.lineWidth = lw;
       ctx.lineJoin = "round";

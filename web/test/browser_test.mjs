@@ -151,9 +151,13 @@ try {
   const label = await page.$eval("#coverage-0", (e) => e.textContent);
   const pct = ((100 * curve[N]) / summary.result.coverable_cells).toFixed(2);
   check(label.includes(`${pct} %`), `the coverage text says ${pct} % (${label})`);
-  for (const s of [0, 1, 7, summary.result.steps]) {
+  // trajectory.csv: step,x,y,explored,covered
+  const csv = readFileSync(path.join(single, "trajectory.csv"), "utf8").trim().split("\n").slice(1).map((l) => l.split(",").map(Number));
+  for (const s of [0, 1, 7, N, 7, 0, summary.result.steps]) {
     await page.evaluate((t) => window.scoutViewer.setStep(t), s);
     check(await covered(page, 0) === curve[s], `coverage at step ${s} = ${curve[s]}`);
+    const shown = await page.evaluate(() => window.scoutViewer.pane(0));
+    check(shown.explored === csv[s][3], `the map shows ${csv[s][3]} explored cells at step ${s} (trajectory.csv)`);
   }
   await page.evaluate((t) => window.scoutViewer.setStep(t), N);
   await page.keyboard.press("ArrowRight");
@@ -272,12 +276,18 @@ try {
   await bad.page.close();
 
   // --- scout view: serves a replay over HTTP ----------------------------------
+  // --levine MAP: a Levine episode (nearest frontier, about a minute), served
+  // by scout view; --levine-dir DIR: one written before.
+  let levine = args["levine-dir"];
   if (args.levine) {
-    const levine = path.join(out, "levine");
+    levine = path.join(out, "levine");
     measured.levine_run_s = run(["run", "--map", args.levine, "--planner", "nearest", "--out", levine, "--quiet", "--no-gif", "--snapshots", "end"]);
+  }
+  if (levine) {
+    args.levine = levine;
     measured.replay_levine_bytes = statSync(path.join(levine, "replay.html")).size;
   }
-  const served = args.levine ? path.join(out, "levine") : big;
+  const served = levine ?? big;
   const port = 18000 + (process.pid % 1000);
   const server = spawn(scout, ["view", served, "--port", String(port)], { stdio: ["ignore", "pipe", "inherit"] });
   try {

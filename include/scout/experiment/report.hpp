@@ -86,7 +86,16 @@ struct GroupStats {
   MeanInterval difference;  ///< per-map mu_b - mu_v [steps]
   WilcoxonResult wilcoxon;  ///< on the per-map means, baseline minus variant
   OptimumRatios optimum;    ///< maps = 0 when the database holds no optima
+  /// The job keys of the successful episodes with the median and with the most
+  /// steps ("" when none): the episodes report.md links to their replays
+  /// (`scout experiment replay`, docs/viewer.md).
+  std::string median_job;
+  std::string longest_job;
 };
+
+/// The folder, relative to the report's, where report.md expects the replay of
+/// job `key` ("replays/" and the key with '/' as '_').
+std::string replayFolder(const std::string& key);
 
 /// Coverage-vs-step band of a planner on a group: at each sampled step, the
 /// mean and the 10 % / 90 % quantiles over episodes of the covered percentage
