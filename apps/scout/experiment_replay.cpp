@@ -85,7 +85,7 @@ void replayJob(const ReplayCli& o) {
   const run::EpisodeOutput out{map.truth,           record,
                                trace.decisions,     trace.explored,
                                config.world.sensor, &trace.explored_log,
-                               params.connectivity, spec.label};
+                               params.connectivity, spec.config.name};
   const auto written = run::writeEpisodeFiles(o.out, out, pictures, parameters);
   if (!o.quiet) {
     std::cout << o.job << ": " << (record.success() ? "coverage complete" : record.failure)

@@ -150,6 +150,66 @@ TEST_F(Cli, RunCompareWritesTheSideBySideFigure) {
   EXPECT_TRUE(fs::exists(dir_ / "c" / "nearest" / "summary.json"));
 }
 
+// replay.html: written by run and by run --compare (one for all planners),
+// the same bytes for the same seed, and left out with --no-replay.
+TEST_F(Cli, RunWritesADeterministicReplay) {
+  const std::string args = "run --size 30 --seed 4 --quiet --no-gif --snapshots end --out ";
+  ASSERT_EQ(scout(args + path("a")).exit_code, 0);
+  ASSERT_EQ(scout(args + path("b")).exit_code, 0);
+  const std::string a = slurp(dir_ / "a" / "replay.html");
+  EXPECT_NE(a.find("id=\"scout-replay\""), std::string::npos);
+  EXPECT_EQ(a, slurp(dir_ / "b" / "replay.html"));
+  ASSERT_EQ(scout(args + path("n") + " --no-replay").exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "n" / "replay.html"));
+  const Result c =
+      scout("run --size 24 --seed 5 --compare paper nearest --no-gif --quiet --out " + path("c"));
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const std::string both = slurp(dir_ / "c" / "replay.html");
+  EXPECT_NE(both.find("\"name\":\"paper\""), std::string::npos);
+  EXPECT_NE(both.find("\"name\":\"nearest\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "c" / "nearest" / "replay.html"));
+}
+
+// scout view refuses what it cannot serve, naming the file.
+TEST_F(Cli, ViewRefusesAMissingOrForeignFile) {
+  const Result missing = scout("view " + path("nothing"));
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("replay.html"), std::string::npos) << missing.output;
+  std::ofstream(dir_ / "page.html") << "<html></html>";
+  const Result foreign = scout("view " + path("page.html"));
+  EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
+  EXPECT_NE(foreign.output.find("page.html: no replay data"), std::string::npos) << foreign.output;
+  ASSERT_EQ(
+      scout("run --size 20 --seed 2 --quiet --no-gif --snapshots end --out " + path("r")).exit_code,
+      0);
+  const Result port = scout("view " + path("r") + " --port 0");
+  EXPECT_EQ(port.exit_code, 2) << port.output;
+  EXPECT_NE(port.output.find("--port"), std::string::npos) << port.output;
+}
+
+// experiment replay runs a stored job again: the same steps as stored, and the
+// files of scout run with replay.html.
+TEST_F(Cli, ExperimentReplayRerunsAStoredJob) {
+  std::ofstream(dir_ / "e.toml")
+      << "episodes = 2\n[[map_sets]]\nname = \"rect\"\ngenerator = \"rectangles\"\nsize = 24\n"
+         "count = 2\nbase_seed = 3\n[[planners]]\nname = \"cu\"\nplanner = \"cost-utility\"\n";
+  const Result run =
+      scout("experiment run " + path("e.toml") + " --db " + path("e.sqlite") + " -j 1 -q");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Result replay = scout("experiment replay " + path("e.sqlite") +
+                              " --job rect/24x24/1/cu/1 --no-gif --out " + path("job"));
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("(as stored)"), std::string::npos) << replay.output;
+  EXPECT_TRUE(fs::exists(dir_ / "job" / "replay.html"));
+  const auto summary = nlohmann::json::parse(slurp(dir_ / "job" / "summary.json"));
+  EXPECT_EQ(summary["experiment"]["job"], "rect/24x24/1/cu/1");
+  EXPECT_TRUE(summary["result"]["success"].get<bool>());
+  const Result unknown = scout("experiment replay " + path("e.sqlite") +
+                               " --job rect/24x24/9/cu/1 --out " + path("none"));
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("no job 'rect/24x24/9/cu/1'"), std::string::npos) << unknown.output;
+}
+
 struct BadRun {
   const char* args;
   const char* expected;
