@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -80,14 +79,23 @@ std::string runLengths(const Grid<T>& grid) {
   return encodeVarints(runs);
 }
 
-// Integers as integers, other values at 9 significant digits (a float's
-// precision: H3 comes from a float model; the rest is shown at 3 decimals).
-nlohmann::ordered_json compactNumber(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  if (v == std::trunc(v) && std::fabs(v) < 9.0e15) return static_cast<std::int64_t>(v);
+// A number column as text, comma separated: integers as integers, other
+// values at 9 significant digits (a float's precision: H3 comes from a float
+// model; the page shows 3 decimals), "NaN" for what is not finite.
+void appendNumber(std::string& to, double v) {
+  if (!to.empty()) to += ',';
   std::array<char, 32> text{};
-  std::snprintf(text.data(), text.size(), "%.9g", v);
-  return std::strtod(text.data(), nullptr);
+  std::to_chars_result r{};
+  if (!std::isfinite(v)) {
+    to += "NaN";
+    return;
+  }
+  if (v == std::trunc(v) && std::fabs(v) < 9.0e15) {
+    r = std::to_chars(text.data(), text.data() + text.size(), static_cast<std::int64_t>(v));
+  } else {
+    r = std::to_chars(text.data(), text.data() + text.size(), v, std::chars_format::general, 9);
+  }
+  to.append(text.data(), r.ptr);
 }
 
 nlohmann::ordered_json cellPair(Cell c) { return nlohmann::ordered_json::array({c.x, c.y}); }
@@ -138,11 +146,7 @@ nlohmann::ordered_json episodeJson(const OccupancyGrid& truth, const ReplayEpiso
   // and their values one after the other.
   std::vector<std::uint64_t> steps, agents, chosen, flags, sampled_counts, sampled, added_counts,
       added, removed_counts, removed, candidate_counts, points;
-  nlohmann::ordered_json h1 = nlohmann::ordered_json::array();
-  nlohmann::ordered_json h2 = nlohmann::ordered_json::array();
-  nlohmann::ordered_json h3 = nlohmann::ordered_json::array();
-  nlohmann::ordered_json h4 = nlohmann::ordered_json::array();
-  nlohmann::ordered_json score = nlohmann::ordered_json::array();
+  std::string h1, h2, h3, h4, score;
   std::string paths;
   const auto index = [width](Cell c) {
     return static_cast<std::uint64_t>(c.y) * width + static_cast<std::uint64_t>(c.x);
@@ -168,11 +172,11 @@ nlohmann::ordered_json episodeJson(const OccupancyGrid& truth, const ReplayEpiso
     candidate_counts.push_back(d.candidates.size());
     for (const CandidateRecord& c : d.candidates) {
       points.push_back(index(c.point));
-      h1.push_back(compactNumber(c.h1));
-      h2.push_back(compactNumber(c.h2));
-      h3.push_back(compactNumber(c.h3));
-      h4.push_back(compactNumber(c.h4));
-      score.push_back(compactNumber(c.score));
+      appendNumber(h1, c.h1);
+      appendNumber(h2, c.h2);
+      appendNumber(h3, c.h3);
+      appendNumber(h4, c.h4);
+      appendNumber(score, c.score);
       if (!paths.empty() || points.size() > 1) paths += ' ';
       paths += c.moves;
     }

@@ -148,7 +148,9 @@ struct Columns {
       ints[key] = decodeVarints(d[key].get<std::string>());
     }
     for (const char* key : {"h1", "h2", "h3", "h4", "score"}) {
-      numbers[key] = d[key].get<std::vector<double>>();
+      std::istringstream text(d[key].get<std::string>());
+      std::string value;
+      while (std::getline(text, value, ',')) numbers[key].push_back(std::stod(value));
     }
     std::istringstream in(d["paths"].get<std::string>());
     std::string path;

@@ -21,7 +21,7 @@ export interface RawDecisions {
   frontier_added_counts: string; frontier_added: string;
   frontier_removed_counts: string; frontier_removed: string;
   candidate_counts: string; point: string;
-  h1: number[]; h2: number[]; h3: number[]; h4: number[]; score: number[];
+  h1: string; h2: string; h3: string; h4: string; score: string;  // comma-separated numbers
   paths: string;
 }
 
@@ -74,11 +74,12 @@ export class Decisions {
   private readonly candidateAt: Uint32Array;
   private readonly point: Float64Array;
   private readonly paths: string[];
+  private readonly terms: { h1: Float64Array; h2: Float64Array; h3: Float64Array; h4: Float64Array; score: Float64Array };
   private readonly checkpoints = new Map<number, Uint32Array>();
   private cache: { k: number; d: Decision } | null = null;
   private walk: { k: number; set: Set<number> } | null = null;
 
-  constructor(private readonly raw: RawDecisions, private readonly width: number, name: string) {
+  constructor(raw: RawDecisions, private readonly width: number, name: string) {
     this.count = raw.count;
     const column = (key: keyof RawDecisions, n: number): Float64Array => {
       const v = varints(raw[key] as string);
@@ -108,9 +109,12 @@ export class Decisions {
     const m = this.candidateAt[n];
     this.point = column("point", m);
     this.paths = m === 0 ? [] : raw.paths.split(" ");
-    for (const key of ["h1", "h2", "h3", "h4", "score"] as const) {
-      if (raw[key].length !== m) throw new ReplayError(`episode ${name}: decisions.${key} holds ${raw[key].length} values, ${m} expected`);
-    }
+    const numbers = (key: "h1" | "h2" | "h3" | "h4" | "score"): Float64Array => {
+      const v = m === 0 ? new Float64Array(0) : Float64Array.from(raw[key].split(","), Number);
+      if (v.length !== m) throw new ReplayError(`episode ${name}: decisions.${key} holds ${v.length} values, ${m} expected`);
+      return v;
+    };
+    this.terms = { h1: numbers("h1"), h2: numbers("h2"), h3: numbers("h3"), h4: numbers("h4"), score: numbers("score") };
     if (this.paths.length !== m) throw new ReplayError(`episode ${name}: ${this.paths.length} paths for ${m} candidates`);
   }
 
@@ -149,7 +153,7 @@ export class Decisions {
   get(k: number): Decision {
     if (this.cache && this.cache.k === k) return this.cache.d;
     const w = this.width;
-    const r = this.raw;
+    const r = this.terms;
     const ax = this.agent[k] % w;
     const ay = Math.floor(this.agent[k] / w);
     const sampled: number[] = [];

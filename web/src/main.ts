@@ -24,6 +24,7 @@ interface TestApi {
   measureScrub: (frames: number) => Promise<number>;
   openMs: number;
   scriptMs: number;
+  timings: Record<string, number>;
 }
 
 declare global {
@@ -242,7 +243,7 @@ function start(): void {
     ready: false, error: null, step: () => 0, setStep: () => {}, maxStep: () => 0, pick: () => {},
     pane: () => ({ decision: -1, selected: -1, path: [], covered: 0, frontier: [], explored: 0 }), setLayer: () => {},
     chartSeries: () => [],
-    measureScrub: () => Promise.resolve(0), openMs: 0, scriptMs: 0,
+    measureScrub: () => Promise.resolve(0), openMs: 0, scriptMs: 0, timings: {},
   };
   window.scoutViewer = api;
   const style = el("style");
@@ -252,8 +253,13 @@ function start(): void {
   try {
     const source = document.getElementById("scout-replay");
     if (!source || !source.textContent) throw new Error("this page holds no replay data (script#scout-replay)");
-    const replay = decodeReplay(JSON.parse(source.textContent) as RawReplay);
+    const t1 = performance.now();
+    const raw = JSON.parse(source.textContent) as RawReplay;
+    const t2 = performance.now();
+    const replay = decodeReplay(raw);
+    const t3 = performance.now();
     const app = new App(root, replay);
+    api.timings = { before_script_ms: t0, parse_ms: t2 - t1, decode_ms: t3 - t2, build_ms: performance.now() - t3 };
     Object.assign(api, {
       step: () => app.current,
       setStep: (s: number) => app.setStep(s),

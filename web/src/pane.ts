@@ -114,7 +114,7 @@ export class Pane {
                                         : state === 1 ? (L.belief ? TRUTH_FREE : FREE) : UNKNOWN;
       if (L.explored && known) c = mix(c, EXPLORED_TINT, 0.35);
       if (L.coverable && inC) c = mix(c, COVERABLE_TINT, 0.3);
-      if (L.trail && this.pixelTrail && visited) c = [220, 38, 38];
+      if (L.trail && this.pixelTrail && visited) c = mix(c, [220, 38, 38], 0.45);
       this.lut[key] = (255 << 24) | (Math.round(c[2]) << 16) | (Math.round(c[1]) << 8) | Math.round(c[0]);
     }
   }

@@ -74,6 +74,8 @@ function decisionsOf(data, ep) {
     ["step", "agent", "chosen", "sampled_counts", "sampled", "frontier_added_counts", "frontier_added",
      "frontier_removed_counts", "frontier_removed", "candidate_counts", "point"].map(col);
   const paths = point.length === 0 ? [] : c.paths.split(" ");
+  const num = (k) => (point.length === 0 ? [] : c[k].split(",").map(Number));
+  const [h1, h2, h3, h4, score] = ["h1", "h2", "h3", "h4", "score"].map(num);
   const out = [];
   let step = 0, at = [0, 0, 0, 0];
   const frontier = new Set();
@@ -85,7 +87,7 @@ function decisionsOf(data, ep) {
     const candidates = [];
     for (let j = 0; j < cc[k]; j++, at[3]++) {
       const i = at[3];
-      candidates.push([point[i] % w, Math.floor(point[i] / w), c.h1[i], c.h2[i], c.h3[i], c.h4[i], c.score[i], paths[i]]);
+      candidates.push([point[i] % w, Math.floor(point[i] / w), h1[i], h2[i], h3[i], h4[i], score[i], paths[i]]);
     }
     at[0] += sc[k];
     out.push({ step, agent: [agent[k] % w, Math.floor(agent[k] / w)], chosen: chosen[k] - 1, candidates,
@@ -303,6 +305,7 @@ try {
     check(viewed !== null && await viewed.page.evaluate(() => window.scoutViewer.ready), "the served replay opens");
     measured[args.levine ? "open_levine_view_ms" : "open_200x200_view_ms"] = viewed.ms;
     measured[args.levine ? "open_levine_view_page_ms" : "open_200x200_view_page_ms"] = await viewed.page.evaluate(() => window.scoutViewer.openMs);
+    measured[args.levine ? "open_levine_view_parts" : "open_200x200_view_parts"] = await viewed.page.evaluate(() => window.scoutViewer.timings);
     if (args.levine) {
       await viewed.page.evaluate(() => window.scoutViewer.setStep(Math.floor(window.scoutViewer.maxStep() / 2)));
       await viewed.page.screenshot({ path: path.join(out, "levine.png") });

@@ -7,7 +7,8 @@
 /// the belief as the cells newly explored at each step (the explored cells'
 /// states are the truth's), each decision's frontier as the cells added to and
 /// removed from the previous one's, the trajectory and every path as one
-/// character per step, candidate terms at 9 significant digits. Integer lists
+/// character per step, candidate terms as comma-separated text at 9 significant
+/// digits. Integer lists
 /// are LEB128 varints in base64. The same episode gives the same bytes.
 
 #include <cstdint>
