@@ -53,6 +53,30 @@ export interface Decision {
   candidates: Candidate[];
 }
 
+/** Fields of a delimited text, found by one scan and cut out when asked for. */
+class Fields {
+  private readonly starts: Uint32Array;
+  readonly length: number;
+  constructor(private readonly text: string, separator: string, count: number) {
+    const sep = separator.charCodeAt(0);
+    this.starts = new Uint32Array(count + 1);
+    let k = 0;
+    if (count > 0) {
+      for (let i = 0; i < text.length; i++) {
+        if (text.charCodeAt(i) === sep) {
+          if (++k > count - 1) break;
+          this.starts[k] = i + 1;
+        }
+      }
+      k++;
+    }
+    this.length = k;
+    this.starts[count] = text.length + 1;
+  }
+  get(i: number): string { return this.text.slice(this.starts[i], this.starts[i + 1] - 1); }
+  number(i: number): number { return Number(this.get(i)); }
+}
+
 /**
  * An episode's decisions, kept as the stored columns and decoded one at a
  * time when shown (a long episode makes hundreds of thousands). The frontier
@@ -73,8 +97,8 @@ export class Decisions {
   private readonly removed: Float64Array;
   private readonly candidateAt: Uint32Array;
   private readonly point: Float64Array;
-  private readonly paths: string[];
-  private readonly terms: { h1: Float64Array; h2: Float64Array; h3: Float64Array; h4: Float64Array; score: Float64Array };
+  private readonly paths: Fields;
+  private readonly terms: { h1: Fields; h2: Fields; h3: Fields; h4: Fields; score: Fields };
   private readonly checkpoints = new Map<number, Uint32Array>();
   private cache: { k: number; d: Decision } | null = null;
   private walk: { k: number; set: Set<number> } | null = null;
@@ -108,9 +132,9 @@ export class Decisions {
     this.candidateAt = prefix(column("candidate_counts", n));
     const m = this.candidateAt[n];
     this.point = column("point", m);
-    this.paths = m === 0 ? [] : raw.paths.split(" ");
-    const numbers = (key: "h1" | "h2" | "h3" | "h4" | "score"): Float64Array => {
-      const v = m === 0 ? new Float64Array(0) : Float64Array.from(raw[key].split(","), Number);
+    this.paths = new Fields(raw.paths, " ", m);
+    const numbers = (key: "h1" | "h2" | "h3" | "h4" | "score"): Fields => {
+      const v = new Fields(raw[key], ",", m);
       if (v.length !== m) throw new ReplayError(`episode ${name}: decisions.${key} holds ${v.length} values, ${m} expected`);
       return v;
     };
@@ -162,8 +186,8 @@ export class Decisions {
     for (let i = this.candidateAt[k]; i < this.candidateAt[k + 1]; i++) {
       cands.push({
         x: this.point[i] % w, y: Math.floor(this.point[i] / w),
-        h1: r.h1[i], h2: r.h2[i], h3: r.h3[i], h4: r.h4[i], score: r.score[i], rank: 0,
-        path: moves(ax, ay, this.paths[i]),
+        h1: r.h1.number(i), h2: r.h2.number(i), h3: r.h3.number(i), h4: r.h4.number(i),
+        score: r.score.number(i), rank: 0, path: moves(ax, ay, this.paths.get(i)),
       });
     }
     const byScore = cands.map((_, i) => i).sort((a, b) => cands[b].score - cands[a].score || a - b);
@@ -264,22 +288,25 @@ function runs(text: string, n: number, what: string): Uint8Array {
 
 /** Moves ('0'..'8' = (dy + 1) * 3 + (dx + 1), or "a<x>,<y>;") from (x, y). */
 export function moves(x: number, y: number, text: string): Int32Array {
-  const out: number[] = [];
+  const out = new Int32Array(2 * text.length);
+  let n = 0;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i) - 48;
-    if (text[i] === "a") {
+    if (c >= 0 && c <= 8 && c !== 4) {
+      x += (c % 3) - 1;
+      y += ((c / 3) | 0) - 1;
+    } else if (text[i] === "a") {
       const end = text.indexOf(";", i);
+      if (end < 0) throw new ReplayError("an absolute move without ';'");
       const [ax, ay] = text.slice(i + 1, end).split(",").map(Number);
       x = ax; y = ay; i = end;
-    } else if (c >= 0 && c <= 8 && c !== 4) {
-      x += (c % 3) - 1;
-      y += Math.floor(c / 3) - 1;
     } else {
       throw new ReplayError(`'${text[i]}' is not a move`);
     }
-    out.push(x, y);
+    out[n++] = x;
+    out[n++] = y;
   }
-  return Int32Array.from(out);
+  return out.slice(0, n);
 }
 
 function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
@@ -315,12 +342,13 @@ function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
 
   const decisions = new Decisions(raw.decisions, r.width, raw.name);
   const seen = new Uint8Array(r.truth.length);
-  const visitList: number[] = [];
+  const visitList = new Uint32Array(steps + 1);
+  let visited = 0;
   const visitOffsets = new Uint32Array(steps + 1);
   for (let s = 0; s <= steps; s++) {
     const i = ys[s] * r.width + xs[s];
-    if (!seen[i]) { seen[i] = 1; visitList.push(i); }
-    visitOffsets[s] = visitList.length;
+    if (!seen[i]) { seen[i] = 1; visitList[visited++] = i; }
+    visitOffsets[s] = visited;
   }
   const decisionAt = new Int32Array(steps + 1).fill(-1);
   let k = -1;
@@ -335,7 +363,7 @@ function decodeEpisode(raw: RawEpisode, r: Replay): Episode {
   ].filter((m): m is { label: string; step: number } => m.step !== null && m.step !== undefined);
   return {
     name: raw.name, meaning: raw.score_meaning, steps, xs, ys, order, offsets, covered,
-    visits: Uint32Array.from(visitList), visitOffsets,
+    visits: visitList.slice(0, visited), visitOffsets,
     decisions, decisionAt, milestones, summary: raw.summary,
   };
 }
