@@ -173,6 +173,7 @@ add_library(scout_experiment
   src/experiment/merge.cpp
   src/experiment/statistics.cpp
   src/experiment/report.cpp
+  src/experiment/report_replays.cpp
   src/experiment/floorplans.cpp
   src/experiment/generalize.cpp
   src/experiment/dataset_design.cpp

@@ -117,7 +117,59 @@ def test_outputs_are_the_clis_files(tmp_path, scout_exe):
     rec = scout.run_episode(grid, seed=5, planner="nearest")
     written = rec.write(tmp_path / "later", snapshots="end", gif=False)
     assert sorted(p.rsplit("/", 1)[-1] for p in map(str, written)) == sorted(
-        ["trajectory.csv", f"snapshot_end_step{rec.steps}.png", "summary.json"])
+        ["trajectory.csv", f"snapshot_end_step{rec.steps}.png", "summary.json", "replay.html"])
+    assert rec.write(tmp_path / "no-replay", snapshots="", gif=False, replay=False) and not (
+        tmp_path / "no-replay" / "replay.html").exists()
+
+
+def varints(text):
+    """A replay's integer list: LEB128 varints in base64."""
+    import base64
+    out, value, shift = [], 0, 0
+    for byte in base64.b64decode(text):
+        value |= (byte & 127) << shift
+        shift += 7
+        if not byte & 128:
+            out.append(value)
+            value, shift = 0, 0
+    return out
+
+
+def replay_data(path):
+    """The JSON that replay.html embeds (include/scout/viewer/replay_document.hpp)."""
+    html = path.read_text()
+    start = html.index('<script type="application/json" id="scout-replay">')
+    start = html.index(">", start) + 1
+    return json.loads(html[start:html.index("</script>", start)])
+
+
+def test_write_replay_html(tmp_path, scout_exe):
+    """rec.write writes replay.html with every decision, as `scout run --out` does."""
+    grid = scout.generate(size=30, seed=4)
+    rec = scout.run_episode(grid, seed=4, planner="cost-utility")
+    rec.write(tmp_path / "py", snapshots="", gif=False)
+    run_cli(scout_exe, "run", "--quiet", "--size", 30, "--seed", 4, "--planner", "cost-utility",
+            "--out", tmp_path / "cli", "--snapshots", "", "--no-gif")
+    py = replay_data(tmp_path / "py" / "replay.html")
+    cli = replay_data(tmp_path / "cli" / "replay.html")
+    assert py["format"] == "scout-replay" and py["width"] == 30 and py["height"] == 30
+    episode = py["episodes"][0]
+    assert episode["name"] == "cost-utility"
+    decisions = episode["decisions"]  # column by column (docs/viewer.md)
+    assert decisions["count"] == rec.decisions
+    assert len(episode["moves"]) == rec.steps  # one move per step (unit steps)
+    chosen = varints(decisions["chosen"])  # the chosen candidate + 1
+    counts = varints(decisions["candidate_counts"])
+    assert len(chosen) == rec.decisions and all(1 <= c <= n for c, n in zip(chosen, counts))
+    assert len(decisions["score"].split(",")) == sum(counts)
+    # The same episode from Python and from the CLI: the same replay, but for the
+    # map's description (a numpy array here, a generator there).
+    for data in (py, cli):
+        data["episodes"][0]["summary"].pop("map")
+    assert py == cli
+    # Written again: the same bytes.
+    rec.write(tmp_path / "again", snapshots="", gif=False)
+    assert (tmp_path / "again" / "replay.html").read_bytes() == (tmp_path / "py" / "replay.html").read_bytes()
 
 
 BAD = [

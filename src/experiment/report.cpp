@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "report_replays.hpp"
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/io/atomic_file.hpp"
@@ -237,17 +238,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     }
     g.planned = c.planned;
     g.episodes = c.episodes;
-    std::vector<const ResultRow*> succeeded;
-    for (const ResultRow* row : c.rows) {
-      if (row->success()) succeeded.push_back(row);
-    }
-    std::sort(succeeded.begin(), succeeded.end(), [](const ResultRow* a, const ResultRow* b) {
-      return std::tie(a->steps, a->job_key) < std::tie(b->steps, b->job_key);
-    });
-    if (!succeeded.empty()) {
-      g.median_job = succeeded[(succeeded.size() - 1) / 2]->job_key;
-      g.longest_job = succeeded.back()->job_key;
-    }
+    pickReplayJobs(g, c.rows);
     g.failed = c.failed;
     g.failed_by_status = c.failed_by_status;
     if (c.episodes > 0) {
@@ -366,12 +357,6 @@ Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 }  // namespace
 
-std::string replayFolder(const std::string& key) {
-  std::string folder = key;
-  std::replace(folder.begin(), folder.end(), '/', '_');
-  return "replays/" + folder;
-}
-
 std::string reportMarkdown(const Report& r) {
   std::ostringstream out;
   const std::string level = fixed(100 * r.level, 0) + " %";
@@ -467,21 +452,7 @@ std::string reportMarkdown(const Report& r) {
              "their bracket is wider than it could be, and may differ on another machine.\n";
     }
   }
-  out << "\n## Replays\n\n"
-      << "Two episodes of each row, decision by decision in the browser: the successful episode "
-         "with the median steps and the one with the most. The links open once the replay is "
-         "written: `scout experiment replay "
-      << r.database
-      << " --job KEY --out REPORT/replays/FOLDER` (REPORT: this report's folder; docs/viewer.md)."
-         "\n\n| map set | size | planner | median episode | most steps |\n|---|---|---|---|---|\n";
-  const auto link = [](const std::string& key) {
-    return key.empty() ? std::string("-")
-                       : "[`" + key + "`](" + replayFolder(key) + "/replay.html)";
-  };
-  for (const GroupStats& g : r.rows) {
-    out << "| " << g.map_set << " | " << g.map_group << " | " << g.planner << " | "
-        << link(g.median_job) << " | " << link(g.longest_job) << " |\n";
-  }
+  out << replayLinksMarkdown(r);
   return out.str();
 }
 
