@@ -18,7 +18,7 @@ interface TestApi {
   setStep: (s: number) => void;
   maxStep: () => number;
   pick: (pane: number, k: number) => void;
-  pane: (p: number) => { decision: number; selected: number; path: number[]; covered: number; frontier: number[]; explored: number };
+  pane: (p: number) => { decision: number; selected: number; path: number[]; covered: number; frontier: number[]; explored: number; view: number[] };
   chartSeries: () => string[];
   setLayer: (name: keyof Layers, on: boolean) => void;
   measureScrub: (frames: number) => Promise<number>;
@@ -241,7 +241,7 @@ function start(): void {
   const t0 = performance.now();
   const api: TestApi = {
     ready: false, error: null, step: () => 0, setStep: () => {}, maxStep: () => 0, pick: () => {},
-    pane: () => ({ decision: -1, selected: -1, path: [], covered: 0, frontier: [], explored: 0 }), setLayer: () => {},
+    pane: () => ({ decision: -1, selected: -1, path: [], covered: 0, frontier: [], explored: 0, view: [] }), setLayer: () => {},
     chartSeries: () => [],
     measureScrub: () => Promise.resolve(0), openMs: 0, scriptMs: 0, timings: {},
   };
@@ -270,7 +270,7 @@ function start(): void {
         const hl = pane.highlighted();
         return { decision: pane.decisionIndex, selected: pane.selected, path: hl ? Array.from(hl.path) : [],
           covered: Number(pane.coverageLabel.dataset.covered), frontier: Array.from(pane.decision?.frontier ?? []),
-          explored: pane.exploredShown() };
+          explored: pane.exploredShown(), view: [pane.zoom, pane.panX, pane.panY] };
       },
       chartSeries: () => app.chart.plot.series.slice(1).map((s) => String(s.label)),
       setLayer: (name: keyof Layers, on: boolean) => app.setLayer(name, on),

@@ -253,6 +253,16 @@ try {
   }
   const series = await cmp.page.evaluate(() => window.scoutViewer.chartSeries());
   check(JSON.stringify(series) === JSON.stringify(names), `one chart with a curve per planner (${series.join(", ")})`);
+  // Zooming and panning one pane moves the others with it.
+  const box = await (await cmp.page.$("section.pane canvas.map")).boundingBox();
+  await cmp.page.mouse.move(box.x + box.width / 3, box.y + box.height / 3);
+  await cmp.page.mouse.wheel({ deltaY: -400 });
+  await cmp.page.mouse.down();
+  await cmp.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2, { steps: 5 });
+  await cmp.page.mouse.up();
+  const views = await cmp.page.evaluate(() => [0, 1, 2].map((p) => window.scoutViewer.pane(p).view));
+  check(views[0][0] > 1.5 && views.every((v) => JSON.stringify(v) === JSON.stringify(views[0])), `the panes zoom and pan together (zoom ${views[0][0].toFixed(2)})`);
+  await cmp.page.mouse.click(box.x + 2, box.y + 2, { clickCount: 2 });
   await cmp.page.evaluate((t) => window.scoutViewer.setStep(t), M);
   await cmp.page.screenshot({ path: path.join(out, "compare.png"), fullPage: true });
   await cmp.page.close();
