@@ -250,8 +250,9 @@ add_library(scout_viewer
   ${SCOUT_VIEWER_CPP}
 )
 add_library(scout::viewer ALIAS scout_viewer)
+find_package(ZLIB REQUIRED)
 target_link_libraries(scout_viewer PUBLIC scout_core scout_io nlohmann_json::nlohmann_json
-                      PRIVATE $<BUILD_INTERFACE:scout_warnings>)
+                      PRIVATE $<BUILD_INTERFACE:scout_warnings> ZLIB::ZLIB)
 
 # --- scout::run: what `scout run` does with its parameters (validation, the H3
 # model rule, summary.json, pictures), shared by the CLI and the Python package. ----

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
+  # zlib: large replay.html files store their data deflated (viewer/replay_document.hpp).
+  zlib1g-dev
   # The LP of the optimum's lower bound (include/scout/optimum/lp_bound.hpp).
   libglpk-dev
   libtorch-dev

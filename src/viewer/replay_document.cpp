@@ -1,5 +1,7 @@
 #include "scout/viewer/replay_document.hpp"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -351,18 +353,58 @@ std::string htmlEscape(std::string_view text) {
 }
 
 constexpr std::string_view kDataOpen = "<script type=\"application/json\" id=\"scout-replay\">";
+constexpr std::string_view kDeflatedOpen =
+    "<script type=\"application/octet-stream\" id=\"scout-replay\" data-encoding=\"deflate\">";
+
+std::string deflateText(const std::string& text) {
+  uLongf size = compressBound(static_cast<uLong>(text.size()));
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+                reinterpret_cast<const Bytef*>(text.data()), static_cast<uLong>(text.size()),
+                6) != Z_OK) {
+    throw Error("replay: zlib could not compress the data");
+  }
+  out.resize(size);
+  return out;
+}
+
+std::string inflateText(const std::string& bytes, const std::string& what) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw Error("replay: zlib could not start");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  std::string out;
+  std::array<char, 1 << 16> chunk{};
+  int rc = Z_OK;
+  while (rc == Z_OK) {
+    z.next_out = reinterpret_cast<Bytef*>(chunk.data());
+    z.avail_out = static_cast<uInt>(chunk.size());
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.append(chunk.data(), chunk.size() - z.avail_out);
+  }
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END) throw Error(what + ": the deflated replay data is damaged");
+  return out;
+}
 
 }  // namespace
 
-std::string replayHtml(const nlohmann::ordered_json& data, std::string_view title) {
+std::string replayHtml(const nlohmann::ordered_json& data, std::string_view title,
+                       std::size_t deflate_above) {
   std::string html;
   html += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<link rel=\"icon\" href=\"data:,\">\n";
   html += "<title>scout replay: " + htmlEscape(title) + "</title></head>\n<body>\n";
   html += "<div id=\"scout-app\">Loading the replay&hellip;</div>\n";
-  html += kDataOpen;
-  html += scriptSafe(data.dump());
+  std::string json = data.dump();
+  if (json.size() > deflate_above) {
+    html += kDeflatedOpen;
+    html += base64(deflateText(json));
+  } else {
+    html += kDataOpen;
+    html += scriptSafe(std::move(json));
+  }
   html += "</script>\n<script>";
   html += scriptSafe(std::string(viewerBundle()));
   html += "</script>\n</body></html>\n";
@@ -382,15 +424,20 @@ nlohmann::ordered_json readReplayData(const std::filesystem::path& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string html = buffer.str();
-  const std::size_t open = html.find(kDataOpen);
-  const std::size_t begin = open == std::string::npos ? open : open + kDataOpen.size();
+  std::size_t open = html.find(kDataOpen);
+  const bool deflated = open == std::string::npos;
+  if (deflated) open = html.find(kDeflatedOpen);
+  const std::size_t begin =
+      open == std::string::npos ? open : open + (deflated ? kDeflatedOpen : kDataOpen).size();
   const std::size_t end = open == std::string::npos ? open : html.find("</script>", begin);
   if (end == std::string::npos) {
     throw Error(path.string() + ": no replay data (expected a scout replay.html with a " +
                 std::string(kDataOpen) + " element)");
   }
   try {
-    return nlohmann::ordered_json::parse(html.substr(begin, end - begin));
+    const std::string text = html.substr(begin, end - begin);
+    return nlohmann::ordered_json::parse(deflated ? inflateText(unbase64(text), path.string())
+                                                  : text);
   } catch (const nlohmann::json::exception& e) {
     throw Error(path.string() + ": the replay data is not JSON: " + e.what());
   }

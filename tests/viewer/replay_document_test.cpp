@@ -255,6 +255,24 @@ TEST(ReplayDocumentTest, SameSeedSameBytesAndReadBack) {
   EXPECT_EQ(data["episodes"][0]["name"], "cost-utility");
 }
 
+// Above the threshold the data is deflated, and reads back the same.
+TEST(ReplayDocumentTest, DeflatedDataReadsBack) {
+  const auto e = runOne(7);
+  const ReplayEpisode episode = replayOf(*e);
+  const nlohmann::ordered_json data = replayData(e->truth, e->coverable, std::span(&episode, 1));
+  testing::TempDir dir("replay-deflate");
+  const std::string plain = replayHtml(data, "x");
+  const std::string packed = replayHtml(data, "x", 0);
+  EXPECT_NE(packed.find("data-encoding=\"deflate\""), std::string::npos);
+  EXPECT_LT(packed.size(), plain.size());
+  std::ofstream(dir.path() / "packed.html", std::ios::binary) << packed;
+  EXPECT_EQ(readReplayData(dir.path() / "packed.html"), data);
+  std::string damaged = packed;
+  damaged[damaged.find("data-encoding") + 60] ^= 1;
+  std::ofstream(dir.path() / "damaged.html", std::ios::binary) << damaged;
+  EXPECT_THROW(readReplayData(dir.path() / "damaged.html"), Error);
+}
+
 TEST(ReplayDocumentTest, NamesAreSafeInsideTheScriptElement) {
   const auto e = runOne(2);
   ReplayEpisode episode = replayOf(*e, "</script><b>x");

@@ -236,7 +236,7 @@ const BASE64 = (() => {
 })();
 
 /** Base64 to bytes, without atob's intermediate string (replays reach tens of MB). */
-function bytes(text: string): Uint8Array {
+export function base64Bytes(text: string): Uint8Array {
   let n = text.length;
   while (n > 0 && text.charCodeAt(n - 1) === 61) n--;  // '='
   const out = new Uint8Array(Math.floor((n * 3) / 4));
@@ -253,7 +253,7 @@ function bytes(text: string): Uint8Array {
 
 /** LEB128 varints (base64) as numbers. */
 export function varints(text: string): Float64Array {
-  const b = bytes(text);
+  const b = base64Bytes(text);
   let count = 0;
   for (let i = 0; i < b.length; i++) count += (b[i] & 0x80) === 0 ? 1 : 0;
   const out = new Float64Array(count);

@@ -5,7 +5,7 @@
 import uplotCss from "uplot/dist/uPlot.min.css";
 import css from "./style.css";
 import { CoverageChart } from "./chart";
-import { decodeReplay, type RawReplay, type Replay } from "./data";
+import { base64Bytes, decodeReplay, type RawReplay, type Replay } from "./data";
 import { Pane, type Layers } from "./pane";
 
 const SPEEDS = [1, 2, 4, 8, 16, 32, 64];
@@ -237,7 +237,15 @@ class App {
   }
 }
 
-function start(): void {
+/** The replay's JSON text: as stored, or inflated (large replays, replay_document.hpp). */
+async function replayText(source: HTMLElement): Promise<string> {
+  const text = source.textContent ?? "";
+  if (source.dataset.encoding !== "deflate") return text;
+  const stream = new Blob([base64Bytes(text) as Uint8Array<ArrayBuffer>]).stream().pipeThrough(new DecompressionStream("deflate"));
+  return await new Response(stream).text();
+}
+
+async function start(): Promise<void> {
   const t0 = performance.now();
   const api: TestApi = {
     ready: false, error: null, step: () => 0, setStep: () => {}, maxStep: () => 0, pick: () => {},
@@ -254,7 +262,7 @@ function start(): void {
     const source = document.getElementById("scout-replay");
     if (!source || !source.textContent) throw new Error("this page holds no replay data (script#scout-replay)");
     const t1 = performance.now();
-    const raw = JSON.parse(source.textContent) as RawReplay;
+    const raw = JSON.parse(await replayText(source)) as RawReplay;
     const t2 = performance.now();
     const replay = decodeReplay(raw);
     const t3 = performance.now();
@@ -288,5 +296,5 @@ function start(): void {
   }
 }
 
-if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
-else start();
+if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", () => void start());
+else void start();

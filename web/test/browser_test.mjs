@@ -9,6 +9,7 @@
 import { execFileSync, spawn } from "node:child_process";
 import { existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from "node:fs";
 import path from "node:path";
+import { inflateSync } from "node:zlib";
 import puppeteer from "puppeteer-core";
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
@@ -34,11 +35,12 @@ if (!existsSync(chromium)) {
 // --- the replay data, decoded here without the viewer's code ----------------
 function replayData(file) {
   const html = readFileSync(file, "utf8");
-  const open = '<script type="application/json" id="scout-replay">';
-  const at = html.indexOf(open);
+  const at = html.indexOf('id="scout-replay"');
   if (at < 0) throw new Error(`${file}: no replay data`);
-  const end = html.indexOf("</script>", at);
-  return JSON.parse(html.slice(at + open.length, end));
+  const begin = html.indexOf(">", at) + 1;
+  const text = html.slice(begin, html.indexOf("</script>", begin));
+  const deflated = html.slice(at, begin).includes('data-encoding="deflate"');
+  return JSON.parse(deflated ? inflateSync(Buffer.from(text, "base64")).toString("utf8") : text);
 }
 function moves(x, y, text) {
   const cells = [];
@@ -268,6 +270,7 @@ try {
   await cmp.page.close();
 
   // --- a 200 x 200 episode: scrubbing speed ---------------------------------
+  check(readFileSync(path.join(big, "replay.html"), "utf8").includes('data-encoding="deflate"'), "the 200 x 200 replay stores its data deflated");
   const bigPage = await open(fileUrl(path.join(big, "replay.html")));
   measured.open_200x200_ms = bigPage.ms;
   measured.open_200x200_page_ms = await bigPage.page.evaluate(() => window.scoutViewer.openMs);
@@ -276,6 +279,8 @@ try {
   const s200 = Math.floor(bigSummary.result.steps * 0.7);
   await bigPage.page.evaluate((t) => window.scoutViewer.setStep(t), s200);
   check(await covered(bigPage.page, 0) === bigSummary.result.coverage_curve[s200], "200 x 200: coverage at 70 % of the steps = summary.json");
+  const bigData = replayData(path.join(big, "replay.html"));
+  check(await bigPage.page.evaluate(() => window.scoutViewer.maxStep()) === bigData.episodes[0].moves.length, "and its steps = the inflated data's");
   await bigPage.page.close();
 
   // --- bad input: a damaged replay says what is wrong, and does not crash ----

@@ -49,15 +49,22 @@ struct ReplayEpisode {
 nlohmann::ordered_json replayData(const OccupancyGrid& truth, const Mask& coverable,
                                   std::span<const ReplayEpisode> episodes);
 
-/// The page: `data` and the viewer script (viewerBundle()) in one HTML file.
-std::string replayHtml(const nlohmann::ordered_json& data, std::string_view title);
+/// Replays whose JSON is larger than this [bytes] store it deflated (zlib, in
+/// base64; the page inflates it with the browser's DecompressionStream): a
+/// Levine episode's 46 MB page becomes 9 MB, which the browser reads faster.
+inline constexpr std::size_t kDeflateAbove = std::size_t{1} << 20;
+
+/// The page: `data` and the viewer script (viewerBundle()) in one HTML file;
+/// the data deflated when its JSON exceeds `deflate_above` [bytes].
+std::string replayHtml(const nlohmann::ordered_json& data, std::string_view title,
+                       std::size_t deflate_above = kDeflateAbove);
 
 /// Writes replayHtml(replayData(...)) to `path` atomically.
 void writeReplayHtml(const std::filesystem::path& path, const OccupancyGrid& truth,
                      const Mask& coverable, std::span<const ReplayEpisode> episodes);
 
-/// The JSON inside a replay.html (for tools and tests); throws scout::Error
-/// naming the file when it holds none.
+/// The JSON inside a replay.html, inflated if need be (for tools and tests);
+/// throws scout::Error naming the file when it holds none or it is damaged.
 nlohmann::ordered_json readReplayData(const std::filesystem::path& path);
 
 /// The encodings (docs/viewer.md), public for tests and tools.
