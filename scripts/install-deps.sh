@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libyaml-cpp-dev
   libpng-dev libgif-dev libsqlite3-dev
+  # zlib: large replay.html files store their data deflated (viewer/replay_document.hpp).
+  zlib1g-dev
   # The LP of the optimum's lower bound (include/scout/optimum/lp_bound.hpp).
   libglpk-dev
   libtorch-dev
@@ -22,7 +24,15 @@ packages=(
   python3-distributed
   # A one-node Slurm for the job-array test (scripts/slurm_one_node.sh).
   slurm-wlm
+  # The replay viewer's browser tests (web/test/browser_test.mjs): headless Chromium.
+  chromium
 )
+# The replay viewer (web/) is built with node and npm. A machine that already
+# has an npm command (nodesource's nodejs, say) keeps it: Debian's npm package
+# would conflict with another node, so it is installed only when npm is missing.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

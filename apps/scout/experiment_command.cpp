@@ -173,6 +173,7 @@ void addExperimentCommand(CLI::App& app, int& exit_code) {
   });
 
   addExperimentSlurmCommand(*cmd, exit_code);
+  addExperimentReplayCommand(*cmd, exit_code);
 }
 
 std::pair<int, int> parseShard(const std::string& text) {

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "report_replays.hpp"
 #include "scout/core/data_dir.hpp"
 #include "scout/core/error.hpp"
 #include "scout/io/atomic_file.hpp"
@@ -237,6 +238,7 @@ Report buildReport(const ResultStore& store, const ReportOptions& options) {
     }
     g.planned = c.planned;
     g.episodes = c.episodes;
+    pickReplayJobs(g, c.rows);
     g.failed = c.failed;
     g.failed_by_status = c.failed_by_status;
     if (c.episodes > 0) {
@@ -450,6 +452,7 @@ std::string reportMarkdown(const Report& r) {
              "their bracket is wider than it could be, and may differ on another machine.\n";
     }
   }
+  out << replayLinksMarkdown(r);
   return out.str();
 }
 
@@ -523,6 +526,7 @@ std::string reportJson(const Report& r) {
                        {"95", number(g.steps_to[1])},
                        {"99", number(g.steps_to[2])}};
     row["decisions"] = number(g.decisions);
+    row["replay_jobs"] = {{"median", g.median_job}, {"most_steps", g.longest_job}};
     row["wall_ms"] = number(g.wall_ms);
     if (!g.baseline.empty()) {
       Json c;
