@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "common.hpp"
+#include "experiment_run.hpp"
 #include "scout/core/error.hpp"
 #include "scout/core/version.hpp"
 #include "scout/experiment/config.hpp"
@@ -29,34 +30,13 @@ namespace {
 namespace ex = scout::experiment;
 namespace fs = std::filesystem;
 
-py::dict summaryDict(const ex::RunSummary& s) {
-  py::dict d;
-  d["jobs_total"] = s.jobs_total;
-  d["jobs_added"] = s.jobs_added;
-  d["already_done"] = s.already_done;
-  d["in_shard"] = s.in_shard;
-  d["ran"] = s.ran;
-  d["failed"] = s.failed;
-  d["wall_s"] = s.wall_s;
-  d["episode_s"] = s.episode_s;
-  d["write_s"] = s.write_s;
-  d["episodes_per_s"] = s.episodesPerSecond();
-  return d;
-}
-
 // The driver's side: the database, the jobs to do, and storing outcomes.
 class Session {
  public:
   Session(const fs::path& config_path, const fs::path& db, int jobs, bool extend,
           bool allow_other_build, bool dry_run)
       : config_(ex::loadExperimentConfig(config_path, ex::learnModelFiles())) {
-    ex::RunOptions options;
-    options.models = &ex::learnModelFiles();
-    options.db = db;
-    options.jobs = jobs;
-    options.extend = extend;
-    options.allow_other_build = allow_other_build;
-    options.dry_run = dry_run;
+    ex::RunOptions options = runOptions(db, jobs, extend, allow_other_build, dry_run);
     options.progress = ex::ProgressStyle::None;
     session_ = std::make_unique<ex::RunSession>(config_, options);
   }
@@ -172,7 +152,7 @@ void initDistributed(py::module_& m) {
                                py::gil_scoped_release release;
                                return ex::plannerBehaviour(s.config(), ex::learnModelFiles());
                              })
-      .def("summary", [](Session& s) { return summaryDict(s.summary()); })
+      .def("summary", [](Session& s) { return runSummaryDict(s.summary()); })
       .def("set_wall", [](Session& s, double wall_s) { s.summary().wall_s = wall_s; });
 
   py::class_<Worker>(m, "_JobWorker")

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "experiment_run.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/config.hpp"
 #include "scout/experiment/learn_model_files.hpp"
@@ -59,13 +60,7 @@ void initExperiments(py::module_& m) {
         {
           py::gil_scoped_release release;
           config = ex::loadExperimentConfig(config_path, ex::learnModelFiles());
-          ex::RunOptions options;
-          options.models = &ex::learnModelFiles();
-          options.db = db;
-          options.jobs = jobs;
-          options.extend = extend;
-          options.allow_other_build = allow_other_build;
-          options.dry_run = dry_run;
+          ex::RunOptions options = runOptions(db, jobs, extend, allow_other_build, dry_run);
           options.progress = progress ? ex::ProgressStyle::Lines : ex::ProgressStyle::None;
           options.log = progress ? &std::cerr : nullptr;
           InterruptWatch watch(std::chrono::milliseconds(100));
@@ -73,18 +68,7 @@ void initExperiments(py::module_& m) {
           options.validate();
           summary = ex::runExperiment(config, options);
         }
-        py::dict d;
-        d["jobs_total"] = summary.jobs_total;
-        d["jobs_added"] = summary.jobs_added;
-        d["already_done"] = summary.already_done;
-        d["in_shard"] = summary.in_shard;
-        d["ran"] = summary.ran;
-        d["failed"] = summary.failed;
-        d["wall_s"] = summary.wall_s;
-        d["episode_s"] = summary.episode_s;
-        d["write_s"] = summary.write_s;
-        d["episodes_per_s"] = summary.episodesPerSecond();
-        return d;
+        return runSummaryDict(summary);
       },
       py::arg("config_path"), py::arg("db"), py::arg("jobs") = 1, py::arg("extend") = false,
       py::arg("allow_other_build") = false, py::arg("dry_run") = false,
