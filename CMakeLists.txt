@@ -178,6 +178,7 @@ add_library(scout_experiment
   src/experiment/report.cpp
   src/experiment/report_replays.cpp
   src/experiment/dataset_design.cpp
+  src/experiment/seed_ranges.cpp
   src/experiment/optimum_cache.cpp
 )
 add_library(scout::experiment ALIAS scout_experiment)

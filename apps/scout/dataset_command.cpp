@@ -16,10 +16,9 @@
 #include "scout/core/data_split.hpp"
 #include "scout/core/error.hpp"
 #include "scout/experiment/dataset_design.hpp"
+#include "scout/experiment/seed_ranges.hpp"
 #include "scout/learn/dataset.hpp"
 #include "scout/run/run_params.hpp"
-#include "studies/paper/beyond.hpp"
-#include "studies/paper/published.hpp"
 #include "world_options.hpp"
 
 namespace scout::cli {
@@ -62,48 +61,10 @@ struct DatasetOptions {
   bool quick = false;
 };
 
-// Base seeds of configs outside scout::paper: configs/floorplans.toml,
-// configs/dungeon_dev.toml and the ranges of configs/generalize.toml.
-constexpr std::uint64_t kFloorplansEvaluationSeed = 20241301;
-constexpr std::uint64_t kDungeonDevelopmentSeed = 23000101;
-constexpr std::uint64_t kGeneralizeEvaluationSeed = 20241401;
-constexpr std::uint64_t kGeneralizeDevelopmentSeed = 64000001;
-
-struct SeedRange {
-  std::uint64_t first;
-  std::uint64_t count;
-};
-
-// Every evaluation and development base seed (configs/README.md, seed ranges).
-std::vector<SeedRange> refusedSeedRanges() {
-  using namespace scout::paper;
-  const auto families = static_cast<std::uint64_t>(kBeyondFamilies);
-  return {{kParamsEvaluationSeed, 1},
-          {kMapSizesEvaluationSeed, 1},
-          {kCalibrationSeed, 100},
-          {kBeyondEvaluationSeed, families},
-          {kBeyondConfirmationSeed, 1},
-          {kBeyondRetiredEvaluationSeed, families},
-          {kBeyondDevelopmentSeed, families},
-          {kFloorplansEvaluationSeed, 1},
-          {kDungeonDevelopmentSeed, 1},
-          {kGeneralizeEvaluationSeed, 100},
-          {kGeneralizeDevelopmentSeed, 100}};
-}
-
+// Every development and evaluation base seed is refused
+// (configs/seed_ranges.toml, experiment/seed_ranges.hpp).
 void refuseEvaluationSeeds(std::uint64_t base, const std::string& name = "--base-seed") {
-  const std::vector<SeedRange> ranges = refusedSeedRanges();
-  const bool refused = std::any_of(ranges.begin(), ranges.end(), [base](const SeedRange& r) {
-    return base >= r.first && base - r.first < r.count;
-  });
-  if (!refused) return;
-  std::string taken;
-  for (const SeedRange& r : ranges) {
-    taken += (taken.empty() ? "" : ", ") + std::to_string(r.first);
-    if (r.count > 1) taken += " .. " + std::to_string(r.first + r.count - 1);
-  }
-  throw ParameterError(name, std::to_string(base),
-                       "a seed no evaluation or development config uses (" + taken + " are taken)");
+  experiment::refuseUntrainableSeed(base, experiment::shippedSeedRanges(), name);
 }
 
 int jobsOf(const DatasetOptions& o) {

@@ -21,6 +21,7 @@
 #include "scout/experiment/learn_model_files.hpp"
 #include "scout/experiment/run_session.hpp"
 #include "scout/experiment/runner.hpp"
+#include "scout/experiment/seed_ranges.hpp"
 #include "scout/learn/dataset.hpp"
 
 namespace scout::python {
@@ -109,7 +110,10 @@ std::string readFile(const fs::path& path) {
 
 ex::DatasetDesign design(const std::string& text, const std::string& source_name,
                          const fs::path& base_dir, bool quick) {
-  ex::DatasetDesign d = ex::parseDatasetDesign(text, source_name, base_dir);
+  // The protocol's refusal, as `scout dataset --design` has it.
+  ex::DatasetDesign d = ex::parseDatasetDesign(text, source_name, base_dir, [](std::uint64_t seed) {
+    ex::refuseUntrainableSeed(seed, ex::shippedSeedRanges());
+  });
   return quick ? ex::quickDesign(std::move(d)) : d;
 }
 

@@ -11,6 +11,7 @@ scout_add_test_module(scout_experiment_tests E2E_FILTER "KillTest.*"
   kill_test.cpp
   dataset_design_test.cpp
   optimum_cache_test.cpp
+  seed_ranges_test.cpp
 )
 find_package(SQLite3 REQUIRED)
 target_link_libraries(scout_experiment_tests PRIVATE scout_experiment scout_experiment_learn SQLite::SQLite3
