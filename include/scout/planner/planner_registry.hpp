@@ -85,28 +85,28 @@ using PlannerFactory = std::unique_ptr<Planner> (*)(const PlannerConfig&, const 
 
 /// One entry of the table.
 struct PlannerTraits {
-  const char* name;
-  const char* summary;  ///< what it is, in one line
-  const char* source;   ///< where it comes from
-  PlannerKind kind;
-  PlannerParamBlock params;
-  HeuristicWeights weights;  ///< alpha : beta : gamma : delta
+  const char* name = nullptr;
+  const char* summary = nullptr;  ///< what it is, in one line
+  const char* source = nullptr;   ///< where it comes from
+  PlannerKind kind = PlannerKind::Classic;
+  PlannerParamBlock params = PlannerParamBlock::Frontier;
+  HeuristicWeights weights{};  ///< alpha : beta : gamma : delta
   /// The H3 weight it takes when it is given a model and no explicit gamma:
   /// where "the paper's planner with a model means gamma = 1" is stated.
-  double model_gamma;
-  PlannerModel model;
+  double model_gamma = 0;
+  PlannerModel model = PlannerModel::H3;
   /// The shipped model (relative to shareDir(), core/data_dir.hpp) a run
   /// gives it when none is named, or nullptr. For a CostToGo model it is the
   /// default everywhere; for an H3 model only the CLI and Python take it, and
   /// only without an explicit gamma (an experiment config without a model
   /// means gamma = 0, so that stored jobs keep their meaning).
-  const char* shipped_model;
-  bool needs_truth;         ///< it reads the true map (PlannerResources::truth)
-  bool single_candidate;    ///< every decision has one candidate (its choice)
-  bool samples_prior_maps;  ///< look-ahead on maps drawn from LookaheadParams::prior
+  const char* shipped_model = nullptr;
+  bool needs_truth = false;         ///< it reads the true map (PlannerResources::truth)
+  bool single_candidate = false;    ///< every decision has one candidate (its choice)
+  bool samples_prior_maps = false;  ///< look-ahead on maps drawn from LookaheadParams::prior
   /// Null for the look-ahead planners until rollout/ registers theirs
   /// (makePlanner does before its first build).
-  PlannerFactory factory;
+  PlannerFactory factory = nullptr;
 };
 
 /// Every registered planner, in the table's order.
