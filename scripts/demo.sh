@@ -8,4 +8,5 @@ out=${2:-demo}
 "$build/scout" run --size 50 --seed 1 --planner paper --out "$out"
 "$build/scout" run --size 50 --seed 1 --compare paper cost-utility --out "$out/compare" --quiet
 echo
-echo "demo: pictures in $out/ (snapshot_*.png, episode.gif) and $out/compare/compare.png"
+echo "demo: pictures in $out/ (snapshot_*.png, episode.gif) and $out/compare/compare.png;"
+echo "      open $out/replay.html (or $out/compare/replay.html) in a browser to replay every decision"
