@@ -326,26 +326,24 @@ void CandidateEvaluator::sweepPath(const Belief& belief, Cell agent, Candidate& 
     sweepSquareDilated(c.path, c.newly_explored);
     return;
   }
-  // The rows the footprint can reach along the path: a path moves one row at
-  // most per step, so they are one range.
+  // The rows and columns the footprint can reach along the path: a path moves
+  // one row and one column at most per step, so each is one range.
+  int x_begin = c.path.front().x;
+  int x_end = x_begin;
   int y_begin = c.path.front().y;
   int y_end = y_begin;
   for (const Cell step : c.path) {
+    x_begin = std::min(x_begin, step.x);
+    x_end = std::max(x_end, step.x);
     y_begin = std::min(y_begin, step.y);
     y_end = std::max(y_end, step.y);
   }
+  x_begin = std::max(x_begin - reach_, 0);
+  x_end = std::min(x_end + reach_ + 1, w);
   y_begin = std::max(y_begin - reach_, 0);
   y_end = std::min(y_end + reach_ + 1, h);
   std::size_t count = 0;
   if (square_edges_) {
-    int x_begin = c.path.front().x;
-    int x_end = x_begin;
-    for (const Cell step : c.path) {
-      x_begin = std::min(x_begin, step.x);
-      x_end = std::max(x_end, step.x);
-    }
-    x_begin = std::max(x_begin - reach_, 0);
-    x_end = std::min(x_end + reach_ + 1, w);
     count = sweepSquare(c.path, agent, gen, mark_last, x_begin, x_end);
   } else {
     count = sweepEdges(belief, agent, c.path, gen, mark_last);
