@@ -124,7 +124,7 @@ PictureOptions pictureOptions(const std::string& snapshots, bool overlay, int sc
 nlohmann::ordered_json plannerJson(const PlannerConfig& c, const std::string& model_path,
                                    int model_d) {
   nlohmann::ordered_json j = plannerConfigJson(c);
-  if (c.takesModel() && c.needsModel() && !model_path.empty()) {
+  if (c.needsModel() && !model_path.empty()) {  // needsModel implies an H3 slot
     j["h3_model"] = model_path;
     if (model_d != 0) j["h3_model_d"] = model_d;
   }
